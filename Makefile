@@ -1,0 +1,36 @@
+# fdc — make targets. `make demo` installs (into .venv) and runs the demo; `make test` runs the tests.
+PYTHON ?= python3
+VENV   ?= .venv
+BIN     = $(VENV)/bin
+STAMP   = $(VENV)/.installed
+
+.PHONY: install test lint bench demo docs clean
+
+install: $(STAMP)
+
+$(STAMP): pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[test]"
+	@touch $(STAMP)
+
+test: install
+	$(BIN)/python -m pytest
+
+lint: install
+	$(BIN)/ruff check fdc_cli tests bench
+	$(BIN)/ruff format --check fdc_cli tests bench
+
+bench: install
+	$(BIN)/python bench/bench.py
+
+demo: install
+	$(BIN)/fdc aircraft show beaver
+	@echo
+	$(BIN)/fdc eval --at tests/data/fdc/test.lin
+
+docs: install
+	$(BIN)/fdc signals --markdown > docs/signals.md
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

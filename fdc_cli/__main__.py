@@ -1,0 +1,3 @@
+from fdc_cli.cli.main import main
+
+main()

@@ -1,0 +1,66 @@
+"""`fdc aircraft show | validate | import-fdc`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from ..errors import InputFileError, Problem
+
+
+@click.group()
+def aircraft():
+    """Show, validate or import aircraft data files (YAML or TOML)."""
+
+
+@aircraft.command()
+@click.argument("file", default="beaver")
+def show(file):
+    """Print a readable summary of an aircraft data file (default: the bundled Beaver)."""
+    from ..formats.aircraft_file import read_aircraft_file
+    from .reports import aircraft_summary
+
+    spec, document = read_aircraft_file(file)
+    click.echo(aircraft_summary(spec, spec.to_model(), str(document.path)))
+
+
+@aircraft.command()
+@click.argument("file")
+def validate(file):
+    """Check an aircraft data file; exit status 0 when valid, 2 when not."""
+    from ..formats.aircraft_file import read_aircraft_file
+
+    spec, document = read_aircraft_file(file)
+    spec.to_model()
+    n_terms = sum(1 for _ in spec.iter_terms())
+    click.echo(f"{document.path}: valid ({spec.name}, {n_terms} coefficient terms)")
+
+
+@aircraft.command("import-fdc")
+@click.argument("mat_file", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", type=click.Path(dir_okay=False), required=True,
+              help="aircraft data file to write (.yaml, .yml or .toml)")
+@click.option("--name", help="name of the aircraft in the new file")
+@click.option("--force", is_flag=True, help="overwrite an existing output file")
+def import_fdc(mat_file, output, name, force):
+    """Convert FDC's MAT-file aircraft model (aircraft.dat) into an fdc data file."""
+    from ..formats.aircraft_file import dump_aircraft_yaml, dump_aircraft_toml
+    from ..formats.fdc_files import import_fdc_aircraft
+    from ..formats.files import write_text_atomic
+
+    out = Path(output)
+    suffix = out.suffix.lower()
+    if suffix not in (".yaml", ".yml", ".toml"):
+        raise InputFileError(
+            [Problem(output, "", f"unknown file type '{suffix}' (allowed: .yaml, .yml, .toml)")]
+        )
+    if out.exists() and not force:
+        raise InputFileError([Problem(output, "", "exists already (use --force to overwrite)")])
+    spec = import_fdc_aircraft(mat_file)
+    if name:
+        spec = spec.model_copy(update={"name": name})
+    header = f"Imported by fdc from the FDC model file {Path(mat_file).name}."
+    text = dump_aircraft_toml(spec, header) if suffix == ".toml" else dump_aircraft_yaml(spec, header)
+    write_text_atomic(out, text)
+    click.echo(f"wrote {out} ({sum(1 for _ in spec.iter_terms())} coefficient terms)")

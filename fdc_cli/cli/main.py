@@ -1,0 +1,89 @@
+"""The `fdc` command: a thin layer that parses arguments, calls the library and reports.
+
+Subcommands are imported only when they run, so `fdc --help` stays fast. Every error a user
+can cause reaches `main` as an FdcError and is printed without a traceback, with the exit
+status of fdc_cli.errors.ExitStatus.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import click
+
+from .. import __version__
+from ..errors import ExitStatus, FdcError
+
+# name -> (module, attribute, one-line help shown by `fdc --help`)
+COMMANDS = {
+    "aircraft": ("fdc_cli.cli.aircraft", "aircraft", "Show, validate or import aircraft data files."),
+    "eval": ("fdc_cli.cli.evaluate", "evaluate", "Evaluate the model's state derivative and outputs at a point."),
+    "signals": ("fdc_cli.cli.signals", "signals", "List the model's signals with units and meaning."),
+}  # fmt: skip
+
+
+class LazyGroup(click.Group):
+    """A command group whose subcommands are imported on first use."""
+
+    def list_commands(self, ctx):
+        return list(COMMANDS)
+
+    def get_command(self, ctx, name):
+        if name not in COMMANDS:
+            return None
+        module, attribute, _ = COMMANDS[name]
+        return getattr(importlib.import_module(module), attribute)
+
+    def format_commands(self, ctx, formatter):
+        rows = [(name, help_text) for name, (_, _, help_text) in COMMANDS.items()]
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
+
+@click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="fdc")
+def cli():
+    """fdc: flight dynamics and control of the DHC-2 Beaver (and other aircraft).
+
+    Exit status: 0 success, 1 internal error, 2 usage or validation error, 3 trim failure,
+    4 simulation stopped by a model-validity guard, 130 interrupted.
+    """
+
+
+def error(message: str) -> None:
+    click.echo(f"fdc: error: {message}", err=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI and return (via sys.exit) its exit status."""
+    try:
+        cli.main(args=argv, prog_name="fdc", standalone_mode=False)
+        status = ExitStatus.OK
+    except FdcError as exc:
+        for message in exc.messages():
+            error(message)
+        status = exc.exit_status
+    except click.exceptions.Exit as exc:
+        status = exc.exit_code
+    except click.ClickException as exc:
+        exc.show()
+        status = ExitStatus.USAGE
+    except click.exceptions.Abort:
+        status = ExitStatus.INTERRUPTED
+    except KeyboardInterrupt:
+        error("interrupted")
+        status = ExitStatus.INTERRUPTED
+    except BrokenPipeError:
+        status = ExitStatus.OK
+    except Exception:  # a bug: show everything needed to report it
+        import traceback
+
+        traceback.print_exc()
+        error("internal error (a bug in fdc); please report it with the traceback above")
+        status = ExitStatus.ERROR
+    sys.exit(int(status))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

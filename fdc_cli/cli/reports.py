@@ -1,0 +1,78 @@
+"""Human-readable text reports printed by the CLI."""
+
+from __future__ import annotations
+
+import textwrap
+
+
+def _equation(name: str, terms) -> str:
+    parts = []
+    for term in terms:
+        product = "·".join(v if p == 1 else f"{v}^{p}" for v, p in term.powers.items())
+        value = f"{abs(term.value):.6g}"
+        body = f"{value}·{product}" if product else value
+        parts.append(("− " if term.value < 0 else "+ ") + body)
+    text = " ".join(parts) if parts else "0"
+    if text.startswith("+ "):
+        text = text[2:]
+    elif text.startswith("− "):
+        text = "−" + text[2:]
+    return textwrap.fill(f"{name:4s}= {text}", width=96, subsequent_indent=" " * 6)
+
+
+def aircraft_summary(spec, model, path: str) -> str:
+    """Summary of an aircraft data file and the model built from it."""
+    g, m = spec.geometry, spec.mass_properties
+    lines = [
+        f"{spec.name}  ({path})",
+        *textwrap.wrap(spec.description, 96),
+        "",
+        "Source:  " + spec.provenance.source,
+    ]
+    if spec.provenance.licence:
+        lines.append("Licence: " + spec.provenance.licence)
+    lines += [
+        "",
+        "Geometry          chord cbar = {:.4f} m   span b = {:.3f} m   wing area S = {:.3f} m²".format(
+            g.chord, g.span, g.wing_area),
+        f"Mass              m = {m.mass:.3f} kg",
+        "Inertia [kg m²]   Ix = {:.2f}  Iy = {:.2f}  Iz = {:.2f}  Jxy = {:.2f}  Jxz = {:.2f}  "
+        "Jyz = {:.2f}".format(m.Ix, m.Iy, m.Iz, m.Jxy, m.Jxz, m.Jyz),
+        "",
+        "Aerodynamic coefficients (variables in rad; pb2V = pb/2V, qc_V = q·cbar/V, rb2V = rb/2V):",
+    ]  # fmt: skip
+    for coefficient in ("CX", "CY", "CZ", "Cl", "Cm", "Cn"):
+        lines.append("  " + _equation(coefficient, model.coefficient_terms(coefficient)))
+    e = spec.propulsion.engine
+    lines += [
+        "",
+        f"Engine ({e.type}):  P = {e.power_unit_kW:g}·[{e.c0:g} {_signed(e.c1)}·(pz {_signed(e.pz_offset_inHg)})"
+        f"·(n {_signed(e.n_offset_rpm)}) + ({e.c2:g} {_signed(e.c3)}·n)·(1 − ρ/{e.rho_ref:g})] kW",
+        f"               dpt = {e.d0:g} + {e.d1:g}·P/(½ρV³)",
+        "Propulsive coefficients:",
+    ]  # fmt: skip
+    for coefficient in ("CXp", "CYp", "CZp", "Clp", "Cmp", "Cnp"):
+        lines.append("  " + _equation(coefficient, model.coefficient_terms(coefficient)))
+    env = spec.envelope
+    lines += [
+        "",
+        f"Valid airspeed    {env.airspeed_valid[0]:g}–{env.airspeed_valid[1]:g} m/s TAS "
+        f"(simulations stop outside {env.airspeed_guard[0]:g}–{env.airspeed_guard[1]:g} m/s, "
+        f"α outside {env.alpha_guard_deg[0]:g}…{env.alpha_guard_deg[1]:g}°, H above "
+        f"{env.altitude_max:g} m)",
+        "Control limits    " + "   ".join(
+            f"{name} {low:g}…{high:g} {unit}"
+            for name, (low, high), unit in _limits(spec.limits)
+        ),
+    ]
+    return "\n".join(lines)
+
+
+def _limits(limits):
+    for field in type(limits).model_fields:
+        signal, unit = field.rsplit("_", 1)
+        yield signal, getattr(limits, field), "°" if unit == "deg" else unit
+
+
+def _signed(value: float) -> str:
+    return f"+ {value:g}" if value >= 0 else f"− {-value:g}"

@@ -1,0 +1,371 @@
+"""The aircraft data file (YAML or TOML): schema, validation, loading and writing.
+
+Reference: docs/aircraft-file.md. Everything in SI units and radians except where a field name
+says otherwise (`_deg`, `_rpm`, `_inHg`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from ..errors import InputFileError, Problem
+from ..model.aerodynamics import BETADOT, VARIABLE_NAMES
+from ..model.aircraft import Aircraft, Envelope, Term
+from ..model.inertia import inertia_tensor
+from ..model.propulsion import ENGINE_PARAMETERS
+from .documents import Document, problems_from_pydantic, read_document
+
+BUNDLED_DIR = Path(__file__).resolve().parent.parent / "data" / "aircraft"
+FORMAT = "fdc-aircraft/1"
+
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
+Range = tuple[Number, Number]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+_FACTOR = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
+
+
+def parse_product(text: str) -> dict[str, int]:
+    """Parse 'alpha^2*deltaf' into {'alpha': 2, 'deltaf': 1}; '' or '1' is the constant."""
+    powers: dict[str, int] = {}
+    if text.strip() in ("", "1"):
+        return powers
+    for factor in text.split("*"):
+        match = _FACTOR.match(factor)
+        if not match:
+            raise ValueError(
+                f"cannot read factor {factor.strip()!r} of {text!r}: write products as "
+                "'alpha^2*deltaf' (variable names, '^' and a whole power, '*' between)"
+            )
+        name, power = match.group(1), int(match.group(2) or 1)
+        if name not in VARIABLE_NAMES:
+            raise ValueError(
+                f"unknown variable {name!r} (allowed: {', '.join(VARIABLE_NAMES)})"
+            )
+        if not 1 <= power <= 9:
+            raise ValueError(f"power of {name} must be a whole number from 1 to 9")
+        powers[name] = powers.get(name, 0) + power
+    return powers
+
+
+def format_product(powers: dict[str, int]) -> str:
+    return "*".join(name if p == 1 else f"{name}^{p}" for name, p in powers.items()) or "1"
+
+
+class TermSpec(_Strict):
+    """A term: `value` times the product `times` of model variables (a constant if omitted)."""
+
+    value: Number
+    times: str = "1"
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_number(cls, data):
+        # a bare number is a constant term
+        if isinstance(data, (int, float)) and not isinstance(data, bool):
+            return {"value": data}
+        return data
+
+    @field_validator("times")
+    @classmethod
+    def _check_times(cls, text: str) -> str:
+        parse_product(text)
+        return text
+
+    @property
+    def powers(self) -> dict[str, int]:
+        return parse_product(self.times)
+
+
+Terms = dict[str, TermSpec]
+
+
+class Provenance(_Strict):
+    source: str = Field(description="where the numbers come from")
+    licence: str = Field("", description="licence or terms of use of the data")
+    notes: str = ""
+
+
+class Geometry(_Strict):
+    chord: Positive = Field(description="mean aerodynamic chord cbar [m]")
+    span: Positive = Field(description="wing span b [m]")
+    wing_area: Positive = Field(description="wing area S [m^2]")
+
+
+class MassProperties(_Strict):
+    mass: Positive = Field(description="mass m [kg] (constant)")
+    Ix: Positive = Field(description="roll inertia [kg m^2]")
+    Iy: Positive = Field(description="pitch inertia [kg m^2]")
+    Iz: Positive = Field(description="yaw inertia [kg m^2]")
+    Jxy: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jxy)")
+    Jxz: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jxz)")
+    Jyz: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jyz)")
+
+    @model_validator(mode="after")
+    def _positive_definite(self):
+        I = inertia_tensor(self.Ix, self.Iy, self.Iz, self.Jxy, self.Jxz, self.Jyz)
+        eig = np.linalg.eigvalsh(I)
+        if eig.min() <= 0:
+            raise ValueError(
+                "the inertia tensor is not positive definite (principal moments "
+                f"{', '.join(f'{e:.6g}' for e in eig)} kg m^2): check Ix, Iy, Iz and the "
+                "products of inertia"
+            )
+        a, b, c = eig
+        if a + b < c * (1 - 1e-9):
+            raise ValueError(
+                "the principal moments of inertia violate the triangle inequality "
+                f"({a:.6g} + {b:.6g} < {c:.6g} kg m^2): no rigid body has them"
+            )
+        return self
+
+
+class Aerodynamics(_Strict):
+    """Aerodynamic coefficients, each a mapping of term names to terms."""
+
+    CX: Terms = Field(default_factory=dict)
+    CY: Terms = Field(default_factory=dict)
+    CZ: Terms = Field(default_factory=dict)
+    Cl: Terms = Field(default_factory=dict)
+    Cm: Terms = Field(default_factory=dict)
+    Cn: Terms = Field(default_factory=dict)
+
+
+class PropulsiveCoefficients(_Strict):
+    CXp: Terms = Field(default_factory=dict)
+    CYp: Terms = Field(default_factory=dict)
+    CZp: Terms = Field(default_factory=dict)
+    Clp: Terms = Field(default_factory=dict)
+    Cmp: Terms = Field(default_factory=dict)
+    Cnp: Terms = Field(default_factory=dict)
+
+
+class Engine(_Strict):
+    """Piston engine and propeller of LR-556 (see fdc_cli/model/propulsion.py)."""
+
+    type: Literal["piston-dpt"] = "piston-dpt"
+    power_unit_kW: Positive
+    c0: Number
+    c1: Number
+    pz_offset_inHg: Number
+    n_offset_rpm: Number
+    c2: Number
+    c3: Number
+    rho_ref: Positive
+    d0: Number
+    d1: Number
+
+
+class Propulsion(_Strict):
+    engine: Engine
+    coefficients: PropulsiveCoefficients = Field(default_factory=PropulsiveCoefficients)
+
+
+def _ordered(limits: tuple[float, float], what: str) -> tuple[float, float]:
+    if limits[0] >= limits[1]:
+        raise ValueError(f"{what}: the lower limit must be below the upper limit")
+    return limits
+
+
+class EnvelopeSpec(_Strict):
+    airspeed_valid: Range = Field(
+        (35.0, 55.0), description="airspeed band of the aerodynamic model [m/s]; warn outside"
+    )
+    airspeed_guard: Range = Field(
+        (15.0, 90.0), description="a simulation stops outside this airspeed band [m/s]"
+    )
+    alpha_guard_deg: Range = Field(
+        (-15.0, 30.0), description="a simulation stops outside this angle-of-attack band [deg]"
+    )
+    altitude_max: Positive = Field(11000.0, description="upper altitude of the atmosphere [m]")
+
+    @model_validator(mode="after")
+    def _check(self):
+        _ordered(self.airspeed_valid, "airspeed_valid")
+        _ordered(self.airspeed_guard, "airspeed_guard")
+        _ordered(self.alpha_guard_deg, "alpha_guard_deg")
+        if self.airspeed_guard[0] <= 0:
+            raise ValueError("airspeed_guard: the lower limit must be positive")
+        return self
+
+
+class Limits(_Strict):
+    """Control limits (assumed for the Beaver; not from LR-556)."""
+
+    deltae_deg: Range = (-25.0, 20.0)
+    deltaa_deg: Range = (-20.0, 20.0)
+    deltar_deg: Range = (-25.0, 25.0)
+    deltaf_deg: Range = (0.0, 40.0)
+    n_rpm: Range = (1500.0, 2300.0)
+    pz_inHg: Range = (10.0, 36.5)
+
+    @model_validator(mode="after")
+    def _check(self):
+        for name in type(self).model_fields:
+            _ordered(getattr(self, name), name)
+        return self
+
+    def si(self) -> dict[str, tuple[float, float]]:
+        """Limits by input name in the model's units (rad, rpm, inHg)."""
+        result = {}
+        for name in type(self).model_fields:
+            low, high = getattr(self, name)
+            signal, unit = name.rsplit("_", 1)
+            scale = math.pi / 180.0 if unit == "deg" else 1.0
+            result[signal] = (low * scale, high * scale)
+        return result
+
+
+class AircraftFile(_Strict):
+    """Schema of an fdc aircraft data file."""
+
+    format: Literal["fdc-aircraft/1"] = FORMAT
+    name: str
+    description: str = ""
+    provenance: Provenance
+    geometry: Geometry
+    mass_properties: MassProperties
+    aerodynamics: Aerodynamics
+    propulsion: Propulsion
+    envelope: EnvelopeSpec = Field(default_factory=EnvelopeSpec)
+    limits: Limits = Field(default_factory=Limits)
+
+    @model_validator(mode="after")
+    def _betadot_only_in_cy(self):
+        for coefficient, name, term in self.iter_terms():
+            power = term.powers.get(VARIABLE_NAMES[BETADOT], 0)
+            if power and (coefficient != "CY" or power != 1):
+                raise ValueError(
+                    f"term {coefficient}.{name}: betadot_b2V may appear only in CY and only "
+                    "to the first power (the model solves it implicitly)"
+                )
+        return self
+
+    def iter_terms(self):
+        groups = (self.aerodynamics, self.propulsion.coefficients)
+        for group in groups:
+            for coefficient in type(group).model_fields:
+                for name, term in getattr(group, coefficient).items():
+                    yield coefficient, name, term
+
+    def to_model(self, **extra) -> Aircraft:
+        m = self.mass_properties
+        env = self.envelope
+        return Aircraft(
+            name=self.name,
+            cbar=self.geometry.chord,
+            span=self.geometry.span,
+            area=self.geometry.wing_area,
+            mass=m.mass,
+            inertia={k: getattr(m, k) for k in ("Ix", "Iy", "Iz", "Jxy", "Jxz", "Jyz")},
+            terms=[Term(c, name, t.value, t.powers) for c, name, t in self.iter_terms()],
+            engine={k: getattr(self.propulsion.engine, k) for k in ENGINE_PARAMETERS},
+            envelope=Envelope(
+                airspeed_valid=env.airspeed_valid,
+                airspeed_guard=env.airspeed_guard,
+                alpha_guard=tuple(math.radians(a) for a in env.alpha_guard_deg),
+                altitude_max=env.altitude_max,
+                input_limits=self.limits.si(),
+            ),
+            source=self.provenance.source,
+            **extra,
+        )
+
+
+def validate_document(document: Document) -> AircraftFile:
+    """Validate parsed data against the schema; InputFileError lists every problem."""
+    if not isinstance(document.data, dict):
+        raise InputFileError([document.problem((), "an aircraft file must be a mapping of fields")])
+    try:
+        return AircraftFile.model_validate(document.data)
+    except ValidationError as exc:
+        raise InputFileError(problems_from_pydantic(document, exc)) from None
+
+
+def resolve_aircraft_path(name_or_path: str | Path) -> Path:
+    """A bundled aircraft name ('beaver') or a path to a data file."""
+    text = str(name_or_path)
+    candidate = Path(text)
+    if not candidate.suffix and "/" not in text and "\\" not in text:
+        bundled = BUNDLED_DIR / f"{text}.yaml"
+        if bundled.exists():
+            return bundled
+        if not candidate.exists():
+            names = ", ".join(sorted(p.stem for p in BUNDLED_DIR.glob("*.yaml")))
+            raise InputFileError(
+                [Problem(text, "", f"no such aircraft file or bundled aircraft (bundled: {names})")]
+            )
+    return candidate
+
+
+def read_aircraft_file(name_or_path: str | Path) -> tuple[AircraftFile, Document]:
+    document = read_document(resolve_aircraft_path(name_or_path))
+    return validate_document(document), document
+
+
+def load_aircraft(name_or_path: str | Path = "beaver") -> Aircraft:
+    """Load an aircraft data file (or a bundled aircraft by name) into a model."""
+    spec, document = read_aircraft_file(name_or_path)
+    return spec.to_model(
+        file=str(document.path), file_sha256=hashlib.sha256(document.text.encode()).hexdigest()
+    )
+
+
+def _dump_data(spec: AircraftFile, term_type=dict) -> dict:
+    """Plain data of an aircraft file; constant terms as bare numbers."""
+    data = spec.model_dump(mode="python")
+    for group in (data["aerodynamics"], data["propulsion"]["coefficients"]):
+        for coefficient, terms in group.items():
+            group[coefficient] = {
+                name: t["value"] if t["times"] == "1" else term_type(t)
+                for name, t in terms.items()
+            }
+    return data
+
+
+def _comment(header: str) -> str:
+    return "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines())
+
+
+def dump_aircraft_toml(spec: AircraftFile, header: str = "") -> str:
+    """Serialise an aircraft file as TOML (one inline table per term)."""
+    from . import toml_writer
+
+    def is_term(path, value):
+        return "times" in value
+
+    return _comment(header) + toml_writer.dumps(_dump_data(spec), inline=is_term)
+
+
+def dump_aircraft_yaml(spec: AircraftFile, header: str = "") -> str:
+    """Serialise an aircraft file as YAML (block style, one flow-style term per line)."""
+    import yaml
+
+    class FlowDict(dict):
+        pass
+
+    class Dumper(yaml.SafeDumper):
+        pass
+
+    def flow(dumper, value):
+        return dumper.represent_mapping("tag:yaml.org,2002:map", value, flow_style=True)
+
+    Dumper.add_representer(FlowDict, flow)
+    Dumper.add_representer(tuple, lambda d, v: d.represent_sequence(
+        "tag:yaml.org,2002:seq", v, flow_style=True))
+
+    data = _dump_data(spec, FlowDict)
+    text = yaml.dump(data, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=100)
+    return _comment(header) + text

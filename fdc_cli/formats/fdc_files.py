@@ -1,0 +1,141 @@
+"""FDC 1.3.3 data files (MATLAB v4 MAT files): aircraft.dat, *.tri trims, *.lin models.
+
+FDC's aircraft.dat holds the Beaver model as matrices: AM (6x19, aerodynamic coefficients
+times the regressor below), EM (6x4, propulsive coefficients), GM1 (geometry, mass, inertia)
+and GM2 (inertia coefficients, recomputed by fdc from GM1). The engine power constants are not
+in the file (they are FDC's FMPROP code); the importer uses the Beaver's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputFileError, Problem
+from ..model.propulsion import BEAVER_ENGINE
+from .aircraft_file import AircraftFile, format_product
+
+#: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
+AM_REGRESSOR = (
+    "1", "alpha", "alpha^2", "alpha^3", "beta", "beta^2", "beta^3", "pb2V", "qc_V", "rb2V",
+    "deltae", "deltaf", "deltaa", "deltar", "alpha*deltaf", "alpha*deltar", "alpha*deltaa",
+    "beta^2*deltae", "betadot_b2V",
+)  # fmt: skip
+#: Columns of EM: FDC's propulsive regressor.
+EM_REGRESSOR = ("dpt", "dpt^3", "alpha*dpt^2", "alpha^2*dpt")
+
+_AERO = ("CX", "CY", "CZ", "Cl", "Cm", "Cn")
+_SHORT = {
+    "1": "0", "alpha": "a", "beta": "b", "pb2V": "p", "qc_V": "q", "rb2V": "r",
+    "deltae": "de", "deltaf": "df", "deltaa": "da", "deltar": "dr", "betadot_b2V": "bdot",
+    "dpt": "dpt",
+}  # fmt: skip
+
+
+def _load_mat(path: str | Path, required: tuple[str, ...]) -> dict:
+    import scipy.io
+
+    path = Path(path)
+    try:
+        data = scipy.io.loadmat(str(path))
+    except FileNotFoundError:
+        raise InputFileError([Problem(str(path), "", "file not found")]) from None
+    except Exception as exc:  # scipy raises several types for non-MAT content
+        raise InputFileError(
+            [Problem(str(path), "", f"not a MATLAB MAT file FDC could have written ({exc})")]
+        ) from None
+    missing = [name for name in required if name not in data]
+    if missing:
+        raise InputFileError(
+            [Problem(str(path), name, "variable missing from the MAT file") for name in missing]
+        )
+    return data
+
+
+def _term_name(coefficient: str, product: str) -> str:
+    parts = []
+    for factor in product.split("*"):
+        name, _, power = factor.partition("^")
+        parts.append(_SHORT[name] + power)
+    return coefficient + "".join(parts)
+
+
+def import_fdc_aircraft(path: str | Path) -> AircraftFile:
+    """Convert FDC's aircraft.dat into a validated fdc aircraft file."""
+    data = _load_mat(path, ("AM", "EM", "GM1"))
+    AM, EM, GM1 = np.asarray(data["AM"]), np.asarray(data["EM"]), np.ravel(data["GM1"])
+    shapes = {"AM": (AM.shape, (6, 19)), "EM": (EM.shape, (6, 4)), "GM1": (GM1.shape, (10,))}
+    wrong = [
+        Problem(str(path), k, f"has shape {s}, expected {e}") for k, (s, e) in shapes.items()
+        if s != e
+    ]
+    if wrong:
+        raise InputFileError(wrong)
+    aero = {c: {} for c in _AERO}
+    prop = {c + "p": {} for c in _AERO}
+    for i, c in enumerate(_AERO):
+        for j, product in enumerate(AM_REGRESSOR):
+            if AM[i, j] != 0.0:
+                aero[c][_term_name(c, product)] = {"value": float(AM[i, j]), "times": product}
+        for j, product in enumerate(EM_REGRESSOR):
+            if EM[i, j] != 0.0:
+                name = _term_name(c, product)
+                prop[c + "p"][name] = {"value": float(EM[i, j]), "times": product}
+    cbar, b, S, Ix, Iy, Iz, Jxy, Jxz, Jyz, m = (float(v) for v in GM1)
+    return AircraftFile.model_validate(
+        {
+            "name": f"FDC model imported from {Path(path).name}",
+            "description": "Imported from an FDC 1.3 aircraft.dat (matrices AM, EM, GM1).",
+            "provenance": {
+                "source": f"FDC aircraft model file {Path(path).name}",
+                "notes": "Engine power constants are the Beaver's (FDC FMPROP); control limits "
+                "and envelope are fdc's Beaver defaults.",
+            },
+            "geometry": {"chord": cbar, "span": b, "wing_area": S},
+            "mass_properties": {
+                "mass": m, "Ix": Ix, "Iy": Iy, "Iz": Iz, "Jxy": Jxy, "Jxz": Jxz, "Jyz": Jyz
+            },
+            "aerodynamics": aero,
+            "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
+        }
+    )
+
+
+@dataclass(frozen=True)
+class FdcTrim:
+    """An FDC trimmed-flight file: state, inputs and FDC's state derivative there."""
+
+    x: np.ndarray  # (12,)
+    u: np.ndarray  # (6,) [deltae, deltaa, deltar, deltaf, n, pz]
+    xdot: np.ndarray | None  # (12,) FDC's xdot0
+    description: str
+
+
+def read_fdc_trim(path: str | Path) -> FdcTrim:
+    """Read an FDC .tri file (xinco, uaero0, uprop0 and, if present, xdot0)."""
+    data = _load_mat(path, ("xinco", "uaero0", "uprop0"))
+    x = np.ravel(data["xinco"]).astype(float)
+    u = np.concatenate([np.ravel(data["uaero0"]), np.ravel(data["uprop0"])]).astype(float)
+    if x.shape != (12,) or u.shape != (6,):
+        raise InputFileError(
+            [Problem(str(path), "xinco/uaero0/uprop0", "expected 12 states, 4 + 2 inputs")]
+        )
+    xdot = np.ravel(data["xdot0"]).astype(float) if "xdot0" in data else None
+    text = data.get("trimdef")
+    description = "\n".join(s.rstrip() for s in text) if text is not None else ""
+    return FdcTrim(x, u, xdot, description.strip())
+
+
+def read_fdc_linear_model(path: str | Path) -> dict[str, np.ndarray]:
+    """Read an FDC .lin file: Aac, Bac, Cac, Dac and the trim (xinco, uaero0, uprop0)."""
+    data = _load_mat(path, ("Aac", "Bac", "Cac", "Dac"))
+    result = {k: np.asarray(data[k], dtype=float) for k in ("Aac", "Bac", "Cac", "Dac")}
+    if "xinco" in data:
+        result["x"] = np.ravel(data["xinco"]).astype(float)
+        result["u"] = np.concatenate([np.ravel(data["uaero0"]), np.ravel(data["uprop0"])])
+    return result
+
+
+__all__ = ["format_product", "import_fdc_aircraft", "read_fdc_linear_model", "read_fdc_trim"]

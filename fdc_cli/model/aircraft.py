@@ -1,0 +1,152 @@
+"""An aircraft model ready to evaluate: parameters packed for the kernels, plus its envelope.
+
+Built from plain values (no file I/O here; see fdc_cli.formats.aircraft_file for data files).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import equations_of_motion as eom
+from .aerodynamics import encode_terms
+from .inertia import inertia_coefficients, inertia_tensor
+from .propulsion import ENGINE_PARAMETERS
+from .signals import INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES
+
+_ZERO_WIND = np.zeros(6)
+
+
+@dataclass(frozen=True)
+class Term:
+    """One term of a coefficient: value times the product of variables to their powers."""
+
+    coefficient: str  # CX ... Cn, CXp ... Cnp
+    name: str
+    value: float
+    powers: Mapping[str, int] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Validity envelope and assumed control limits (SI, rad, rpm, inHg)."""
+
+    airspeed_valid: tuple[float, float] = (35.0, 55.0)
+    airspeed_guard: tuple[float, float] = (15.0, 90.0)
+    alpha_guard: tuple[float, float] = (np.radians(-15.0), np.radians(30.0))
+    altitude_max: float = 11000.0
+    input_limits: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+
+
+class Aircraft:
+    """A nonlinear six-degree-of-freedom aircraft model.
+
+    Parameters: mean aerodynamic chord cbar [m], span b [m], wing area S [m^2], mass [kg],
+    inertias [kg m^2] (products of inertia Jxy, Jxz, Jyz with the sign convention of
+    `inertia_tensor`), the coefficient terms, and the engine parameters (propulsion.py).
+    """
+
+    def __init__(
+        self,
+        *,
+        name: str,
+        cbar: float,
+        span: float,
+        area: float,
+        mass: float,
+        inertia: Mapping[str, float],
+        terms: list[Term],
+        engine: Mapping[str, float],
+        envelope: Envelope | None = None,
+        source: str = "",
+        file: str | None = None,
+        file_sha256: str | None = None,
+    ):
+        self.name = name
+        self.source = source
+        self.file = file  # the data file it was loaded from, and its content hash
+        self.file_sha256 = file_sha256
+        self.cbar, self.span, self.area, self.mass = cbar, span, area, mass
+        self.inertia = dict(inertia)
+        self.terms = list(terms)
+        self.engine = dict(engine)
+        self.envelope = envelope or Envelope()
+        self.inertia_matrix = inertia_tensor(**{k: inertia[k] for k in _INERTIA_KEYS})
+        self.gm2 = inertia_coefficients(self.inertia_matrix)
+        values, self._table = encode_terms([(t.coefficient, t.value, t.powers) for t in terms])
+        head = np.array([cbar, span, area, mass])
+        engine_vector = np.array([engine[k] for k in ENGINE_PARAMETERS], dtype=float)
+        self._prm = np.concatenate([head, self.gm2.ravel(), engine_vector, values])
+
+    # --- evaluation -------------------------------------------------------------------------
+
+    def derivatives(self, x, u, wind=None) -> np.ndarray:
+        """State derivative dx/dt.
+
+        x: (12,) or (N, 12) states; u: (6,) or (N, 6) inputs; wind: None, (6,) or (N, 6)
+        body-axis wind [uw, vw, ww, uwdot, vwdot, wwdot]. Returns (12,) or (N, 12).
+        """
+        x = np.asarray(x, dtype=np.float64)
+        u = np.asarray(u, dtype=np.float64)
+        w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
+        if x.ndim == 1 and u.ndim == 1 and w.ndim == 1:
+            if x.shape != (12,) or u.shape != (6,) or w.shape != (6,):
+                _shape_error(x, u, w)
+            return eom.derivatives_one(x, u, w, self._prm, self._table)
+        X, U, W = _ensemble(x, u, w)
+        return eom.derivatives_many(X, U, W, self._prm, self._table)
+
+    def evaluate(self, x, u, wind=None) -> tuple[np.ndarray, np.ndarray]:
+        """State derivative and the additional outputs as arrays (N, 12), (N, n_outputs)."""
+        x = np.asarray(x, dtype=np.float64)
+        u = np.asarray(u, dtype=np.float64)
+        w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
+        X, U, W = _ensemble(x, u, w)
+        return eom.outputs_many(X, U, W, self._prm, self._table)
+
+    def outputs(self, x, u, wind=None) -> dict[str, np.ndarray | float]:
+        """Every additional output of spec 03 §3.3 by name (value, or (N,) for an ensemble).
+
+        SI units, rad; see fdc_cli.model.signals.OUTPUTS for each signal's unit.
+        """
+        single = np.ndim(x) == 1 and np.ndim(u) == 1 and (wind is None or np.ndim(wind) == 1)
+        _, Y = self.evaluate(x, u, wind)
+        if single:
+            return {name: float(Y[0, k]) for k, name in enumerate(OUTPUT_NAMES)}
+        return {name: Y[:, k] for k, name in enumerate(OUTPUT_NAMES)}
+
+    # --- description ------------------------------------------------------------------------
+
+    def coefficient_terms(self, coefficient: str) -> list[Term]:
+        return [t for t in self.terms if t.coefficient == coefficient]
+
+    def __repr__(self) -> str:
+        return f"Aircraft({self.name!r}, {len(self.terms)} terms)"
+
+
+_INERTIA_KEYS = ("Ix", "Iy", "Iz", "Jxy", "Jxz", "Jyz")
+
+
+def _shape_error(x, u, w):
+    raise ValueError(
+        f"expected states (..., {len(STATE_NAMES)}), inputs (..., {len(INPUT_NAMES)}) and "
+        f"wind (..., 6); got {x.shape}, {u.shape} and {w.shape}"
+    )
+
+
+def _ensemble(x, u, w):
+    """Broadcast states, inputs and wind to contiguous (N, 12), (N, 6), (N, 6) arrays."""
+    if x.shape[-1:] != (12,) or u.shape[-1:] != (6,) or w.shape[-1:] != (6,):
+        _shape_error(x, u, w)
+    if max(x.ndim, u.ndim, w.ndim) > 2:
+        _shape_error(x, u, w)
+    try:
+        n = np.broadcast_shapes(x.shape[:-1], u.shape[:-1], w.shape[:-1])
+    except ValueError:
+        _shape_error(x, u, w)
+    n = n[0] if n else 1
+    return tuple(
+        np.ascontiguousarray(np.broadcast_to(a, (n, a.shape[-1]))) for a in (x, u, w)
+    )

@@ -1,0 +1,171 @@
+"""The twelve nonlinear state equations of the Beaver model (spec 02, FDC's BEAVER system).
+
+    x = [V, alpha, beta, p, q, r, psi, theta, phi, xe, ye, H]      (SI, rad)
+    u = [deltae, deltaa, deltar, deltaf, n, pz]                    (rad, rpm, inHg)
+    w = [uw, vw, ww, uwdot, vwdot, wwdot]                          (body axes, m/s, m/s^2)
+
+Rigid body, constant mass, flat non-rotating Earth. Forces and moments: aerodynamic and
+propulsive (through coefficients), gravity with g(H), and the wind correction forces of a
+non-steady atmosphere. One scalar function, `evaluate`, holds the physics; the kernels below
+apply it to one state or to an ensemble of N states.
+
+Parameter vector layout (built by Aircraft): see the P_* indices.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._jit import kernel
+from .aerodynamics import N_COEFFICIENTS, N_VARIABLES, coefficients
+from .airdata import air_data
+from .atmosphere import atmosphere
+from .constants import G0
+from .propulsion import N_ENGINE, engine
+from .signals import OUTPUT_NAMES
+
+P_CBAR, P_SPAN, P_AREA, P_MASS = 0, 1, 2, 3
+P_GM2 = 4  # 27 values: the 3x9 inertia-coefficient matrix, row-major
+P_ENGINE = P_GM2 + 27
+P_TERMS = P_ENGINE + N_ENGINE  # term values follow
+N_OUTPUTS = len(OUTPUT_NAMES)
+
+
+@kernel
+def evaluate(x, u, w, prm, table, xdot, out):
+    """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty."""
+    V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
+    psi, theta, phi, H = x[6], x[7], x[8], x[11]
+    uw, vw, ww, uwdot, vwdot, wwdot = w[0], w[1], w[2], w[3], w[4], w[5]
+    cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
+
+    # Atmosphere, air data, engine.
+    g, T, ps, rho, mu = atmosphere(H)
+    a, M, qdyn, qc, Ve, Vc, Tt, Re, Rc = air_data(V, rho, ps, T, mu, cbar)
+    P, dpt = engine(u[4], u[5], rho, V, prm[P_ENGINE:P_TERMS])
+
+    # Force and moment coefficients from the generic term model.
+    pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
+    variables = np.empty(N_VARIABLES)
+    variables[0], variables[1] = alpha, beta
+    variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
+    variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
+    variables[9], variables[10] = dpt, 0.0
+    C = np.empty(N_COEFFICIENTS)
+    CYbetadot = coefficients(variables, prm[P_TERMS:], table, C)
+
+    # Forces [N] and moments [N m], body axes.
+    qS = qdyn * S
+    Xa, Ya, Za = qS * C[0], qS * C[1], qS * C[2]
+    La, Ma, Na = qS * b * C[3], qS * cbar * C[4], qS * b * C[5]
+    Xp, Yp, Zp = qS * C[6], qS * C[7], qS * C[8]
+    Lp, Mp, Np = qS * b * C[9], qS * cbar * C[10], qS * b * C[11]
+
+    sa, ca = np.sin(alpha), np.cos(alpha)
+    sb, cb = np.sin(beta), np.cos(beta)
+    sth, cth = np.sin(theta), np.cos(theta)
+    sph, cph = np.sin(phi), np.cos(phi)
+    sps, cps = np.sin(psi), np.cos(psi)
+
+    mg = m * g
+    Xgr, Ygr, Zgr = -mg * sth, mg * cth * sph, mg * cth * cph
+    Xw = -m * (uwdot + q * ww - r * vw)
+    Yw = -m * (vwdot - p * ww + r * uw)
+    Zw = -m * (wwdot + p * vw - q * uw)
+
+    Fx = Xa + Xp + Xgr + Xw
+    Fy = Ya + Yp + Ygr + Yw
+    Fz = Za + Zp + Zgr + Zw
+    L, Mm, N = La + Lp, Ma + Mp, Na + Np
+
+    # Translational equations in airspeed, angle of attack and sideslip.
+    Vdot = (Fx * ca * cb + Fy * sb + Fz * sa * cb) / m
+    alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - np.tan(beta) * (p * ca + r * sa)
+    betadot0 = (-Fx * ca * sb + Fy * cb - Fz * sa * sb) / (m * V) + p * sa - r * ca
+    # Implicit CY_betadot term moved to the left-hand side (spec 02 §2.4).
+    betadot = betadot0 / (1.0 - rho * b * S * CYbetadot * cb / (4.0 * m))
+
+    # Rotational equations with the inertia coefficients.
+    rates = (L, Mm, N, p * p, p * q, p * r, q * q, q * r, r * r)
+    for i in range(3):
+        acc = 0.0
+        for j in range(9):
+            acc += prm[P_GM2 + 9 * i + j] * rates[j]
+        xdot[3 + i] = acc
+
+    # Attitude (3-2-1 Euler angles).
+    psidot = (q * sph + r * cph) / cth
+    xdot[6] = psidot
+    xdot[7] = q * cph - r * sph
+    xdot[8] = p + psidot * sth
+
+    # Position from the ground-referenced velocity (airspeed plus wind).
+    us = V * ca * cb + uw
+    vs = V * sb + vw
+    ws = V * sa * cb + ww
+    t1 = us * cth + (vs * sph + ws * cph) * sth
+    t2 = vs * cph - ws * sph
+    xedot = t1 * cps - t2 * sps
+    yedot = t1 * sps + t2 * cps
+    Hdot = us * sth - (vs * sph + ws * cph) * cth
+
+    xdot[0], xdot[1], xdot[2] = Vdot, alphadot, betadot
+    xdot[9], xdot[10], xdot[11] = xedot, yedot, Hdot
+
+    if out.shape[0] == 0:
+        return
+
+    mg0 = m * G0
+    ratio = Hdot / V
+    ratio = min(max(ratio, -1.0), 1.0)
+    Phi_arg = min(max(sph * cth, -1.0), 1.0)
+    values = (
+        V * ca * cb, V * sb, V * sa * cb,
+        Vdot * ca * cb - V * (alphadot * sa * cb + betadot * ca * sb),
+        Vdot * sb + V * cb * betadot,
+        Vdot * sa * cb + V * (alphadot * ca * cb - betadot * sa * sb),
+        pb2V, qc_V, rb2V,
+        np.arcsin(ratio), Vdot / G0, np.arctan2(yedot, xedot), np.arcsin(Phi_arg),
+        dpt, P,
+        (Xa + Xp) / mg0, (Ya + Yp) / mg0, (Za + Zp) / mg0,
+        Fx / mg0, Fy / mg0, Fz / mg0,
+        C[0], C[1], C[2], C[3], C[4], C[5],
+        C[6], C[7], C[8], C[9], C[10], C[11],
+        Xa, Ya, Za, La, Ma, Na,
+        Xp, Yp, Zp, Lp, Mp, Np,
+        Xgr, Ygr, Zgr, Xw, Yw, Zw,
+        Hdot, rho, ps, T, mu, g,
+        a, M, qdyn, qc, Ve, Vc, Tt, Re, Rc,
+    )  # fmt: skip
+    for k in range(N_OUTPUTS):
+        out[k] = values[k]
+
+
+@kernel
+def derivatives_one(x, u, w, prm, table):
+    """State derivative (12,) of one state."""
+    xdot = np.empty(12)
+    evaluate(x, u, w, prm, table, xdot, np.empty(0))
+    return xdot
+
+
+@kernel
+def derivatives_many(X, U, W, prm, table):
+    """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
+    n = X.shape[0]
+    Xdot = np.empty((n, 12))
+    no_outputs = np.empty(0)
+    for i in range(n):
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs)
+    return Xdot
+
+
+@kernel
+def outputs_many(X, U, W, prm, table):
+    """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
+    n = X.shape[0]
+    Xdot = np.empty((n, 12))
+    Y = np.empty((n, N_OUTPUTS))
+    for i in range(n):
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i])
+    return Xdot, Y

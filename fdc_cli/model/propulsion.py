@@ -1,0 +1,52 @@
+"""The Beaver's engine and propeller model (LR-556, FDC's FMPROP).
+
+The engine parameters form a vector (kernel order: ENGINE_PARAMETERS); the thrust and
+slipstream effects act only through the propulsive coefficients CXp ... Cnp, which are terms in
+the variable dpt (see aerodynamics.py).
+
+  P   = k_kW * [c0 + c1 (pz + pz_offset)(n + n_offset) + (c2 + c3 n)(1 - rho / rho_ref)]   [kW]
+  dpt = d0 + d1 * P / (rho V^3 / 2)
+"""
+
+from __future__ import annotations
+
+from ._jit import kernel
+
+ENGINE_PARAMETERS = {
+    "power_unit_kW": "kW per unit of the power bracket (0.7355: metric horsepower)",
+    "c0": "constant term of the power bracket",
+    "c1": "manifold-pressure x engine-speed factor [1/(inHg rpm)]",
+    "pz_offset_inHg": "manifold-pressure offset [inHg]",
+    "n_offset_rpm": "engine-speed offset [rpm]",
+    "c2": "altitude-loss constant",
+    "c3": "altitude-loss engine-speed factor [1/rpm]",
+    "rho_ref": "reference density of the altitude loss [kg/m^3]",
+    "d0": "constant of the dpt relation",
+    "d1": "power factor of the dpt relation (P in kW, as LR-556 writes it)",
+}
+N_ENGINE = len(ENGINE_PARAMETERS)
+
+#: The Beaver's values (FDC FMPROP / LR-556; spec 01 §1.3).
+BEAVER_ENGINE = {
+    "power_unit_kW": 0.7355,
+    "c0": -326.5,
+    "c1": 0.00412,
+    "pz_offset_inHg": 7.4,
+    "n_offset_rpm": 2010.0,
+    "c2": 408.0,
+    "c3": -0.0965,
+    "rho_ref": 1.225,
+    "d0": 0.08696,
+    "d1": 191.18,
+}
+
+
+@kernel
+def engine(n, pz, rho, V, e):
+    """Return (P [kW], dpt) for engine speed n [rpm], manifold pressure pz [inHg].
+
+    rho [kg/m^3] air density, V [m/s] true airspeed, e the engine parameter vector.
+    """
+    P = e[0] * (e[1] + e[2] * (pz + e[3]) * (n + e[4]) + (e[5] + e[6] * n) * (1.0 - rho / e[7]))
+    dpt = e[8] + e[9] * P / (0.5 * rho * V * V * V)
+    return P, dpt

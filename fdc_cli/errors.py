@@ -56,3 +56,9 @@ class InputFileError(UsageError):
 
     def messages(self) -> list[str]:
         return [str(p) for p in self.problems]
+
+
+class TrimError(FdcError):
+    """No steady flight condition could be found; the message says why, in plain words."""
+
+    exit_status = ExitStatus.TRIM_FAILED

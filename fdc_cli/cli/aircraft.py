@@ -45,7 +45,7 @@ def validate(file):
 @click.option("--force", is_flag=True, help="overwrite an existing output file")
 def import_fdc(mat_file, output, name, force):
     """Convert FDC's MAT-file aircraft model (aircraft.dat) into an fdc data file."""
-    from ..formats.aircraft_file import dump_aircraft_yaml, dump_aircraft_toml
+    from ..formats.aircraft_file import dump_aircraft_toml, dump_aircraft_yaml
     from ..formats.fdc_files import import_fdc_aircraft
     from ..formats.files import write_text_atomic
 
@@ -61,6 +61,7 @@ def import_fdc(mat_file, output, name, force):
     if name:
         spec = spec.model_copy(update={"name": name})
     header = f"Imported by fdc from the FDC model file {Path(mat_file).name}."
-    text = dump_aircraft_toml(spec, header) if suffix == ".toml" else dump_aircraft_yaml(spec, header)
+    dump = dump_aircraft_toml if suffix == ".toml" else dump_aircraft_yaml
+    text = dump(spec, header)
     write_text_atomic(out, text)
     click.echo(f"wrote {out} ({sum(1 for _ in spec.iter_terms())} coefficient terms)")

@@ -17,9 +17,12 @@ from ..errors import ExitStatus, FdcError
 
 # name -> (module, attribute, one-line help shown by `fdc --help`)
 COMMANDS = {
-    "aircraft": ("fdc_cli.cli.aircraft", "aircraft", "Show, validate or import aircraft data files."),
-    "eval": ("fdc_cli.cli.evaluate", "evaluate", "Evaluate the model's state derivative and outputs at a point."),
-    "signals": ("fdc_cli.cli.signals", "signals", "List the model's signals with units and meaning."),
+    "aircraft": ("fdc_cli.cli.aircraft", "aircraft",
+                 "Show, validate or import aircraft data files."),
+    "eval": ("fdc_cli.cli.evaluate", "evaluate",
+             "Evaluate the model's state derivative and outputs at a point."),
+    "signals": ("fdc_cli.cli.signals", "signals",
+                "List the model's signals with units and meaning."),
 }  # fmt: skip
 
 

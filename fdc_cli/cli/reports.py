@@ -33,11 +33,12 @@ def aircraft_summary(spec, model, path: str) -> str:
         lines.append("Licence: " + spec.provenance.licence)
     lines += [
         "",
-        "Geometry          chord cbar = {:.4f} m   span b = {:.3f} m   wing area S = {:.3f} m²".format(
-            g.chord, g.span, g.wing_area),
+        f"Geometry          chord cbar = {g.chord:.4f} m   span b = {g.span:.3f} m   "
+        f"wing area S = {g.wing_area:.3f} m²",
         f"Mass              m = {m.mass:.3f} kg",
-        "Inertia [kg m²]   Ix = {:.2f}  Iy = {:.2f}  Iz = {:.2f}  Jxy = {:.2f}  Jxz = {:.2f}  "
-        "Jyz = {:.2f}".format(m.Ix, m.Iy, m.Iz, m.Jxy, m.Jxz, m.Jyz),
+        f"Inertia [kg m²]   Ix = {m.Ix:.2f}  Iy = {m.Iy:.2f}  Iz = {m.Iz:.2f}  "
+        f"Jxy = {m.Jxy:.2f}  Jxz = {m.Jxz:.2f}  "
+        f"Jyz = {m.Jyz:.2f}",
         "",
         "Aerodynamic coefficients (variables in rad; pb2V = pb/2V, qc_V = q·cbar/V, rb2V = rb/2V):",
     ]  # fmt: skip
@@ -46,8 +47,9 @@ def aircraft_summary(spec, model, path: str) -> str:
     e = spec.propulsion.engine
     lines += [
         "",
-        f"Engine ({e.type}):  P = {e.power_unit_kW:g}·[{e.c0:g} {_signed(e.c1)}·(pz {_signed(e.pz_offset_inHg)})"
-        f"·(n {_signed(e.n_offset_rpm)}) + ({e.c2:g} {_signed(e.c3)}·n)·(1 − ρ/{e.rho_ref:g})] kW",
+        f"Engine ({e.type}):  P = {e.power_unit_kW:g}·[{e.c0:g} {_signed(e.c1)}"
+        f"·(pz {_signed(e.pz_offset_inHg)})·(n {_signed(e.n_offset_rpm)}) "
+        f"+ ({e.c2:g} {_signed(e.c3)}·n)·(1 − ρ/{e.rho_ref:g})] kW",
         f"               dpt = {e.d0:g} + {e.d1:g}·P/(½ρV³)",
         "Propulsive coefficients:",
     ]  # fmt: skip

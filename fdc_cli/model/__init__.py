@@ -6,4 +6,12 @@ Pure computation, no file or terminal I/O.
 from .aircraft import Aircraft, Envelope, Term
 from .signals import INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES, WIND_NAMES
 
-__all__ = ["INPUT_NAMES", "OUTPUT_NAMES", "STATE_NAMES", "WIND_NAMES", "Aircraft", "Envelope", "Term"]
+__all__ = [
+    "INPUT_NAMES",
+    "OUTPUT_NAMES",
+    "STATE_NAMES",
+    "WIND_NAMES",
+    "Aircraft",
+    "Envelope",
+    "Term",
+]

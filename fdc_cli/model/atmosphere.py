@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .constants import G0, P0, R_AIR, R_EARTH, SUTHERLAND_BETA, SUTHERLAND_S, T0
 from ._jit import kernel
+from .constants import G0, P0, R_AIR, R_EARTH, SUTHERLAND_BETA, SUTHERLAND_S, T0
 
 # FDC writes the pressure exponent's denominator as 1.86584 = 0.0065 * 287.053, rounded; the
 # rounded value reproduces FDC's tables (94214.20 Pa at 2000 ft, against 94214.22 unrounded).

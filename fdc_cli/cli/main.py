@@ -23,6 +23,10 @@ COMMANDS = {
              "Evaluate the model's state derivative and outputs at a point."),
     "signals": ("fdc_cli.cli.signals", "signals",
                 "List the model's signals with units and meaning."),
+    "trim": ("fdc_cli.cli.trim", "trim",
+             "Trim the aircraft in steady flight (and sweeps of trims)."),
+    "linearize": ("fdc_cli.cli.linearize", "linearize",
+                  "Linear model and modes about a trim point."),
 }  # fmt: skip
 
 

@@ -1,0 +1,233 @@
+"""Linearisation of the nonlinear model about an operating point (spec 06 §6.2).
+
+    ẋ = A·Δx + B·Δu,   y = C·Δx + D·Δu
+
+with x the 12 states, u the 6 controls followed by the 6 body-axis wind inputs
+[uw, vw, ww, uwdot, vwdot, wwdot], and y any named signals (states, state derivatives such as
+"Vdot", or model outputs such as "Hdot", "pb2V", "Ay"; default FDC's 16 outputs).
+
+Scheme: central differences with Richardson extrapolation. For each variable v_j the step is
+h_j = step·max(1, |v_j|) (step = 1e-4: 1e-4 rad for angles, 4.5 mm/s at 45 m/s, 0.18 rpm at
+1800 rpm, 0.0023 inch Hg at 22.7 inch Hg) and
+
+    D(h) = (f(v + h) − f(v − h)) / 2h,   ∂f/∂v_j ≈ (4·D(h/2) − D(h)) / 3,
+
+whose truncation error is O(h⁴) (about 1e-14 here) and whose round-off is about
+1e-16·|f|/h ≈ 1e-11: the Jacobian is accurate to roughly 1e-10 absolute, far better than
+FDC's linmod (about 2e-4, spec 08 §8.2). All 4·24 perturbed points are evaluated in a single
+ensemble call of the model.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import UsageError
+from ..model.signals import (
+    BY_NAME,
+    DERIVATIVE_NAMES,
+    INPUT_NAMES,
+    OUTPUT_NAMES,
+    STATE_NAMES,
+    WIND_NAMES,
+)
+
+DEFAULT_OUTPUTS = (*STATE_NAMES, "Hdot", "pb2V", "qc_V", "rb2V")
+ALL_INPUTS = (*INPUT_NAMES, *WIND_NAMES)
+LONGITUDINAL = {
+    "states": ("V", "alpha", "q", "theta"),
+    "inputs": ("deltae", "deltaf", "n", "pz", "uw", "ww", "uwdot", "wwdot"),
+    "extra_state": "H",
+    "extra_outputs": ("Hdot", "qc_V"),
+}
+LATERAL = {
+    "states": ("beta", "p", "r", "phi"),
+    "inputs": ("deltaa", "deltar", "vw", "vwdot"),
+    "extra_state": "psi",
+    "extra_outputs": ("pb2V", "rb2V"),
+}
+SUBSETS = ("full", "longitudinal", "lateral")
+
+# every signal a linear model can output: states, then derivatives, then the model outputs
+# (Hdot is both a derivative and an output; the derivative, identical without wind, is used)
+_SIGNAL_INDEX: dict[str, int] = {}
+for _k, _n in enumerate((*STATE_NAMES, *DERIVATIVE_NAMES, *OUTPUT_NAMES)):
+    _SIGNAL_INDEX.setdefault(_n, _k)
+
+
+def units(name: str) -> str:
+    """Unit of a state, input or output signal."""
+    if name in BY_NAME:
+        return BY_NAME[name].units
+    return "?"
+
+
+@dataclass
+class LinearModel:
+    """A linear state-space model with named states, inputs and outputs (SI, rad).
+
+    A (n×n), B (n×m), C (p×n), D (p×m); deviations from the operating point `point`
+    (every state, input and wind value by name) where the outputs take the values `y0`.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    point: dict[str, float] = field(default_factory=dict)
+    y0: np.ndarray | None = None
+    info: dict = field(default_factory=dict)
+
+    def subset(
+        self,
+        states: Sequence[str] | None = None,
+        inputs: Sequence[str] | None = None,
+        outputs: Sequence[str] | None = None,
+    ) -> LinearModel:
+        """Delete rows and columns: keep the named states, inputs and outputs (in that order)."""
+        states = tuple(states or self.states)
+        inputs = tuple(inputs or self.inputs)
+        outputs = tuple(outputs if outputs is not None else self.outputs)
+        si = _indices(states, self.states, "state")
+        ii = _indices(inputs, self.inputs, "input")
+        oi = _indices(outputs, self.outputs, "output")
+        y0 = None if self.y0 is None else self.y0[oi]
+        return LinearModel(
+            self.A[np.ix_(si, si)],
+            self.B[np.ix_(si, ii)],
+            self.C[np.ix_(oi, si)],
+            self.D[np.ix_(oi, ii)],
+            states,
+            inputs,
+            outputs,
+            dict(self.point),
+            y0,
+            dict(self.info),
+        )
+
+    def decoupled(self, which: str, extra: bool = False) -> LinearModel:
+        """The classic longitudinal [V, α, q, θ] (+ H) or lateral [β, p, r, φ] (+ ψ) model.
+
+        Outputs: the kept states, plus Hdot and qc_V (longitudinal) or pb2V and rb2V (lateral)
+        when the full model has them.
+        """
+        if which == "full":
+            return self
+        spec = {"longitudinal": LONGITUDINAL, "lateral": LATERAL}.get(which)
+        if spec is None:
+            raise UsageError(f"subset {which!r}: expected one of {', '.join(SUBSETS)}")
+        states = spec["states"] + ((spec["extra_state"],) if extra else ())
+        inputs = tuple(n for n in spec["inputs"] if n in self.inputs)
+        outputs = tuple(n for n in (*states, *spec["extra_outputs"]) if n in self.outputs)
+        return self.subset(states, inputs, outputs)
+
+    def longitudinal(self, with_altitude: bool = False) -> LinearModel:
+        return self.decoupled("longitudinal", with_altitude)
+
+    def lateral(self, with_heading: bool = False) -> LinearModel:
+        return self.decoupled("lateral", with_heading)
+
+    @property
+    def controls(self) -> tuple[str, ...]:
+        return tuple(n for n in self.inputs if n in INPUT_NAMES)
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict (matrices as nested lists, names and units)."""
+        return {
+            "states": list(self.states),
+            "inputs": list(self.inputs),
+            "outputs": list(self.outputs),
+            "units": {n: units(n) for n in (*self.states, *self.inputs, *self.outputs)},
+            "A": self.A.tolist(),
+            "B": self.B.tolist(),
+            "C": self.C.tolist(),
+            "D": self.D.tolist(),
+            "operating_point": dict(self.point),
+            "y0": None if self.y0 is None else self.y0.tolist(),
+            "info": dict(self.info),
+        }
+
+
+def _indices(names, available, what) -> list[int]:
+    missing = [n for n in names if n not in available]
+    if missing:
+        raise UsageError(
+            f"unknown {what}(s) {', '.join(missing)}; available: {', '.join(available)}"
+        )
+    return [available.index(n) for n in names]
+
+
+def linearize(
+    aircraft,
+    x0,
+    u0,
+    *,
+    wind=None,
+    outputs: Sequence[str] = DEFAULT_OUTPUTS,
+    step: float = 1e-4,
+    scheme: str = "richardson",
+) -> LinearModel:
+    """Linearise `aircraft` about state x0 (12,), controls u0 (6,) and wind (6,, default 0).
+
+    scheme "richardson" (default, O(h⁴)) or "central" (plain central differences, O(h²)).
+    Returns the full model: 12 states, 12 inputs (controls then wind), the named outputs.
+    """
+    outputs = tuple(outputs)
+    unknown = [n for n in outputs if n not in _SIGNAL_INDEX]
+    if unknown:
+        raise UsageError(f"unknown output signal(s): {', '.join(unknown)} (see `fdc signals`)")
+    if scheme not in ("richardson", "central"):
+        raise UsageError(f"scheme {scheme!r}: expected 'richardson' or 'central'")
+    x0 = np.asarray(x0, dtype=float).reshape(12)
+    u0 = np.asarray(u0, dtype=float).reshape(6)
+    w0 = np.zeros(6) if wind is None else np.asarray(wind, dtype=float).reshape(6)
+    v0 = np.concatenate([x0, u0, w0])
+    k = v0.size
+    h = step * np.maximum(1.0, np.abs(v0))
+    factors = (1.0, 0.5) if scheme == "richardson" else (1.0,)
+    rows = [v0[None, :]]
+    for f in factors:
+        rows.append(v0 + np.diag(f * h))
+        rows.append(v0 - np.diag(f * h))
+    V = np.vstack(rows)
+    xdot, Y = aircraft.evaluate(V[:, :12], V[:, 12:18], V[:, 18:])
+    S = np.hstack([V[:, :12], xdot, Y])  # states, derivatives, outputs
+    pick = [_SIGNAL_INDEX[n] for n in outputs]
+    F = np.hstack([xdot, S[:, pick]])  # the derivative then the outputs
+    estimates = []
+    for j, f in enumerate(factors):
+        plus = F[1 + 2 * j * k : 1 + (2 * j + 1) * k]
+        minus = F[1 + (2 * j + 1) * k : 1 + (2 * j + 2) * k]
+        estimates.append(((plus - minus) / (2.0 * f * h[:, None])).T)
+    J = estimates[0] if len(estimates) == 1 else (4.0 * estimates[1] - estimates[0]) / 3.0
+    A, B = J[:12, :12], J[:12, 12:]
+    C, D = J[12:, :12], J[12:, 12:]
+    # outputs that are states are exact identities: remove differencing round-off
+    for row, name in enumerate(outputs):
+        if name in STATE_NAMES:
+            C[row] = 0.0
+            C[row, STATE_NAMES.index(name)] = 1.0
+            D[row] = 0.0
+    names = (*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES)
+    point = {n: float(v) for n, v in zip(names, v0)}
+    return LinearModel(
+        A.copy(),
+        B.copy(),
+        C.copy(),
+        D.copy(),
+        STATE_NAMES,
+        ALL_INPUTS,
+        outputs,
+        point,
+        F[0, 12:].copy(),
+        {"scheme": scheme, "step": step, "residual_norm": float(np.linalg.norm(xdot[0, :6]))},
+    )
+
+
+__all__ = ["DEFAULT_OUTPUTS", "SUBSETS", "LinearModel", "linearize", "units"]

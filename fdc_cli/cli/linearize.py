@@ -1,0 +1,142 @@
+"""`fdc linearize`: linear model and modal properties about a trim point."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import click
+
+from ..errors import UsageError
+
+
+def _num(value, fmt="{:.4f}", width=10) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return f"{'—':>{width}}"
+    return f"{fmt.format(value):>{width}}"
+
+
+def format_modes(analysis, title: str) -> str:
+    """The mode table: eigenvalue, ω0, ζ, period, T½ (or T2), τ per mode."""
+    lines = [title, ""]
+    head = (
+        f"{'mode':<22}{'eigenvalue [1/s]':>26}{'wn [rad/s]':>11}{'zeta':>10}"
+        f"{'P [s]':>10}{'T1/2 [s]':>10}{'T2 [s]':>10}{'tau [s]':>11}"
+    )
+    lines.append(head)
+    for m in analysis.modes:
+        lam = m.eigenvalue
+        text = f"{lam.real:.5f} ± {lam.imag:.5f}j" if m.pair else f"{lam.real:.5f}"
+        oscillatory = m.pair
+        lines.append(
+            f"{m.name:<22}{text:>26}{_num(m.wn if oscillatory else None, width=11)}"
+            f"{_num(m.zeta if oscillatory else None)}{_num(m.period, '{:.3f}')}"
+            f"{_num(m.t_half, '{:.3f}')}{_num(m.t_double, '{:.3f}')}"
+            f"{_num(m.tau, '{:.3f}', width=11)}"
+        )
+    n = len(analysis.states)
+    lines.append("")
+    lines.append(
+        f"controllability rank {analysis.controllability_rank}/{n} (controls), "
+        f"observability rank {analysis.observability_rank}/{n} (PBH test)"
+    )
+    return "\n".join(lines)
+
+
+@click.command("linearize")
+@click.argument("trimfile", type=click.Path(dir_okay=False))
+@click.option(
+    "-a",
+    "--aircraft",
+    help="aircraft data file or bundled name (default: the one "
+    "named in the trim file, else the Beaver)",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    help="write the linear model: .h5/.hdf5, .json or .mat (FDC's Aac, Bac, Cac, Dac)",
+)
+@click.option(
+    "--subset",
+    type=click.Choice(["full", "longitudinal", "lateral"]),
+    default="full",
+    show_default=True,
+    help="full 12-state model or a decoupled one",
+)
+@click.option(
+    "--outputs",
+    "output_names",
+    metavar="NAMES",
+    help="comma-separated output signals (default: the 12 states, Hdot, pb2V, qc_V, rb2V)",
+)
+@click.option("--json", "as_json", is_flag=True, help="print modes and matrices as JSON")
+def linearize(trimfile, aircraft, output, subset, output_names, as_json):
+    """Linearise the model about the trim in TRIMFILE and print its modes.
+
+    TRIMFILE is a trim file from `fdc trim -o` (.yaml, .toml, .json) or an FDC .tri/.lin file.
+    """
+    from pathlib import Path
+
+    import numpy as np
+
+    from ..analysis.linearize import DEFAULT_OUTPUTS
+    from ..analysis.linearize import linearize as linearise
+    from ..analysis.modes import analyse
+    from ..formats.aircraft_file import load_aircraft
+    from ..formats.linear_file import write_linear
+    from ..formats.trim_file import read_trim
+
+    point = read_trim(trimfile)
+    warnings = []
+    if aircraft is None:
+        if point.aircraft_file and Path(point.aircraft_file).exists():
+            aircraft = point.aircraft_file
+        else:
+            aircraft = point.aircraft_name or "beaver"
+    model = load_aircraft(aircraft)
+    if point.aircraft_sha256 and model.file_sha256 and point.aircraft_sha256 != model.file_sha256:
+        warnings.append(
+            f"the aircraft file {model.file} has changed since the trim was made "
+            f"(sha256 differs); the point may no longer be an equilibrium"
+        )
+    outputs = DEFAULT_OUTPUTS
+    if output_names:
+        outputs = tuple(n.strip() for n in output_names.split(",") if n.strip())
+        if not outputs:
+            raise UsageError("--outputs: give at least one signal name")
+    x, u = np.array(point.x), np.array(point.u)
+    residual = float(np.linalg.norm(model.derivatives(x, u)[:6]))
+    if residual > 1e-6:
+        warnings.append(
+            f"the point is not an equilibrium (|[Vdot .. rdot]| = {residual:.2g}); "
+            f"the linear model is about a non-steady point"
+        )
+    full = linearise(model, x, u, outputs=outputs)
+    lin = full.decoupled(subset)
+    analysis = analyse(lin)
+    title = (
+        f"modes of the {subset} linear model ({len(lin.states)} states: "
+        f"{', '.join(lin.states)}) about {trimfile}"
+    )
+    extra = {"modes": analysis.to_dict(), "trim_file": str(trimfile), "subset": subset}
+    if output:
+        write_linear(output, lin, extra)
+    if as_json:
+        click.echo(
+            json.dumps(
+                {
+                    "subset": subset,
+                    "trim_file": str(trimfile),
+                    "residual_norm": residual,
+                    "warnings": warnings,
+                    **analysis.to_dict(),
+                    "linear_model": lin.to_dict(),
+                },
+                indent=1,
+            )
+        )
+    else:
+        click.echo(format_modes(analysis, title))
+    for warning in warnings:
+        click.echo(f"fdc: warning: {warning}", err=True)

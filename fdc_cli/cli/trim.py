@@ -1,0 +1,329 @@
+"""`fdc trim`: find a steady flight condition (and sweeps of them)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import click
+
+from ..errors import TrimError, UsageError
+
+# --sweep names -> (TrimCondition field, factor from the CLI unit to SI)
+SWEEPABLE = {
+    "speed": ("speed", 1.0),
+    "altitude": ("altitude", 1.0),
+    "flaps": ("flaps", math.pi / 180.0),
+    "rpm": ("rpm", 1.0),
+    "gamma": ("gamma", math.pi / 180.0),
+    "climb-rate": ("climb_rate", 1.0),
+    "pz": ("pz", 1.0),
+    "heading": ("heading", math.pi / 180.0),
+    "turn-rate": ("turn_rate", math.pi / 180.0),
+    "bank": ("bank", math.pi / 180.0),
+    "pull-up": ("pitch_rate", math.pi / 180.0),
+    "roll-rate": ("roll_rate", math.pi / 180.0),
+}
+_DEG = 180.0 / math.pi
+_ANGLES = {
+    "alpha",
+    "beta",
+    "p",
+    "q",
+    "r",
+    "psi",
+    "theta",
+    "phi",
+    "deltae",
+    "deltaa",
+    "deltar",
+    "deltaf",
+}
+
+
+def _radians(value):
+    return None if value is None else math.radians(value)
+
+
+def parse_sweep(text: str) -> tuple[str, str, list[float]]:
+    """'speed=30:60:3' -> (cli name, condition field, [30, 33, ..., 60]) (values in SI)."""
+    name, sep, spec = text.partition("=")
+    name = name.strip()
+    if not sep or name not in SWEEPABLE:
+        raise UsageError(
+            f"--sweep {text!r}: expected NAME=START:STOP:STEP with NAME one of "
+            f"{', '.join(SWEEPABLE)}"
+        )
+    try:
+        parts = [float(p) for p in spec.split(":")]
+    except ValueError:
+        raise UsageError(f"--sweep {text!r}: START:STOP:STEP must be numbers") from None
+    if len(parts) == 2:
+        parts.append(1.0)
+    if len(parts) != 3 or parts[2] == 0.0 or (parts[1] - parts[0]) / parts[2] < 0:
+        raise UsageError(f"--sweep {text!r}: expected START:STOP:STEP with a step towards STOP")
+    start, stop, step = parts
+    count = math.floor((stop - start) / step + 1e-9) + 1
+    if count > 10000:
+        raise UsageError(f"--sweep {text!r}: {count} points is too many (at most 10000)")
+    field, factor = SWEEPABLE[name]
+    return name, field, [(start + k * step) * factor for k in range(count)]
+
+
+def _fmt_value(name: str, value: float) -> tuple[str, str]:
+    from ..model.signals import BY_NAME
+
+    if name in _ANGLES:
+        unit = BY_NAME[name].units.replace("rad", "deg")
+        return f"{value * _DEG:12.6f}", unit
+    return f"{value:12.6f}", BY_NAME[name].units
+
+
+def format_result(result, aircraft) -> str:
+    """The human-readable trim table (angles in degrees)."""
+    lines = [f"trim: {result.condition.describe()}  ({aircraft.name}, method {result.method})", ""]
+    state = [(n, *_fmt_value(n, v)) for n, v in result.state.items()]
+    inputs = [(n, *_fmt_value(n, v)) for n, v in result.inputs.items()]
+    inputs.append(("gamma", f"{result.gamma * _DEG:12.6f}", "deg"))
+    for k in range(max(len(state), len(inputs))):
+        left = "{:<6} {} {:<7}".format(*state[k]) if k < len(state) else " " * 27
+        right = "{:<7} {} {}".format(*inputs[k]) if k < len(inputs) else ""
+        lines.append(f"  {left}   {right}".rstrip())
+    lines.append("")
+    lines.append(
+        f"residual |[Vdot alphadot betadot pdot qdot rdot]| = {result.residual_norm:.2e}"
+        f"  ({'converged' if result.converged else 'NOT converged'})"
+    )
+    return "\n".join(lines)
+
+
+_SWEEP_COLUMNS = ("V", "alpha", "beta", "theta", "phi", "deltae", "deltaa", "deltar", "pz")
+
+
+def _sweep_rows(name, field, values, results):
+    rows = []
+    for value, result in zip(values, results):
+        row = {name: value * (_DEG if SWEEPABLE[name][1] != 1.0 else 1.0)}
+        if isinstance(result, TrimError):
+            row.update({"converged": False, "error": str(result)})
+        else:
+            signals = {**result.state, **result.inputs}
+            for col in _SWEEP_COLUMNS:
+                v = signals[col]
+                row[f"{col}_deg" if col in _ANGLES else col] = v * _DEG if col in _ANGLES else v
+            row["gamma_deg"] = result.gamma * _DEG
+            row["residual_norm"] = result.residual_norm
+            row["converged"] = bool(result.converged)
+            row["warnings"] = "; ".join(result.warnings)
+        rows.append(row)
+    return rows
+
+
+def _write_sweep(path, rows) -> None:
+    import csv
+    import io
+    from pathlib import Path
+
+    from ..formats.files import write_text_atomic
+
+    suffix = Path(path).suffix.lower()
+    if suffix == ".json":
+        write_text_atomic(path, json.dumps(rows, indent=2) + "\n")
+        return
+    if suffix != ".csv":
+        raise UsageError(f"{path}: sweep results are written as .csv or .json")
+    keys = list(dict.fromkeys(k for row in rows for k in row))
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=keys, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text_atomic(path, buffer.getvalue())
+
+
+def _plot_sweep(path, name, rows) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    good = [r for r in rows if r.get("converged")]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot([r[name] for r in good], [-r["deltae_deg"] for r in good], "o-")
+    ax.set_xlabel(name)
+    ax.set_ylabel("−δe [deg]")
+    ax.set_title("elevator trim curve")
+    ax.grid(True)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+@click.command("trim")
+@click.argument("aircraft", required=False, default="beaver")
+@click.option("--speed", type=float, default=45.0, show_default=True, help="airspeed [m/s]")
+@click.option("--altitude", type=float, default=0.0, show_default=True, help="altitude H [m]")
+@click.option(
+    "--airspeed-type",
+    type=click.Choice(["true", "indicated", "calibrated", "equivalent"]),
+    default="true",
+    show_default=True,
+    help="what --speed is (indicated = calibrated: no instrument error)",
+)
+@click.option("--gamma", type=float, metavar="DEG", help="flight-path angle [deg] (pz solved)")
+@click.option("--climb-rate", type=float, metavar="M_S", help="rate of climb [m/s] (pz solved)")
+@click.option(
+    "--pz",
+    type=float,
+    metavar="INHG",
+    help="manifold pressure [inch Hg] (flight-path angle solved)",
+)
+@click.option("--turn-rate", type=float, metavar="DEG_S", help="coordinated turn rate [deg/s]")
+@click.option("--radius", type=float, metavar="M", help="coordinated turn radius [m] (+ right)")
+@click.option(
+    "--bank",
+    type=float,
+    metavar="DEG",
+    help="bank angle [deg]: coordinated turn at "
+    "this bank; with --turn-rate or --radius an uncoordinated turn",
+)
+@click.option("--pull-up", type=float, metavar="DEG_S", help="pull-up pitch rate [deg/s]")
+@click.option("--roll-rate", type=float, metavar="DEG_S", help="steady roll rate [deg/s]")
+@click.option(
+    "--roll-axis", type=click.Choice(["stability", "body"]), default="stability", show_default=True
+)
+@click.option("--flaps", type=float, default=0.0, show_default=True, metavar="DEG")
+@click.option("--rpm", type=float, default=1800.0, show_default=True, metavar="RPM")
+@click.option("--heading", type=float, default=0.0, show_default=True, metavar="DEG")
+@click.option(
+    "--method",
+    type=click.Choice(["root", "fdc"]),
+    default="root",
+    show_default=True,
+    help="root solve (default) or FDC's Nelder-Mead cost minimisation",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    help="write the trim file (.yaml, .toml, .json); with --sweep .csv or .json",
+)
+@click.option("--json", "as_json", is_flag=True, help="print machine-readable JSON")
+@click.option(
+    "--sweep",
+    "sweep_spec",
+    metavar="NAME=START:STOP:STEP",
+    help=f"trim at a range of one parameter ({', '.join(SWEEPABLE)}; CLI units)",
+)
+@click.option(
+    "--plot",
+    type=click.Path(dir_okay=False),
+    help="with --sweep: save the elevator trim curve (-δe) as an image",
+)
+def trim(
+    aircraft,
+    speed,
+    altitude,
+    airspeed_type,
+    gamma,
+    climb_rate,
+    pz,
+    turn_rate,
+    radius,
+    bank,
+    pull_up,
+    roll_rate,
+    roll_axis,
+    flaps,
+    rpm,
+    heading,
+    method,
+    output,
+    as_json,
+    sweep_spec,
+    plot,
+):
+    """Trim the aircraft (default: the bundled Beaver) in steady flight.
+
+    Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with pz solved.
+    Exit status 3 when no steady condition exists (the message says why), 2 for bad
+    arguments.
+    """
+    from ..analysis.trim import TrimCondition, sweep
+    from ..analysis.trim import trim as solve
+    from ..formats.aircraft_file import load_aircraft
+    from ..formats.trim_file import write_trim
+
+    if plot and not sweep_spec:
+        raise UsageError("--plot needs --sweep")
+    condition = TrimCondition(
+        speed=speed,
+        altitude=altitude,
+        speed_type=airspeed_type,
+        heading=math.radians(heading),
+        flaps=math.radians(flaps),
+        rpm=rpm,
+        gamma=_radians(gamma),
+        climb_rate=climb_rate,
+        pz=pz,
+        turn_rate=_radians(turn_rate),
+        radius=radius,
+        bank=_radians(bank),
+        pitch_rate=_radians(pull_up) or 0.0,
+        roll_rate=_radians(roll_rate) or 0.0,
+        roll_axis=roll_axis,
+    )
+    model = load_aircraft(aircraft)
+    if sweep_spec:
+        name, field, values = parse_sweep(sweep_spec)
+        results = sweep(model, condition, field, values, method=method)
+        rows = _sweep_rows(name, field, values, results)
+        if output:
+            _write_sweep(output, rows)
+        if plot:
+            _plot_sweep(plot, name, rows)
+        if as_json:
+            click.echo(json.dumps(rows, indent=2))
+        else:
+            click.echo(_sweep_table(name, rows))
+        failed = [r for r in rows if not r["converged"]]
+        if len(failed) == len(rows):
+            raise TrimError(f"no point of the sweep could be trimmed: {failed[0]['error']}")
+        for row in failed:
+            click.echo(f"fdc: warning: {name} = {row[name]:g}: {row['error']}", err=True)
+        return
+    result = solve(model, condition, method=method)
+    if output:
+        write_trim(output, result, model)
+    if as_json:
+        data = result.to_dict()
+        data["aircraft"] = {"name": model.name, "file": model.file, "sha256": model.file_sha256}
+        click.echo(json.dumps(data, indent=2))
+    else:
+        click.echo(format_result(result, model))
+    for warning in result.warnings:
+        click.echo(f"fdc: warning: {warning}", err=True)
+
+
+def _sweep_table(name, rows) -> str:
+    cols = [
+        name,
+        "alpha_deg",
+        "beta_deg",
+        "theta_deg",
+        "deltae_deg",
+        "deltaa_deg",
+        "deltar_deg",
+        "pz",
+        "gamma_deg",
+        "residual_norm",
+    ]
+    lines = ["  ".join(f"{c:>12}" for c in cols)]
+    for row in rows:
+        if not row["converged"]:
+            lines.append(f"{row[name]:>12g}  failed: {row['error']}")
+            continue
+        cells = [f"{row[name]:>12g}"] + [
+            f"{row[c]:>12.3e}" if c == "residual_norm" else f"{row[c]:>12.5f}" for c in cols[1:]
+        ]
+        lines.append("  ".join(cells))
+    return "\n".join(lines)

@@ -1,0 +1,304 @@
+"""The trim file: a trimmed flight condition in YAML, TOML or JSON (chosen by extension).
+
+    format: fdc-trim/1
+    fdc_version: 0.1.0
+    aircraft: {name: beaver, file: /path/beaver.yaml, sha256: be42...}
+    condition: {kind: wings-level, description: ..., speed: 45.0, speed_type: true,
+                altitude: 609.6, heading_deg: 0.0, flaps_deg: 0.0, rpm: 1800.0, ...}
+    state: {V: 45.0, alpha: 0.126026, ..., H: 609.6}          # SI units, rad
+    inputs: {deltae: -0.0289943, ..., n: 1800.0, pz: 22.657375}  # rad, rpm, inch Hg
+    derivatives: {Vdot: 3.3e-17, ..., Hdot: 0.0}               # the residual and the motion
+    residual_norm: 3.3e-17
+    converged: true
+    warnings: []
+
+State and inputs use the canonical signal names in SI units and radians; the condition is
+what the user asked for, in customary units with `_deg` / `_deg_s` names for angles and
+rates. Unset condition fields are omitted. FDC `.tri` and `.lin` files are read too (state
+and inputs only). Reading validates with pydantic and reports one problem per field.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, ValidationError, create_model
+
+from ..errors import InputFileError, Problem
+from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
+from .documents import Document, problems_from_pydantic, read_document
+
+FORMAT = "fdc-trim/1"
+SUFFIXES = (".yaml", ".yml", ".toml", ".json")
+FDC_SUFFIXES = (".tri", ".lin")
+
+# condition field (SI, rad) -> (file field, factor from SI to the file's unit)
+_CONDITION_FIELDS = {
+    "speed": ("speed", 1.0),
+    "speed_type": ("speed_type", None),
+    "altitude": ("altitude", 1.0),
+    "heading": ("heading_deg", 180.0 / math.pi),
+    "flaps": ("flaps_deg", 180.0 / math.pi),
+    "rpm": ("rpm", 1.0),
+    "gamma": ("gamma_deg", 180.0 / math.pi),
+    "climb_rate": ("climb_rate", 1.0),
+    "pz": ("pz", 1.0),
+    "turn_rate": ("turn_rate_deg_s", 180.0 / math.pi),
+    "radius": ("radius", 1.0),
+    "bank": ("bank_deg", 180.0 / math.pi),
+    "pitch_rate": ("pitch_rate_deg_s", 180.0 / math.pi),
+    "roll_rate": ("roll_rate_deg_s", 180.0 / math.pi),
+    "roll_axis": ("roll_axis", None),
+}
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class AircraftRef(_Strict):
+    name: str = ""
+    file: str | None = None
+    sha256: str | None = None
+
+
+class ConditionSpec(_Strict):
+    kind: str | None = None
+    description: str | None = None
+    method: Literal["root", "fdc"] = "root"
+    speed: float = 45.0
+    speed_type: Literal["true", "indicated", "calibrated", "equivalent"] = "true"
+    altitude: float = 0.0
+    heading_deg: float = 0.0
+    flaps_deg: float = 0.0
+    rpm: float = 1800.0
+    gamma_deg: float | None = None
+    climb_rate: float | None = None
+    pz: float | None = None
+    turn_rate_deg_s: float | None = None
+    radius: float | None = None
+    bank_deg: float | None = None
+    pitch_rate_deg_s: float = 0.0
+    roll_rate_deg_s: float = 0.0
+    roll_axis: Literal["stability", "body"] = "stability"
+
+
+def _vector_model(title: str, names: tuple[str, ...], required: bool):
+    fields = {n: ((float, ...) if required else (float | None, None)) for n in names}
+    return create_model(title, __base__=_Strict, **fields)
+
+
+StateSpec = _vector_model("State", STATE_NAMES, True)
+InputSpec = _vector_model("Inputs", INPUT_NAMES, True)
+DerivativeSpec = _vector_model("Derivatives", DERIVATIVE_NAMES, False)
+
+
+class TrimFile(_Strict):
+    """Schema of a trim file."""
+
+    format: Literal["fdc-trim/1"] = FORMAT
+    fdc_version: str | None = None
+    aircraft: AircraftRef = AircraftRef()
+    condition: ConditionSpec | None = None
+    state: StateSpec  # type: ignore[valid-type]
+    inputs: InputSpec  # type: ignore[valid-type]
+    derivatives: DerivativeSpec | None = None  # type: ignore[valid-type]
+    residual_norm: float | None = None
+    converged: bool | None = None
+    warnings: list[str] = []
+
+
+@dataclass
+class TrimPoint:
+    """A trim read from a file: state x (12,), inputs u (6,), and what is known about it."""
+
+    x: list[float]
+    u: list[float]
+    path: str
+    condition: dict | None = None  # the condition as TrimCondition keyword arguments (SI)
+    aircraft_name: str = ""
+    aircraft_file: str | None = None
+    aircraft_sha256: str | None = None
+    derivatives: list[float] | None = None
+    warnings: list[str] = field(default_factory=list)
+    description: str = ""
+
+
+def condition_to_file(condition, method: str = "root") -> dict:
+    """A TrimCondition as the file's `condition` table (degrees; unset fields omitted)."""
+    out = {"kind": condition.kind, "description": condition.describe(), "method": method}
+    for name, (key, factor) in _CONDITION_FIELDS.items():
+        value = getattr(condition, name)
+        if value is None:
+            continue
+        out[key] = value if factor is None else float(value) * factor
+    return out
+
+
+def condition_from_file(spec: ConditionSpec) -> dict:
+    """The file's condition as TrimCondition keyword arguments (SI, rad)."""
+    data = spec.model_dump()
+    kwargs = {}
+    for name, (key, factor) in _CONDITION_FIELDS.items():
+        value = data[key]
+        kwargs[name] = value if factor is None or value is None else value / factor
+    return kwargs
+
+
+def trim_to_dict(result, aircraft) -> dict:
+    """The file content for a TrimResult of `aircraft` (plain data, JSON/YAML/TOML-ready)."""
+    from .. import __version__
+
+    return {
+        "format": FORMAT,
+        "fdc_version": __version__,
+        "aircraft": {
+            k: v
+            for k, v in (
+                ("name", aircraft.name),
+                ("file", aircraft.file),
+                ("sha256", aircraft.file_sha256),
+            )
+            if v is not None
+        },
+        "condition": condition_to_file(result.condition, result.method),
+        "state": result.state,
+        "inputs": result.inputs,
+        "derivatives": {n: float(v) for n, v in zip(DERIVATIVE_NAMES, result.xdot)},
+        "residual_norm": result.residual_norm,
+        "converged": bool(result.converged),
+        "warnings": list(result.warnings),
+    }
+
+
+def dumps_trim(data: dict, suffix: str) -> str:
+    """Serialise trim-file data for a file suffix (.yaml/.yml, .toml or .json)."""
+    suffix = suffix.lower()
+    if suffix == ".json":
+        return json.dumps(data, indent=2) + "\n"
+    if suffix == ".toml":
+        from .toml_writer import dumps
+
+        return dumps(data)
+    if suffix in (".yaml", ".yml"):
+        import yaml
+
+        header = "# fdc trim file (format fdc-trim/1): state and inputs in SI units and rad\n"
+        return header + yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
+    raise ValueError(f"unknown trim file type {suffix!r}")
+
+
+def write_trim(path: str | Path, result, aircraft) -> None:
+    """Write a TrimResult to a trim file; the format follows the extension."""
+    from ..errors import UsageError
+    from .files import write_text_atomic
+
+    path = Path(path)
+    if path.suffix.lower() not in SUFFIXES:
+        raise UsageError(
+            f"{path}: unknown trim file type {path.suffix!r} (allowed: {', '.join(SUFFIXES)})"
+        )
+    write_text_atomic(path, dumps_trim(trim_to_dict(result, aircraft), path.suffix))
+
+
+def _read_json(path: Path) -> Document:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputFileError([Problem(str(path), "", "file not found")]) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFileError([Problem(str(path), "", f"cannot be read ({exc})")]) from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputFileError(
+            [Problem(str(path), "", f"invalid JSON: {exc.msg}", exc.lineno)]
+        ) from None
+    return Document(path, data, {}, text)
+
+
+def read_trim(path: str | Path) -> TrimPoint:
+    """Read a trim file (.yaml/.yml/.toml/.json) or an FDC .tri/.lin file."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix in FDC_SUFFIXES:
+        return _read_fdc(path)
+    if suffix not in SUFFIXES:
+        raise InputFileError(
+            [
+                Problem(
+                    str(path),
+                    "",
+                    f"unknown trim file type '{suffix}' "
+                    f"(allowed: {', '.join(SUFFIXES + FDC_SUFFIXES)})",
+                )
+            ]
+        )
+    document = _read_json(path) if suffix == ".json" else read_document(path)
+    if not isinstance(document.data, dict):
+        raise InputFileError([Problem(str(path), "", "expected a mapping at the top level")])
+    try:
+        spec = TrimFile.model_validate(document.data)
+    except ValidationError as exc:
+        raise InputFileError(problems_from_pydantic(document, exc)) from None
+    condition = condition_from_file(spec.condition) if spec.condition else None
+    derivatives = None
+    if spec.derivatives is not None:
+        values = [getattr(spec.derivatives, n) for n in DERIVATIVE_NAMES]
+        derivatives = None if any(v is None for v in values) else values
+    return TrimPoint(
+        x=[getattr(spec.state, n) for n in STATE_NAMES],
+        u=[getattr(spec.inputs, n) for n in INPUT_NAMES],
+        path=str(path),
+        condition=condition,
+        aircraft_name=spec.aircraft.name,
+        aircraft_file=spec.aircraft.file,
+        aircraft_sha256=spec.aircraft.sha256,
+        derivatives=derivatives,
+        warnings=list(spec.warnings),
+        description=(spec.condition.description or "") if spec.condition else "",
+    )
+
+
+def _read_fdc(path: Path) -> TrimPoint:
+    from .fdc_files import read_fdc_linear_model, read_fdc_trim
+
+    if not path.exists():
+        raise InputFileError([Problem(str(path), "", "file not found")])
+    if path.suffix.lower() == ".lin":
+        data = read_fdc_linear_model(path)
+        if "x" not in data:
+            raise InputFileError([Problem(str(path), "xinco", "the file holds no trim point")])
+        return TrimPoint(
+            x=list(map(float, data["x"])),
+            u=list(map(float, data["u"])),
+            path=str(path),
+            aircraft_name="beaver",
+            description="FDC .lin file",
+        )
+    trim = read_fdc_trim(path)
+    return TrimPoint(
+        x=list(map(float, trim.x)),
+        u=list(map(float, trim.u)),
+        path=str(path),
+        aircraft_name="beaver",
+        derivatives=None if trim.xdot is None else list(map(float, trim.xdot)),
+        description=trim.description or "FDC .tri file",
+    )
+
+
+__all__ = [
+    "FORMAT",
+    "TrimFile",
+    "TrimPoint",
+    "condition_from_file",
+    "condition_to_file",
+    "dumps_trim",
+    "read_trim",
+    "trim_to_dict",
+    "write_trim",
+]

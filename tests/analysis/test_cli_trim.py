@@ -1,0 +1,162 @@
+"""`fdc trim` and `fdc linearize` through the CLI: output, files, exit codes 0/2/3."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from fdc_cli.cli.main import main
+
+from .conftest import DATA
+
+
+def run(capsys, *args):
+    with pytest.raises(SystemExit) as info:
+        main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return info.value.code, out, err
+
+
+def test_trim_json(capsys):
+    code, out, err = run(capsys, "trim", "--speed", 45, "--altitude", 609.6, "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    assert {"state", "inputs", "residual", "converged", "warnings", "condition"} <= set(data)
+    assert data["converged"] is True
+    assert data["state"]["alpha"] == pytest.approx(0.12602600, abs=1e-6)
+    assert data["inputs"]["pz"] == pytest.approx(22.657375, abs=1e-6)
+    assert data["residual_norm"] <= 1e-10
+
+
+def test_trim_table(capsys):
+    code, out, _ = run(capsys, "trim", "beaver", "--turn-rate", 3, "--altitude", 1000)
+    assert code == 0
+    assert "alpha" in out and "deg" in out and "residual" in out and "converged" in out
+
+
+def test_trim_too_slow_exits_3(capsys):
+    code, _, err = run(capsys, "trim", "--speed", 15)
+    assert code == 3
+    assert "15 m/s" in err and "Traceback" not in err
+
+
+def test_trim_needing_too_much_power_exits_3(capsys):
+    code, _, err = run(capsys, "trim", "--speed", 45, "--gamma", 15)
+    assert code == 3
+    assert "needs pz =" in err and "engine limit is 36.5" in err
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--speed", "abc"],
+        ["--gamma", "3", "--pz", "20"],
+        ["--turn-rate", "3", "--radius", "300"],
+        ["--airspeed-type", "ground"],
+        ["--sweep", "colour=1:2:1"],
+        ["--sweep", "speed=30:60:-3"],
+        ["--rpm", "5000"],
+        ["no-such-aircraft.yaml"],
+        ["-o", "trim.txt"],
+    ],
+)
+def test_bad_arguments_exit_2(capsys, tmp_path, monkeypatch, args):
+    monkeypatch.chdir(tmp_path)
+    code, _, err = run(capsys, "trim", *args)
+    assert code == 2, err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("suffix", [".yaml", ".toml", ".json"])
+def test_trim_file_round_trip_to_mat(capsys, tmp_path, suffix):
+    from scipy.io import loadmat
+
+    trim_path = tmp_path / f"trim{suffix}"
+    code, _, err = run(capsys, "trim", "--speed", 45, "--altitude", 609.6, "-o", trim_path)
+    assert code == 0, err
+    mat = tmp_path / "lin.mat"
+    code, out, err = run(capsys, "linearize", trim_path, "-o", mat)
+    assert code == 0, err
+    assert "short period" in out and "Dutch roll" in out
+    data = loadmat(mat)
+    assert data["Aac"].shape == (12, 12) and data["Bac"].shape == (12, 12)
+    assert data["Cac"].shape == (16, 12) and data["Dac"].shape == (16, 12)
+    assert data["xinco"].shape == (12, 1)
+    assert data["uaero0"].shape == (4, 1) and data["uprop0"].shape == (2, 1)
+    assert data["xinco"][1, 0] == pytest.approx(0.12602600, abs=1e-6)
+
+
+def test_linearize_hdf5_json_and_subset(capsys, tmp_path):
+    import h5py
+
+    from fdc_cli.formats.linear_file import read_linear
+
+    h5 = tmp_path / "lin.h5"
+    code, _, err = run(capsys, "linearize", DATA / "test.lin", "-o", h5, "--subset", "longitudinal")
+    assert code == 0, err
+    with h5py.File(h5) as f:
+        assert f["A"].shape == (4, 4)
+        assert [s.decode() if isinstance(s, bytes) else s for s in f["A"].attrs["rows"]] == [
+            "V",
+            "alpha",
+            "q",
+            "theta",
+        ]
+        assert next(iter(f["B"].attrs["column_units"])) in ("rad", b"rad")
+    model = read_linear(h5)
+    assert model.states == ("V", "alpha", "q", "theta")
+    code, out, err = run(capsys, "linearize", DATA / "test.lin", "--json")
+    assert code == 0, err
+    data = json.loads(out)
+    names = {m["name"] for m in data["modes"]}
+    assert {"short period", "phugoid", "Dutch roll", "roll subsidence", "spiral"} <= names
+    sp = next(m for m in data["modes"] if m["name"] == "short period")
+    assert sp["eigenvalue"][0] < 0 and sp["wn"] > 3
+    assert np.array(data["linear_model"]["A"]).shape == (12, 12)
+
+
+def test_linearize_fdc_tri_warns_not_equilibrium(capsys):
+    code, _, err = run(capsys, "linearize", DATA / "test.tri", "--subset", "lateral")
+    assert code == 0
+    assert "not an equilibrium" in err
+
+
+def test_linearize_bad_inputs_exit_2(capsys, tmp_path):
+    code, _, err = run(capsys, "linearize", tmp_path / "missing.yaml")
+    assert code == 2 and "file not found" in err
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("state: {V: 45}\ninputs: {deltae: fast}\n")
+    code, _, err = run(capsys, "linearize", bad)
+    assert code == 2
+    assert "state.alpha" in err and "inputs.deltae" in err and "Traceback" not in err
+
+
+def test_sweep_csv_and_plot(capsys, tmp_path):
+    csv_path = tmp_path / "sweep.csv"
+    png = tmp_path / "curve.png"
+    code, out, err = run(
+        capsys,
+        "trim",
+        "--sweep",
+        "speed=30:60:3",
+        "--altitude",
+        1828.8,
+        "--rpm",
+        2000,
+        "-o",
+        csv_path,
+        "--plot",
+        png,
+    )
+    assert code == 0, err
+    lines = csv_path.read_text().splitlines()
+    assert len(lines) == 12 and lines[0].startswith("speed,")
+    assert png.stat().st_size > 0
+    code, out, _ = run(capsys, "trim", "--sweep", "speed=45:80:35", "--json")
+    assert code == 0
+    rows = json.loads(out)
+    assert rows[0]["converged"] and not rows[1]["converged"]
+    code, _, err = run(capsys, "trim", "--sweep", "speed=80:90:10")
+    assert code == 3

@@ -25,9 +25,9 @@ bench: install
 	$(BIN)/python bench/bench.py
 
 demo: install
-	$(BIN)/fdc aircraft show beaver
+	$(BIN)/fdc trim --speed 45 --altitude 609.6
 	@echo
-	$(BIN)/fdc eval --at tests/data/fdc/test.lin
+	$(BIN)/fdc sim scenarios/oloop1-elevator-block.yaml -o results/oloop1.h5
 
 docs: install
 	$(BIN)/fdc signals --markdown > docs/signals.md

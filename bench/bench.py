@@ -46,8 +46,10 @@ def model_figures() -> None:
     U = np.tile(u, (n, 1))
     aircraft.derivatives(X, U)
     ensemble = median_time(lambda: aircraft.derivatives(X, U), repeat=21, inner=50)
-    print(f"model: ensemble N = {n}, per member          {ensemble / n * 1e6:8.3f} µs   "
-          "(target ≤ 1 µs)")
+    print(
+        f"model: ensemble N = {n}, per member          {ensemble / n * 1e6:8.3f} µs   "
+        "(target ≤ 1 µs)"
+    )
     outputs = median_time(lambda: aircraft.evaluate(X, U), repeat=11, inner=20)
     print(f"model: ensemble with all 66 outputs, member {outputs / n * 1e6:8.3f} µs")
 
@@ -60,8 +62,10 @@ def help_figure() -> None:
         start = time.perf_counter()
         subprocess.run([*command, "--help"], check=True, capture_output=True)
         times.append(time.perf_counter() - start)
-    print(f"cli: fdc --help wall time (median of 7)      {statistics.median(times):8.3f} s    "
-          "(target ≤ 0.5 s)")
+    print(
+        f"cli: fdc --help wall time (median of 7)      {statistics.median(times):8.3f} s    "
+        "(target ≤ 0.5 s)"
+    )
 
 
 def main() -> None:

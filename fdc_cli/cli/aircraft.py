@@ -39,8 +39,13 @@ def validate(file):
 
 @aircraft.command("import-fdc")
 @click.argument("mat_file", type=click.Path(dir_okay=False))
-@click.option("-o", "--output", type=click.Path(dir_okay=False), required=True,
-              help="aircraft data file to write (.yaml, .yml or .toml)")
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    required=True,
+    help="aircraft data file to write (.yaml, .yml or .toml)",
+)
 @click.option("--name", help="name of the aircraft in the new file")
 @click.option("--force", is_flag=True, help="overwrite an existing output file")
 def import_fdc(mat_file, output, name, force):

@@ -35,12 +35,26 @@ def parse_assignments(assignments, allowed: dict[str, str]) -> dict[str, float]:
 
 
 @click.command("eval")
-@click.option("-a", "--aircraft", default="beaver", show_default=True,
-              help="aircraft data file or bundled aircraft name")
-@click.option("--at", "point_file", type=click.Path(dir_okay=False),
-              help="take state and inputs from an FDC .tri or .lin file")
-@click.option("--set", "assignments", multiple=True, metavar="NAME=VALUE",
-              help="set a state, input or wind value (SI, rad; or NAME_deg=degrees); repeatable")
+@click.option(
+    "-a",
+    "--aircraft",
+    default="beaver",
+    show_default=True,
+    help="aircraft data file or bundled aircraft name",
+)
+@click.option(
+    "--at",
+    "point_file",
+    type=click.Path(dir_okay=False),
+    help="take state and inputs from an FDC .tri or .lin file",
+)
+@click.option(
+    "--set",
+    "assignments",
+    multiple=True,
+    metavar="NAME=VALUE",
+    help="set a state, input or wind value (SI, rad; or NAME_deg=degrees); repeatable",
+)
 @click.option("--json", "as_json", is_flag=True, help="print machine-readable JSON")
 def evaluate(aircraft, point_file, assignments, as_json):
     """Evaluate the model's state derivative and outputs at a point.
@@ -105,16 +119,18 @@ def _report(result, by_name, point_file) -> str:
     ):
         unit, dunit = by_name[name].units, by_name[dname].units
         lines.append(f"{name:8s} {value:14.7g}  {unit:6s}   {dvalue:14.7g}  {dunit}")
-    lines += ["", "inputs   " + "   ".join(
-        f"{k} = {v:.7g} {by_name[k].units}" for k, v in result["inputs"].items())]
+    lines += [
+        "",
+        "inputs   "
+        + "   ".join(f"{k} = {v:.7g} {by_name[k].units}" for k, v in result["inputs"].items()),
+    ]
     if any(result["wind"].values()):
-        lines.append("wind     " + "   ".join(
-            f"{k} = {v:.6g}" for k, v in result["wind"].items()))
+        lines.append("wind     " + "   ".join(f"{k} = {v:.6g}" for k, v in result["wind"].items()))
     lines += ["", "outputs"]
     cells = [
         f"{name:6s} {value:13.6g} {by_name[name].units:8s}"
         for name, value in result["outputs"].items()
     ]
     for i in range(0, len(cells), 3):
-        lines.append("  " + "   ".join(cells[i:i + 3]))
+        lines.append("  " + "   ".join(cells[i : i + 3]))
     return "\n".join(lines)

@@ -27,6 +27,9 @@ COMMANDS = {
              "Trim the aircraft in steady flight (and sweeps of trims)."),
     "linearize": ("fdc_cli.cli.linearize", "linearize",
                   "Linear model and modes about a trim point."),
+    "sim": ("fdc_cli.cli.sim", "sim",
+            "Simulate a scenario file and write an HDF5 results file."),
+    "schema": ("fdc_cli.cli.sim", "schema", "Print the JSON Schema of scenario files."),
 }  # fmt: skip
 
 

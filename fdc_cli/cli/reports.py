@@ -62,9 +62,9 @@ def aircraft_summary(spec, model, path: str) -> str:
         f"(simulations stop outside {env.airspeed_guard[0]:g}–{env.airspeed_guard[1]:g} m/s, "
         f"α outside {env.alpha_guard_deg[0]:g}…{env.alpha_guard_deg[1]:g}°, H above "
         f"{env.altitude_max:g} m)",
-        "Control limits    " + "   ".join(
-            f"{name} {low:g}…{high:g} {unit}"
-            for name, (low, high), unit in _limits(spec.limits)
+        "Control limits    "
+        + "   ".join(
+            f"{name} {low:g}…{high:g} {unit}" for name, (low, high), unit in _limits(spec.limits)
         ),
     ]
     return "\n".join(lines)

@@ -16,7 +16,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from ..errors import InputFileError, Problem
-from ..model.aerodynamics import BETADOT, VARIABLE_NAMES
+from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
 from ..model.aircraft import Aircraft, Envelope, Term
 from ..model.inertia import inertia_tensor
 from ..model.propulsion import ENGINE_PARAMETERS
@@ -51,12 +51,12 @@ def parse_product(text: str) -> dict[str, int]:
             )
         name, power = match.group(1), int(match.group(2) or 1)
         if name not in VARIABLE_NAMES:
-            raise ValueError(
-                f"unknown variable {name!r} (allowed: {', '.join(VARIABLE_NAMES)})"
-            )
+            raise ValueError(f"unknown variable {name!r} (allowed: {', '.join(VARIABLE_NAMES)})")
         if not 1 <= power <= 9:
             raise ValueError(f"power of {name} must be a whole number from 1 to 9")
         powers[name] = powers.get(name, 0) + power
+    if len(powers) > MAX_FACTORS:
+        raise ValueError(f"a term may multiply at most {MAX_FACTORS} different variables")
     return powers
 
 
@@ -298,7 +298,7 @@ def resolve_aircraft_path(name_or_path: str | Path) -> Path:
     """A bundled aircraft name ('beaver') or a path to a data file."""
     text = str(name_or_path)
     candidate = Path(text)
-    if not candidate.suffix and "/" not in text and "\\" not in text:
+    if _is_bundled_name(text):
         bundled = BUNDLED_DIR / f"{text}.yaml"
         if bundled.exists():
             return bundled
@@ -308,6 +308,18 @@ def resolve_aircraft_path(name_or_path: str | Path) -> Path:
                 [Problem(text, "", f"no such aircraft file or bundled aircraft (bundled: {names})")]
             )
     return candidate
+
+
+def resolve_relative(name_or_path: str, base_dir: str | Path) -> str | Path:
+    """A bundled aircraft name as it is; a path relative to base_dir (e.g. a scenario's folder)."""
+    if _is_bundled_name(name_or_path):
+        return name_or_path
+    path = Path(name_or_path)
+    return path if path.is_absolute() else Path(base_dir) / path
+
+
+def _is_bundled_name(text: str) -> bool:
+    return not Path(text).suffix and "/" not in text and "\\" not in text
 
 
 def read_aircraft_file(name_or_path: str | Path) -> tuple[AircraftFile, Document]:
@@ -329,8 +341,7 @@ def _dump_data(spec: AircraftFile, term_type=dict) -> dict:
     for group in (data["aerodynamics"], data["propulsion"]["coefficients"]):
         for coefficient, terms in group.items():
             group[coefficient] = {
-                name: t["value"] if t["times"] == "1" else term_type(t)
-                for name, t in terms.items()
+                name: t["value"] if t["times"] == "1" else term_type(t) for name, t in terms.items()
             }
     return data
 
@@ -363,8 +374,9 @@ def dump_aircraft_yaml(spec: AircraftFile, header: str = "") -> str:
         return dumper.represent_mapping("tag:yaml.org,2002:map", value, flow_style=True)
 
     Dumper.add_representer(FlowDict, flow)
-    Dumper.add_representer(tuple, lambda d, v: d.represent_sequence(
-        "tag:yaml.org,2002:seq", v, flow_style=True))
+    Dumper.add_representer(
+        tuple, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True)
+    )
 
     data = _dump_data(spec, FlowDict)
     text = yaml.dump(data, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=100)

@@ -42,8 +42,16 @@ class Document:
         return None
 
     def problem(self, location: Path_, message: str) -> Problem:
-        field = ".".join(str(part) for part in location)
+        field = format_location(location)
         return Problem(str(self.path), field, message, self.line_of(location))
+
+
+def format_location(location: Path_) -> str:
+    """('inputs', 'deltae', 0, 'start') -> 'inputs.deltae[0].start' (the --set syntax)."""
+    text = ""
+    for part in location:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
 
 
 def read_document(path: str | Path) -> Document:
@@ -104,8 +112,12 @@ def _construct(node, location: Path_, lines, problems, path, constructor) -> Any
             key = constructor.construct_object(key_node, deep=True)
             if key in result:
                 problems.append(
-                    Problem(str(path), ".".join(map(str, (*location, key))),
-                            "duplicate key", key_node.start_mark.line + 1)
+                    Problem(
+                        str(path),
+                        format_location((*location, key)),
+                        "duplicate key",
+                        key_node.start_mark.line + 1,
+                    )
                 )
                 continue
             result[key] = _construct(
@@ -121,11 +133,23 @@ def _construct(node, location: Path_, lines, problems, path, constructor) -> Any
     return constructor.construct_object(node, deep=True)
 
 
-def problems_from_pydantic(document: Document, error) -> list[Problem]:
-    """One Problem per pydantic error, with the field path and the line."""
+def problems_from_pydantic(
+    document: Document, error, tags: frozenset = frozenset()
+) -> list[Problem]:
+    """One Problem per pydantic error, with the field path and the line.
+
+    tags: names of discriminated-union members that pydantic inserts after a list index in
+    error locations (e.g. the input piece types), left out of the field path.
+    """
     problems = []
     for item in error.errors(include_url=False):
-        location = tuple(part for part in item["loc"] if not _is_internal(part))
+        loc = item["loc"]
+        location = tuple(
+            part
+            for k, part in enumerate(loc)
+            if not _is_internal(part)
+            and not (part in tags and k > 0 and isinstance(loc[k - 1], int))
+        )
         problems.append(document.problem(location, _message(item)))
     return problems
 
@@ -143,7 +167,7 @@ def _message(item: dict) -> str:
         return "required field is missing"
     message = item["msg"]
     if message.startswith("Value error, "):
-        message = message[len("Value error, "):]
+        message = message[len("Value error, ") :]
     if kind in ("float_parsing", "float_type", "int_parsing", "int_type"):
         message = f"{message}, got {item.get('input')!r}"
     return message

@@ -68,7 +68,8 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
     AM, EM, GM1 = np.asarray(data["AM"]), np.asarray(data["EM"]), np.ravel(data["GM1"])
     shapes = {"AM": (AM.shape, (6, 19)), "EM": (EM.shape, (6, 4)), "GM1": (GM1.shape, (10,))}
     wrong = [
-        Problem(str(path), k, f"has shape {s}, expected {e}") for k, (s, e) in shapes.items()
+        Problem(str(path), k, f"has shape {s}, expected {e}")
+        for k, (s, e) in shapes.items()
         if s != e
     ]
     if wrong:
@@ -95,7 +96,13 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             },
             "geometry": {"chord": cbar, "span": b, "wing_area": S},
             "mass_properties": {
-                "mass": m, "Ix": Ix, "Iy": Iy, "Iz": Iz, "Jxy": Jxy, "Jxz": Jxz, "Jyz": Jyz
+                "mass": m,
+                "Ix": Ix,
+                "Iy": Iy,
+                "Iz": Iz,
+                "Jxy": Jxy,
+                "Jxz": Jxz,
+                "Jyz": Jyz,
             },
             "aerodynamics": aero,
             "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},

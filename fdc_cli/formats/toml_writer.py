@@ -43,10 +43,16 @@ def dumps(data: Mapping, inline: Callable[[tuple, Mapping], bool] = lambda p, v:
     lines: list[str] = []
 
     def table(path: tuple, mapping: Mapping):
-        scalars = [(k, v) for k, v in mapping.items()
-                   if not isinstance(v, Mapping) or inline((*path, k), v)]
-        tables = [(k, v) for k, v in mapping.items()
-                  if isinstance(v, Mapping) and not inline((*path, k), v)]
+        scalars = [
+            (k, v)
+            for k, v in mapping.items()
+            if not isinstance(v, Mapping) or inline((*path, k), v)
+        ]
+        tables = [
+            (k, v)
+            for k, v in mapping.items()
+            if isinstance(v, Mapping) and not inline((*path, k), v)
+        ]
         if path and (scalars or not tables):
             lines.append("")
             lines.append("[" + ".".join(_key(p) for p in path) + "]")

@@ -18,7 +18,22 @@ if JIT_ENABLED:
         """Compile a scalar physics function (cached on disk between processes)."""
         return numba.njit(cache=True, fastmath=False, error_model="numpy")(function)
 
+    def parallel_kernel(function):
+        """Compile a loop over ensemble members whose `prange` loop runs on all cores."""
+        return numba.njit(cache=True, fastmath=False, error_model="numpy", parallel=True)(function)
+
+    def inline_kernel(function):
+        """Compile a small kernel that is inlined into its callers (no call overhead)."""
+        return numba.njit(cache=True, fastmath=False, error_model="numpy", inline="always")(
+            function
+        )
+
+    prange = numba.prange
+
 else:
 
     def kernel(function):
         return function
+
+    parallel_kernel = inline_kernel = kernel
+    prange = range

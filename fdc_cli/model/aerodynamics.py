@@ -5,7 +5,7 @@ constant times a product of integer powers of the model variables below. An airc
 data file, not code: FDC's Beaver (LR-556) is one set of terms.
 
 A term is encoded for the kernel as one row of an integer table: the index of the coefficient
-it adds to, followed by the power of each variable.
+it adds to, the number of factors, then (variable index, power) for each factor.
 """
 
 from __future__ import annotations
@@ -36,20 +36,28 @@ BETADOT = VARIABLE_NAMES.index("betadot_b2V")
 COEFFICIENT_NAMES = ("CX", "CY", "CZ", "Cl", "Cm", "Cn", "CXp", "CYp", "CZp", "Clp", "Cmp", "Cnp")
 N_COEFFICIENTS = len(COEFFICIENT_NAMES)
 CY = COEFFICIENT_NAMES.index("CY")
+#: Distinct variables a single term may multiply.
+MAX_FACTORS = 6
+TABLE_WIDTH = 2 + 2 * MAX_FACTORS
 
 
 def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.ndarray, np.ndarray]:
     """Turn (coefficient name, value, {variable: power}) triples into kernel arrays.
 
-    Returns (values (n,), table (n, 1 + N_VARIABLES) of int64).
+    Returns (values (n,), table (n, TABLE_WIDTH) of int64).
     """
     values = np.zeros(len(terms))
-    table = np.zeros((len(terms), 1 + N_VARIABLES), dtype=np.int64)
+    table = np.zeros((len(terms), TABLE_WIDTH), dtype=np.int64)
     for k, (target, value, powers) in enumerate(terms):
+        factors = [(VARIABLE_NAMES.index(name), p) for name, p in powers.items() if p]
+        if len(factors) > MAX_FACTORS:
+            raise ValueError(f"a term may multiply at most {MAX_FACTORS} variables")
         values[k] = value
         table[k, 0] = COEFFICIENT_NAMES.index(target)
-        for name, power in powers.items():
-            table[k, 1 + VARIABLE_NAMES.index(name)] = power
+        table[k, 1] = len(factors)
+        for f, (index, power) in enumerate(factors):
+            table[k, 2 + 2 * f] = index
+            table[k, 3 + 2 * f] = power
     return values, table
 
 
@@ -66,14 +74,17 @@ def coefficients(variables, values, table, C):
     cy_betadot = 0.0
     for k in range(table.shape[0]):
         term = values[k]
-        for j in range(N_VARIABLES):
-            power = table[k, 1 + j]
-            if power == 0 or j == BETADOT:
+        implicit = False
+        for f in range(table[k, 1]):
+            j = table[k, 2 + 2 * f]
+            if j == BETADOT:
+                implicit = True
                 continue
+            power = table[k, 3 + 2 * f]
             x = variables[j]
             term *= x if power == 1 else x**power
-        if table[k, 1 + BETADOT] == 0:
-            C[table[k, 0]] += term
-        else:
+        if implicit:
             cy_betadot += term
+        else:
+            C[table[k, 0]] += term
     return cy_betadot

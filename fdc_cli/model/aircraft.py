@@ -147,6 +147,4 @@ def _ensemble(x, u, w):
     except ValueError:
         _shape_error(x, u, w)
     n = n[0] if n else 1
-    return tuple(
-        np.ascontiguousarray(np.broadcast_to(a, (n, a.shape[-1]))) for a in (x, u, w)
-    )
+    return tuple(np.ascontiguousarray(np.broadcast_to(a, (n, a.shape[-1]))) for a in (x, u, w))

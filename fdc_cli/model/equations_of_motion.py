@@ -46,12 +46,12 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     # Force and moment coefficients from the generic term model.
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
-    variables = np.empty(N_VARIABLES)
+    work = np.empty(N_VARIABLES + N_COEFFICIENTS)
+    variables, C = work[:N_VARIABLES], work[N_VARIABLES:]
     variables[0], variables[1] = alpha, beta
     variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
     variables[9], variables[10] = dpt, 0.0
-    C = np.empty(N_COEFFICIENTS)
     CYbetadot = coefficients(variables, prm[P_TERMS:], table, C)
 
     # Forces [N] and moments [N m], body axes.

@@ -20,9 +20,11 @@ def test_help_lists_commands_and_exit_codes(fdc):
 
 
 def test_help_does_not_import_the_numerical_stack():
-    code = ("import sys\nfrom fdc_cli.cli.main import main\n"
-            "try:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
-            "print(sorted(m for m in ('numpy', 'numba', 'scipy', 'pydantic') if m in sys.modules))")
+    code = (
+        "import sys\nfrom fdc_cli.cli.main import main\n"
+        "try:\n    main(['--help'])\nexcept SystemExit:\n    pass\n"
+        "print(sorted(m for m in ('numpy', 'numba', 'scipy', 'pydantic') if m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip().splitlines()[-1] == "[]"
 
@@ -44,8 +46,12 @@ def test_aircraft_show(fdc):
 def test_aircraft_validate_good_and_bad(fdc, tmp_path):
     assert fdc("aircraft", "validate", ROOT / "aircraft" / "testplane.yaml").code == 0
     bad = tmp_path / "bad.yaml"
-    bad.write_text((ROOT / "aircraft" / "beaver.yaml").read_text()
-                   .replace("mass: 2288.231", "mass: -1").replace("Iy: 6928.93", "Iy: x"))
+    bad.write_text(
+        (ROOT / "aircraft" / "beaver.yaml")
+        .read_text()
+        .replace("mass: 2288.231", "mass: -1")
+        .replace("Iy: 6928.93", "Iy: x")
+    )
     result = fdc("aircraft", "validate", bad)
     assert result.code == 2
     lines = result.err.strip().splitlines()
@@ -64,8 +70,9 @@ def test_import_fdc_writes_a_valid_equivalent_file(fdc, tmp_path, suffix, beaver
     from fdc_cli import load_aircraft
 
     x, u = read_fdc_trim(FDC_DATA / "test.tri").x, read_fdc_trim(FDC_DATA / "test.tri").u
-    np.testing.assert_allclose(load_aircraft(out).derivatives(x, u), beaver.derivatives(x, u),
-                               rtol=1e-10, atol=1e-14)
+    np.testing.assert_allclose(
+        load_aircraft(out).derivatives(x, u), beaver.derivatives(x, u), rtol=1e-10, atol=1e-14
+    )
     again = fdc("aircraft", "import-fdc", FDC_DATA / "aircraft.dat", "-o", out)
     assert again.code == 2 and "--force" in again.err
 

@@ -12,6 +12,7 @@ from ..conftest import trim_point
 
 def earth_to_body(psi, theta, phi):
     """T_EB for 3-2-1 Euler angles, written independently of the model."""
+
     def rx(a):
         return np.array([[1, 0, 0], [0, np.cos(a), np.sin(a)], [0, -np.sin(a), np.cos(a)]])
 
@@ -61,8 +62,10 @@ def test_ground_velocity_is_air_velocity_plus_wind_rotated(beaver):
     wind = np.array([3.0, -2.0, 1.0, 0.0, 0.0, 0.0])
     xdot = beaver.derivatives(x, u, wind)
     V, alpha, beta = x[:3]
-    body = V * np.array([np.cos(alpha) * np.cos(beta), np.sin(beta),
-                         np.sin(alpha) * np.cos(beta)]) + wind[:3]
+    body = (
+        V * np.array([np.cos(alpha) * np.cos(beta), np.sin(beta), np.sin(alpha) * np.cos(beta)])
+        + wind[:3]
+    )
     earth = earth_to_body(*x[6:9]).T @ body  # north, east, down
     np.testing.assert_allclose(xdot[9:12], [earth[0], earth[1], -earth[2]], rtol=1e-13)
 
@@ -143,8 +146,16 @@ def test_body_accelerations_obey_newton_with_implicit_sideslip_rate(testplane, b
 
 def _without_betadot(model):
     terms = [t for t in model.terms if "betadot_b2V" not in t.powers]
-    return Aircraft(name="no betadot", cbar=model.cbar, span=model.span, area=model.area,
-                    mass=model.mass, inertia=model.inertia, terms=terms, engine=model.engine)
+    return Aircraft(
+        name="no betadot",
+        cbar=model.cbar,
+        span=model.span,
+        area=model.area,
+        mass=model.mass,
+        inertia=model.inertia,
+        terms=terms,
+        engine=model.engine,
+    )
 
 
 def test_cy_betadot_divides_the_sideslip_rate(beaver):
@@ -180,12 +191,35 @@ def test_coefficients_equal_the_published_formulas(beaver):
     V, a, b, p, q, r = x[:6]
     de, da, dr, df = u[:4]
     ph, qh, rh = p * 14.63 / (2 * V), q * 1.5875 / V, r * 14.63 / (2 * V)
-    CZ = (-0.05504 - 5.578 * a + 3.442 * a**3 - 2.988 * qh - 0.3980 * de - 15.93 * b**2 * de
-          - 1.377 * df - 1.261 * a * df)
-    Cn = (-0.003117 + 0.006719 * b - 0.1585 * ph - 0.1112 * rh - 0.003872 * da - 0.08265 * dr
-          + 0.1595 * qh + 0.1373 * b**3)
-    CY = -0.002226 - 0.7678 * b - 0.1240 * ph + 0.3666 * rh - 0.02956 * da + 0.1158 * dr \
+    CZ = (
+        -0.05504
+        - 5.578 * a
+        + 3.442 * a**3
+        - 2.988 * qh
+        - 0.3980 * de
+        - 15.93 * b**2 * de
+        - 1.377 * df
+        - 1.261 * a * df
+    )
+    Cn = (
+        -0.003117
+        + 0.006719 * b
+        - 0.1585 * ph
+        - 0.1112 * rh
+        - 0.003872 * da
+        - 0.08265 * dr
+        + 0.1595 * qh
+        + 0.1373 * b**3
+    )
+    CY = (
+        -0.002226
+        - 0.7678 * b
+        - 0.1240 * ph
+        + 0.3666 * rh
+        - 0.02956 * da
+        + 0.1158 * dr
         + 0.5238 * a * dr
+    )
     dpt = out["dpt"]
     assert out["CZ"] == pytest.approx(CZ, rel=1e-12)
     assert out["Cn"] == pytest.approx(Cn, rel=1e-12)
@@ -206,9 +240,7 @@ def test_specific_forces_exclude_gravity_and_wind(beaver):
     assert out["axk"] == pytest.approx(total / mg0)
     assert abs(out["Xw"]) > 100  # the wind force is really there
     g = out["g"]
-    assert np.hypot(np.hypot(out["Xgr"], out["Ygr"]), out["Zgr"]) == pytest.approx(
-        beaver.mass * g
-    )
+    assert np.hypot(np.hypot(out["Xgr"], out["Ygr"]), out["Zgr"]) == pytest.approx(beaver.mass * g)
 
 
 def test_bank_angle_output(beaver):

@@ -31,7 +31,19 @@ def test_test_tri_values_printed_in_the_spec(beaver):
     x = [45, 0.1220298, -0.02730423, 0, 0, 0, 0, 0.09956882, 0, 0, 0, 0]
     u = [-0.01973138, 0.01749652, -0.04239311, 0, 1800, 20]
     xdot = beaver.derivatives(x, u)
-    expected = [0.0002337785, -0.0002358983, 0.002946427, -2.562178e-06, 6.281632e-06,
-                0.0002000901, 0, 0, 0, 44.97188, -1.228538, -1.010281]
+    expected = [
+        0.0002337785,
+        -0.0002358983,
+        0.002946427,
+        -2.562178e-06,
+        6.281632e-06,
+        0.0002000901,
+        0,
+        0,
+        0,
+        44.97188,
+        -1.228538,
+        -1.010281,
+    ]
     # the printed state has 7 digits; derivatives agree to that rounding
     np.testing.assert_allclose(xdot, expected, rtol=2e-4, atol=2e-6)

@@ -31,8 +31,15 @@ inertias = st.floats(100.0, 20000.0)
 products = st.floats(-50.0, 50.0)
 
 
-@given(inertias, inertias, inertias, products, products, products,
-       st.lists(st.floats(-3, 3), min_size=3, max_size=3))
+@given(
+    inertias,
+    inertias,
+    inertias,
+    products,
+    products,
+    products,
+    st.lists(st.floats(-3, 3), min_size=3, max_size=3),
+)
 def test_coefficients_solve_eulers_equation(Ix, Iy, Iz, Jxy, Jxz, Jyz, omega):
     I = inertia_tensor(Ix + 1000, Iy + 1000, Iz + 1000, Jxy, Jxz, Jyz)
     gm2 = inertia_coefficients(I)

@@ -18,15 +18,26 @@ from ..conftest import ROOT
 def envelope_point():
     deg = np.pi / 180
     state = st.tuples(
-        st.floats(30, 60), st.floats(-5 * deg, 15 * deg), st.floats(-10 * deg, 10 * deg),
-        st.floats(-0.5, 0.5), st.floats(-0.5, 0.5), st.floats(-0.5, 0.5),
-        st.floats(-np.pi, np.pi), st.floats(-30 * deg, 30 * deg), st.floats(-60 * deg, 60 * deg),
-        st.floats(-1e4, 1e4), st.floats(-1e4, 1e4), st.floats(0, 5000),
+        st.floats(30, 60),
+        st.floats(-5 * deg, 15 * deg),
+        st.floats(-10 * deg, 10 * deg),
+        st.floats(-0.5, 0.5),
+        st.floats(-0.5, 0.5),
+        st.floats(-0.5, 0.5),
+        st.floats(-np.pi, np.pi),
+        st.floats(-30 * deg, 30 * deg),
+        st.floats(-60 * deg, 60 * deg),
+        st.floats(-1e4, 1e4),
+        st.floats(-1e4, 1e4),
+        st.floats(0, 5000),
     )
     inputs = st.tuples(
-        st.floats(-25 * deg, 20 * deg), st.floats(-20 * deg, 20 * deg),
-        st.floats(-25 * deg, 25 * deg), st.floats(0, 40 * deg),
-        st.floats(1500, 2300), st.floats(10, 36.5),
+        st.floats(-25 * deg, 20 * deg),
+        st.floats(-20 * deg, 20 * deg),
+        st.floats(-25 * deg, 25 * deg),
+        st.floats(0, 40 * deg),
+        st.floats(1500, 2300),
+        st.floats(10, 36.5),
     )
     wind = arrays(np.float64, 6, elements=st.floats(-10, 10))
     return st.tuples(state, inputs, wind)
@@ -70,8 +81,12 @@ def test_inputs_broadcast_over_an_ensemble(beaver):
 
 @pytest.mark.parametrize(
     ("x", "u"),
-    [(np.zeros(11), np.zeros(6)), (np.zeros(12), np.zeros(5)), (np.zeros((2, 3, 12)), np.zeros(6)),
-     (np.zeros((3, 12)), np.zeros((2, 6)))],
+    [
+        (np.zeros(11), np.zeros(6)),
+        (np.zeros(12), np.zeros(5)),
+        (np.zeros((2, 3, 12)), np.zeros(6)),
+        (np.zeros((3, 12)), np.zeros((2, 6))),
+    ],
 )
 def test_wrong_shapes_are_rejected_clearly(beaver, x, u):
     with pytest.raises(ValueError, match="expected states"):
@@ -89,8 +104,14 @@ def test_interpreted_path_equals_compiled_path(beaver):
         "print(json.dumps([ac.derivatives(x, u).tolist(), ac.outputs(x, u)]))\n"
     )
     env = dict(os.environ, FDC_DISABLE_JIT="1")
-    result = subprocess.run([sys.executable, "-c", script], env=env, cwd=ROOT,
-                            capture_output=True, text=True, check=True)
+    result = subprocess.run(
+        [sys.executable, "-c", script],
+        env=env,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     import json
 
     xdot, out = json.loads(result.stdout)

@@ -1,0 +1,136 @@
+"""`fdc sim` and `fdc schema`."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import click
+
+from ..errors import ExitStatus, FdcError
+
+
+class SimulationStopped(FdcError):
+    """A model-validity guard stopped the run; partial results were written."""
+
+    exit_status = ExitStatus.SIM_STOPPED
+
+
+class Progress:
+    """A progress bar on stderr, shown only on a terminal and only after the first second."""
+
+    def __init__(self, enabled: bool, total_time: float):
+        self.enabled = enabled and sys.stderr.isatty()
+        self.total_time = total_time
+        self.started = time.perf_counter()
+        self.shown = False
+
+    def __call__(self, fraction: float) -> None:
+        if not self.enabled or time.perf_counter() - self.started < 1.0:
+            return
+        width = 30
+        filled = round(width * fraction)
+        bar = "#" * filled + "-" * (width - filled)
+        sys.stderr.write(
+            f"\r[{bar}] {fraction * 100:5.1f}%  t = {fraction * self.total_time:.1f} s"
+        )
+        sys.stderr.flush()
+        self.shown = True
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+
+
+@click.command()
+@click.argument("scenario_file", type=click.Path(dir_okay=False))
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    help="results file (default: SCENARIO name with .h5, in the current folder)",
+)
+@click.option(
+    "--set",
+    "overrides",
+    multiple=True,
+    metavar="PATH=VALUE",
+    help="override a scenario field, e.g. --set time.duration=60 "
+    "--set inputs.deltae[0].amplitude_deg=2 (repeatable)",
+)
+@click.option("-q", "--quiet", is_flag=True, help="no progress bar and no summary")
+def sim(scenario_file, output, overrides, quiet):
+    """Simulate a scenario file (YAML or TOML) and write one HDF5 results file.
+
+    Exit status 4 when a model-validity guard stopped the run (the partial results are
+    written and marked incomplete), 130 when interrupted (likewise).
+    """
+    from ..formats.scenario_file import read_scenario
+    from ..simulation.engine import SimulationInterrupted, simulate
+
+    loaded = read_scenario(scenario_file, overrides)
+    out = Path(output) if output else Path.cwd() / (Path(scenario_file).stem + ".h5")
+    progress = Progress(not quiet, loaded.scenario.time.duration)
+    try:
+        results = simulate(
+            loaded.scenario,
+            base_dir=loaded.base_dir,
+            scenario_text=loaded.text,
+            scenario_file=str(loaded.path),
+            progress=progress,
+        )
+    except SimulationInterrupted as stop:
+        progress.close()
+        stop.results.to_hdf5(out)
+        click.echo(f"fdc: interrupted; partial results written to {out}", err=True)
+        raise SystemExit(int(ExitStatus.INTERRUPTED)) from None
+    progress.close()
+    results.to_hdf5(out)
+    if not quiet:
+        click.echo(summary(results, out))
+    if not results.metadata["complete"]:
+        raise SimulationStopped(
+            f"simulation stopped: {results.metadata['stop_reason']}; partial results written "
+            f"to {out} (marked incomplete)"
+        )
+
+
+def summary(results, path: Path) -> str:
+    """The one-paragraph report printed after a run."""
+    m = results.metadata
+    members = results.members or 1
+    wall = max(m["wall_time"], 1e-9)
+    integration = max(m["integration_time"], 1e-9)
+    simulated = m["simulated_time"]
+    who = f"{members} members, " if members > 1 else ""
+    text = (
+        f"Simulated {simulated:g} s ({who}{m['steps']} steps of {m['step']:g} s, "
+        f"{m['integrator']}, {m['model']} model) in {wall:.3g} s wall time "
+        f"(integration {integration:.3g} s: {m['member_steps'] / integration:,.0f} "
+        f"member-steps/s, {members * simulated / integration:,.0f}× real time). "
+        f"Stop: {m['stop_reason']}. Results: {path} "
+        f"({'complete' if m['complete'] else 'INCOMPLETE'}, "
+        f"{len(results.time)} samples every {m['output_interval']:g} s)."
+    )
+    warnings = json.loads(m.get("warnings", "[]"))
+    if warnings:
+        text += "\nWarnings: " + "; ".join(warnings)
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, 100)) if "\n" not in text else text
+
+
+@click.command()
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="write to a file")
+def schema(output):
+    """Print the JSON Schema of scenario files (for editors and validators)."""
+    from ..formats.files import write_text_atomic
+    from ..formats.scenario_file import scenario_json_schema
+
+    text = json.dumps(scenario_json_schema(), indent=2)
+    if output:
+        write_text_atomic(output, text + "\n")
+    else:
+        click.echo(text)

@@ -1,0 +1,215 @@
+"""HDF5 results files ("fdc-results/1"): writing and reading `Results`.
+
+Layout (documented for plain h5py users in docs/hdf5-results.md):
+
+    /                      attributes: format = "fdc-results/1", groups (signal groups in order),
+                           every metadata key, json_attributes (keys stored as JSON text)
+    /time                  (n,) [s], a dimension scale
+    /member                (N,) member index, a dimension scale (ensembles only)
+    /<group>/<name>        (n,) or (N, n) signal; attributes units, description; scales attached
+    /trim                  attribute json (the whole trim); readable copies as attributes of
+                           /trim and its subgroups (/trim/state, /trim/inputs, ...)
+
+Files are written to a temporary file in the target folder and renamed into place at the end.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from ..errors import InputFileError, Problem
+from ..simulation.results import Results, _plain
+
+FORMAT = "fdc-results/1"
+_ROOT_ATTRIBUTES = ("format", "groups", "json_attributes")
+
+
+def write_results(results: Results, path: str | Path, compression: str | None = None) -> None:
+    """Write `results` to `path` atomically; compression None (fastest), 'gzip' or 'lzf'."""
+    reserved = [key for key in results.metadata if key in _ROOT_ATTRIBUTES]
+    if reserved:
+        raise ValueError(f"metadata keys {reserved} are reserved by the file format")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        with h5py.File(tmp, "w", track_order=True) as f:
+            _write(f, results, compression)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _write(f: h5py.File, results: Results, compression: str | None) -> None:
+    f.attrs["format"] = FORMAT
+    f.attrs["groups"] = np.array(list(results.groups), dtype=h5py.string_dtype())
+    as_json = _write_attributes(f.attrs, results.metadata)
+    f.attrs["json_attributes"] = np.array(as_json, dtype=h5py.string_dtype())
+
+    time = f.create_dataset("time", data=results.time)
+    time.attrs["units"] = "s"
+    time.attrs["description"] = "simulation time"
+    time.make_scale("time")
+    member = None
+    if results.members is not None:
+        member = f.create_dataset("member", data=np.arange(results.members, dtype=np.int64))
+        member.attrs["units"] = "1"
+        member.attrs["description"] = "ensemble member index"
+        member.make_scale("member")
+
+    for group_name, signals in results.groups.items():
+        group = _require_group(f, group_name)
+        units = results.units.get(group_name, {})
+        descriptions = results.descriptions.get(group_name, {})
+        for name, values in signals.items():
+            dataset = group.create_dataset(name, data=values, compression=compression)
+            dataset.attrs["units"] = units.get(name, "")
+            dataset.attrs["description"] = descriptions.get(name, "")
+            if member is None:
+                dataset.dims[0].attach_scale(time)
+            else:
+                dataset.dims[0].attach_scale(member)
+                dataset.dims[1].attach_scale(time)
+
+    trim = f.create_group("trim", track_order=True)
+    trim.attrs["json"] = json.dumps(_plain(results.trim))
+    for key, value in results.trim.items():
+        if key == "json":
+            continue
+        if isinstance(value, dict):
+            _write_attributes(_require_group(trim, str(key)).attrs, value)
+        else:
+            _write_attributes(trim.attrs, {key: value})
+
+
+def _require_group(parent: h5py.Group, path: str) -> h5py.Group:
+    group = parent
+    for part in path.split("/"):
+        group = group[part] if part in group else group.create_group(part, track_order=True)
+    return group
+
+
+def _write_attributes(attrs, values: dict) -> list[str]:
+    """Store each value natively where HDF5 can, else as JSON text; return the JSON keys."""
+    as_json = []
+    for key, value in values.items():
+        stored = _native(_plain(value))
+        if stored is None:
+            attrs[str(key)] = json.dumps(_plain(value))
+            as_json.append(str(key))
+        else:
+            attrs[str(key)] = stored
+    return as_json
+
+
+def _native(value: Any):
+    """An HDF5 attribute value for scalars and flat lists, or None (store as JSON)."""
+    if isinstance(value, bool):
+        return np.bool_(value)
+    if isinstance(value, int):
+        return np.int64(value) if -(2**63) <= value < 2**63 else None
+    if isinstance(value, float):
+        return np.float64(value)
+    if isinstance(value, str):
+        return value
+    if isinstance(value, list) and value:
+        if all(isinstance(v, str) for v in value):
+            return np.array(value, dtype=h5py.string_dtype())
+        if all(isinstance(v, bool) for v in value):
+            return np.array(value, dtype=np.bool_)
+        if all(isinstance(v, int) and not isinstance(v, bool) for v in value):
+            try:
+                return np.array(value, dtype=np.int64)
+            except OverflowError:
+                return None
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+            return np.array(value, dtype=np.float64)
+    return None
+
+
+def _decode(value: Any) -> Any:
+    """An attribute as read by h5py, as plain Python."""
+    if isinstance(value, bytes):
+        return value.decode("utf-8")
+    if isinstance(value, np.ndarray):
+        return [_decode(v) for v in value.tolist()]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def _problem(path: Path, message: str) -> InputFileError:
+    return InputFileError([Problem(str(path), "", message)])
+
+
+def read_results(path: str | Path) -> Results:
+    """Read a results file; InputFileError for a missing, non-HDF5 or non-fdc file."""
+    path = Path(path)
+    if not path.is_file():
+        raise _problem(path, "file not found")
+    try:
+        is_hdf5 = h5py.is_hdf5(path)
+    except OSError as exc:
+        raise _problem(path, f"cannot be read ({exc})") from None
+    if not is_hdf5:
+        raise _problem(path, "not an HDF5 file (expected an fdc results file, fdc-results/1)")
+    try:
+        with h5py.File(path, "r") as f:
+            return _read(f, path)
+    except OSError as exc:
+        raise _problem(path, f"cannot be read ({exc})") from None
+
+
+def _read(f: h5py.File, path: Path) -> Results:
+    fmt = _decode(f.attrs.get("format"))
+    if fmt is None:
+        raise _problem(
+            path,
+            f"an HDF5 file but not an fdc results file (no 'format' "
+            f"attribute; expected {FORMAT!r})",
+        )
+    if fmt != FORMAT:
+        raise _problem(path, f"unsupported results format {fmt!r} (this fdc reads {FORMAT!r})")
+    if "time" not in f:
+        raise _problem(path, "damaged results file: no /time dataset")
+
+    json_keys = set(_decode(f.attrs.get("json_attributes", [])))
+    metadata = {}
+    for key, value in f.attrs.items():
+        if key in _ROOT_ATTRIBUTES:
+            continue
+        metadata[key] = json.loads(value) if key in json_keys else _decode(value)
+
+    groups: dict[str, dict[str, np.ndarray]] = {g: {} for g in _decode(f.attrs.get("groups", []))}
+    units: dict[str, dict[str, str]] = {}
+    descriptions: dict[str, dict[str, str]] = {}
+
+    def walk(group: h5py.Group, prefix: str) -> None:
+        for name, item in group.items():
+            if not prefix and name in ("time", "member", "trim"):
+                continue
+            if isinstance(item, h5py.Group):
+                walk(item, f"{prefix}/{name}" if prefix else name)
+            elif prefix:
+                groups.setdefault(prefix, {})[name] = item[()]
+                units.setdefault(prefix, {})[name] = _decode(item.attrs.get("units", ""))
+                descriptions.setdefault(prefix, {})[name] = _decode(
+                    item.attrs.get("description", "")
+                )
+
+    walk(f, "")
+    trim = json.loads(f["trim"].attrs["json"]) if "trim" in f and "json" in f["trim"].attrs else {}
+    members = int(f["member"].shape[0]) if "member" in f else None
+    try:
+        return Results(f["time"][()], groups, members, units, descriptions, trim, metadata)
+    except ValueError as exc:
+        raise _problem(path, f"damaged results file: {exc}") from None

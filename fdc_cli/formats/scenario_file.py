@@ -1,0 +1,117 @@
+"""Scenario files (YAML or TOML): reading, command-line overrides, validation with lines.
+
+Reference: docs/scenario-file.md; the JSON Schema is `fdc schema`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+from pydantic import ValidationError
+
+from ..errors import InputFileError, Problem
+from ..simulation.overrides import set_path
+from ..simulation.pilot_inputs import PIECE_TYPES
+from ..simulation.scenario import Scenario
+from .aircraft_file import BUNDLED_DIR, _is_bundled_name
+from .documents import Document, problems_from_pydantic, read_document
+
+
+@dataclass
+class ScenarioFile:
+    """A validated scenario with where it came from."""
+
+    scenario: Scenario
+    path: Path
+    text: str  # the file's text, plus the --set overrides as comment lines
+
+    @property
+    def base_dir(self) -> Path:
+        return self.path.parent
+
+
+def parse_override(item: str) -> tuple[str, object]:
+    """'time.duration=60' -> ('time.duration', 60); the value is read as YAML."""
+    path, sep, text = item.partition("=")
+    if not sep or not path.strip():
+        raise ValueError(f"--set {item!r}: expected PATH=VALUE, e.g. time.duration=60")
+    try:
+        value = yaml.safe_load(text) if text.strip() else None
+    except yaml.YAMLError:
+        value = text
+    return path.strip(), value
+
+
+def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> ScenarioFile:
+    """Read, override and validate a scenario file; InputFileError lists every problem."""
+    document = read_document(path)
+    if document.data is None or not isinstance(document.data, dict):
+        raise InputFileError([document.problem((), "a scenario must be a mapping of fields")])
+    data = document.data
+    problems = []
+    overridden = []
+    for item in overrides:
+        try:
+            field, value = parse_override(item)
+            set_path(data, field, value)
+            overridden.append(field)
+        except ValueError as exc:
+            problems.append(Problem(str(document.path), "", f"--set: {exc}"))
+    if problems:
+        raise InputFileError(problems)
+    try:
+        scenario = Scenario.model_validate(data)
+    except ValidationError as exc:
+        found = problems_from_pydantic(document, exc, frozenset(PIECE_TYPES))
+        raise InputFileError([_mark_override(p, overridden) for p in found]) from None
+    _check_files(scenario, document)
+    text = document.text
+    if overrides:
+        text += "".join(f"\n# --set {item}" for item in overrides) + "\n"
+    return ScenarioFile(scenario, document.path, text)
+
+
+def _mark_override(problem: Problem, overridden: list[str]) -> Problem:
+    for field in overridden:
+        if (
+            problem.field == field
+            or problem.field.startswith(field + ".")
+            or (field.startswith(problem.field + ".") and problem.field)
+        ):
+            return Problem(problem.file, problem.field, problem.message + " (from --set)", None)
+    return problem
+
+
+def _check_files(scenario: Scenario, document: Document) -> None:
+    """Files the scenario names must exist (clear messages before any work is done)."""
+    base = document.path.parent
+    problems = []
+    if _is_bundled_name(scenario.aircraft):
+        if not (BUNDLED_DIR / f"{scenario.aircraft}.yaml").exists():
+            names = ", ".join(sorted(p.stem for p in BUNDLED_DIR.glob("*.yaml")))
+            problems.append(
+                document.problem(
+                    ("aircraft",), f"no bundled aircraft {scenario.aircraft!r} (bundled: {names})"
+                )
+            )
+    elif not (base / scenario.aircraft).is_file():
+        problems.append(
+            document.problem(("aircraft",), f"aircraft file not found: {base / scenario.aircraft}")
+        )
+    trim_file = scenario.initial.trim_file
+    if trim_file is not None and not (base / trim_file).is_file():
+        problems.append(
+            document.problem(("initial", "trim_file"), f"trim file not found: {base / trim_file}")
+        )
+    if problems:
+        raise InputFileError(problems)
+
+
+def scenario_json_schema() -> dict:
+    """JSON Schema of scenario files (for editors)."""
+    schema = Scenario.model_json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "fdc scenario"
+    return schema

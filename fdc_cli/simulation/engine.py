@@ -1,0 +1,578 @@
+"""Running a scenario: preparation, integration in chunks, and the results.
+
+`simulate(scenario)` trims the initial condition, encodes pilot inputs, wind and stop
+conditions into arrays, and runs the compiled loop of kernel.py over all ensemble members at
+once. Fixed-step methods run entirely compiled; scipy's adaptive methods (reference accuracy)
+call the compiled derivative member by member.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import time as wallclock
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from .. import __version__
+from ..errors import ExitStatus, FdcError, UsageError
+from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATES, WIND
+from . import kernel
+from .overrides import set_path
+from .pilot_inputs import encode_inputs
+from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
+from .wind import constant_wind_vector
+
+GROUP_SIGNALS = {
+    "states": STATES, "inputs": INPUTS, "wind": WIND, "derivatives": DERIVATIVES,
+    "outputs": OUTPUTS,
+}  # fmt: skip
+_GROUP_OFFSET = {"states": 0, "inputs": 12, "wind": 18, "derivatives": 24, "outputs": 36}
+THETA_GUARD = math.radians(85.0)
+
+
+class SimulationInterrupted(FdcError):
+    """Ctrl-C during a run; `results` holds what was computed (marked incomplete)."""
+
+    exit_status = ExitStatus.INTERRUPTED
+
+    def __init__(self, results):
+        super().__init__("interrupted")
+        self.results = results
+
+
+@dataclass(frozen=True)
+class StopCondition:
+    """One row of the stop table: a state leaving a bound."""
+
+    state: int
+    kind: int
+    limit: float
+    message: str  # e.g. "airspeed V below 15 m/s"
+    guard: bool  # a model-validity guard (run incomplete) or a user's stop condition
+
+
+@dataclass
+class Member:
+    """One ensemble member, prepared: trim, inputs, wind (all SI)."""
+
+    scenario: Scenario
+    x0: np.ndarray
+    u0: np.ndarray
+    trim: dict
+    pieces: np.ndarray
+    table_time: np.ndarray
+    table_value: np.ndarray
+    wind: np.ndarray
+    seed: int
+    warnings: list[str] = field(default_factory=list)
+
+
+def simulate(
+    scenario: Scenario,
+    *,
+    base_dir: str | Path = ".",
+    scenario_text: str = "",
+    scenario_file: str = "",
+    progress: Callable[[float], None] | None = None,
+):
+    """Run a scenario and return its Results (see fdc_cli.simulation.results).
+
+    base_dir: folder that relative paths in the scenario are relative to. progress: called
+    with the fraction done between chunks. A run stopped by a model-validity guard returns
+    results marked incomplete; Ctrl-C raises SimulationInterrupted carrying partial results.
+    """
+    from ..formats.aircraft_file import load_aircraft, resolve_relative
+
+    base_dir = Path(base_dir)
+    started = wallclock.perf_counter()
+    aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
+    members = prepare_members(scenario, aircraft, base_dir, scenario_file)
+    run = _Run(scenario, aircraft, members)
+    interrupted = False
+    integration_started = wallclock.perf_counter()
+    try:
+        if scenario.integrator.method in ADAPTIVE:
+            run.integrate_adaptive(progress)
+        else:
+            run.integrate_fixed(progress)
+    except KeyboardInterrupt:
+        interrupted = True
+    finished = wallclock.perf_counter()
+    results = run.results(
+        scenario_text=scenario_text, scenario_file=scenario_file,
+        wall_time=finished - started, integration_time=finished - integration_started,
+        interrupted=interrupted,
+    )  # fmt: skip
+    if interrupted:
+        raise SimulationInterrupted(results)
+    return results
+
+
+# --- preparation -----------------------------------------------------------------------------
+
+
+def member_scenarios(scenario: Scenario) -> tuple[list[Scenario], dict[str, np.ndarray]]:
+    """The scenario of every ensemble member, and the values drawn per varied path."""
+    ensemble = scenario.ensemble
+    if ensemble is None:
+        return [scenario], {}
+    rng = np.random.default_rng(scenario.seed)
+    drawn = {}
+    for item in ensemble.vary:
+        if item.values is not None:
+            drawn[item.path] = np.asarray(item.values, dtype=float)
+        elif item.normal is not None:
+            drawn[item.path] = rng.normal(item.normal[0], item.normal[1], ensemble.members)
+        else:
+            drawn[item.path] = rng.uniform(item.uniform[0], item.uniform[1], ensemble.members)
+    if not drawn:
+        return [scenario] * ensemble.members, drawn
+    base = scenario.model_dump(exclude_none=True, exclude={"ensemble"})
+    members = []
+    for i in range(ensemble.members):
+        data = copy.deepcopy(base)
+        for path, values in drawn.items():
+            try:
+                set_path(data, path, float(values[i]))
+            except ValueError as exc:
+                raise UsageError(f"ensemble.vary: {exc}") from None
+        try:
+            members.append(Scenario.model_validate(data))
+        except Exception as exc:
+            raise UsageError(
+                f"ensemble member {i}: the varied scenario is invalid: {exc}"
+            ) from None
+    return members, drawn
+
+
+def member_seeds(seed: int, n: int) -> list[int]:
+    """Independent per-member seeds derived from the scenario seed (member 0 of a single run)."""
+    if n == 1:
+        return [seed]
+    return [int(s.generate_state(1)[0]) for s in np.random.SeedSequence(seed).spawn(n)]
+
+
+def initial_condition(scenario: Scenario, aircraft, base_dir: Path) -> tuple:
+    """(x0, u0, trim dict, warnings) of a scenario's initial section."""
+    from ..model.signals import INPUT_NAMES, STATE_NAMES
+
+    initial = scenario.initial
+    if initial.trim is not None:
+        from ..analysis.trim import trim
+
+        result = trim(aircraft, initial.trim.condition())
+        return result.x.copy(), result.u.copy(), result.to_dict(), list(result.warnings)
+    if initial.trim_file is not None:
+        from ..formats.trim_file import read_trim
+
+        point = read_trim(base_dir / initial.trim_file)
+        info = {
+            "state": dict(zip(STATE_NAMES, point.x)),
+            "inputs": dict(zip(INPUT_NAMES, point.u)),
+            "condition": point.condition or {},
+            "file": point.path,
+        }
+        return np.asarray(point.x, float), np.asarray(point.u, float), info, point.warnings
+    x = np.zeros(12)
+    x[0] = 45.0
+    u = np.array([0.0, 0.0, 0.0, 0.0, 1800.0, 20.0])
+    for name, value in (initial.state or {}).items():
+        x[STATE_NAMES.index(name)] = value
+    for name, value in (initial.inputs or {}).items():
+        u[INPUT_NAMES.index(name)] = value
+    info = {
+        "state": dict(zip(STATE_NAMES, x.tolist())),
+        "inputs": dict(zip(INPUT_NAMES, u.tolist())),
+        "condition": {"kind": "explicit state"},
+    }
+    return x, u, info, []
+
+
+def prepare_members(scenario: Scenario, aircraft, base_dir: Path, source: str = "") -> list[Member]:
+    scenarios, _ = member_scenarios(scenario)
+    seeds = member_seeds(scenario.seed, len(scenarios))
+    trims: dict[str, tuple] = {}
+    encoded: dict[str, object] = {}
+    members = []
+    for member_scenario, seed in zip(scenarios, seeds):
+        key = member_scenario.initial.model_dump_json()
+        if key not in trims:
+            trims[key] = initial_condition(member_scenario, aircraft, base_dir)
+        x0, u0, trim_info, warnings = trims[key]
+        inputs_key = member_scenario.inputs.model_dump_json()
+        if inputs_key not in encoded:
+            encoded[inputs_key] = encode_inputs(member_scenario.inputs, base_dir, source)
+        inputs = encoded[inputs_key]
+        wind = np.zeros(3)
+        if member_scenario.wind.constant is not None:
+            c = member_scenario.wind.constant
+            wind = constant_wind_vector(c.speed, c.from_deg, c.vertical)
+        members.append(
+            Member(
+                member_scenario,
+                x0,
+                u0,
+                trim_info,
+                inputs.pieces,
+                inputs.table_time,
+                inputs.table_value,
+                wind,
+                seed,
+                list(warnings),
+            )
+        )
+    shapes = {m.pieces.shape for m in members}
+    tables = {(m.table_time.tobytes(), m.table_value.tobytes()) for m in members}
+    if len(shapes) > 1 or len(tables) > 1:
+        raise UsageError("ensemble members must share the structure of their inputs and tables")
+    return members
+
+
+def stop_conditions(scenario: Scenario, aircraft) -> list[StopCondition]:
+    """Model-validity guards of the aircraft, then the scenario's own stop conditions."""
+    env = aircraft.envelope
+    below, above, absolute = kernel.STOP_BELOW, kernel.STOP_ABOVE, kernel.STOP_ABS_ABOVE
+    deg = math.degrees
+    rows = [
+        StopCondition(
+            0, below, env.airspeed_guard[0], f"airspeed V below {env.airspeed_guard[0]:g} m/s", True
+        ),
+        StopCondition(
+            0, above, env.airspeed_guard[1], f"airspeed V above {env.airspeed_guard[1]:g} m/s", True
+        ),
+        StopCondition(
+            1,
+            below,
+            env.alpha_guard[0],
+            f"angle of attack below {deg(env.alpha_guard[0]):.3g}°",
+            True,
+        ),
+        StopCondition(
+            1,
+            above,
+            env.alpha_guard[1],
+            f"angle of attack above {deg(env.alpha_guard[1]):.3g}° (no stall model)",
+            True,
+        ),
+        StopCondition(
+            7, absolute, THETA_GUARD, "|theta| above 85° (Euler-angle singularity at 90°)", True
+        ),
+        StopCondition(
+            11,
+            above,
+            env.altitude_max,
+            f"altitude above {env.altitude_max:g} m (troposphere model)",
+            True,
+        ),
+    ]
+    s = scenario.stop
+    if s.altitude_below is not None:
+        rows.append(
+            StopCondition(
+                11, below, s.altitude_below, f"altitude H below {s.altitude_below:g} m", False
+            )
+        )
+    if s.altitude_above is not None:
+        rows.append(
+            StopCondition(
+                11, above, s.altitude_above, f"altitude H above {s.altitude_above:g} m", False
+            )
+        )
+    if s.airspeed_outside is not None:
+        low, high = s.airspeed_outside
+        rows.append(StopCondition(0, below, low, f"airspeed V below {low:g} m/s", False))
+        rows.append(StopCondition(0, above, high, f"airspeed V above {high:g} m/s", False))
+    if s.theta_abs_above_deg is not None:
+        rows.append(
+            StopCondition(
+                7,
+                absolute,
+                math.radians(s.theta_abs_above_deg),
+                f"|theta| above {s.theta_abs_above_deg:g}°",
+                False,
+            )
+        )
+    if s.phi_abs_above_deg is not None:
+        rows.append(
+            StopCondition(
+                8,
+                absolute,
+                math.radians(s.phi_abs_above_deg),
+                f"|phi| above {s.phi_abs_above_deg:g}°",
+                False,
+            )
+        )
+    return rows
+
+
+# --- the run ---------------------------------------------------------------------------------
+
+
+class _Run:
+    """Arrays of one run and the two ways of integrating them."""
+
+    def __init__(self, scenario: Scenario, aircraft, members: list[Member]):
+        self.scenario, self.aircraft, self.members = scenario, aircraft, members
+        t = scenario.time
+        self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
+        self.n_records = self.n_steps // self.every + 1
+        self.linear = scenario.model == "linear"
+        groups = [g for g in RECORD_GROUPS if g in scenario.record]
+        if self.linear:
+            groups = [g for g in groups if g != "outputs"]  # undefined for the linear model
+        self.groups = groups
+        self.rec_cols = np.array(
+            [_GROUP_OFFSET[g] + j for g in groups for j in range(len(GROUP_SIGNALS[g]))],
+            dtype=np.int64,
+        )
+        n = len(members)
+        self.Y = np.array([m.x0 for m in members])
+        self.X0 = self.Y.copy()
+        self.U0 = np.array([m.u0 for m in members])
+        self.pieces = np.ascontiguousarray(np.array([m.pieces for m in members]))
+        self.table_time = members[0].table_time
+        self.table_value = members[0].table_value
+        self.wind = np.array([m.wind for m in members])
+        self.lin = self._linear_models() if self.linear else np.zeros((n, 12, 25))
+        method = (
+            0
+            if scenario.integrator.method in ADAPTIVE
+            else kernel.METHODS[scenario.integrator.method]
+        )
+        has_wind = int(np.any(self.wind != 0.0))
+        self.cfg = np.array([int(self.linear), method, self.every, has_wind], dtype=np.int64)
+        self.stops = stop_conditions(scenario, aircraft)
+        self.stop_table = np.array(
+            [[s.state, s.kind, s.limit, i + 2] for i, s in enumerate(self.stops)], dtype=float
+        ).reshape(-1, 4)
+        self.status = np.zeros((n, 3), dtype=np.int64)
+        self.history = np.zeros((n, 3, self.Y.shape[1]))
+        self.records = np.full((n, self.n_records, len(self.rec_cols)), np.nan)
+        self.steps_done = 0
+
+    def _linear_models(self) -> np.ndarray:
+        from ..analysis.linearize import linearize
+
+        lin = np.zeros((len(self.members), 12, 25))
+        cache: dict[bytes, np.ndarray] = {}
+        for i, m in enumerate(self.members):
+            key = m.x0.tobytes() + m.u0.tobytes()
+            if key not in cache:
+                model = linearize(self.aircraft, m.x0, m.u0)
+                block = np.zeros((12, 25))
+                block[:, 0] = self.aircraft.derivatives(m.x0, m.u0)
+                block[:, 1:13] = model.A
+                block[:, 13:25] = model.B
+                cache[key] = block
+            lin[i] = cache[key]
+        return lin
+
+    def integrate_fixed(self, progress) -> None:
+        prm, table = self.aircraft._prm, self.aircraft._table
+        args = (
+            self.cfg,
+            prm,
+            table,
+            self.X0,
+            self.U0,
+            self.pieces,
+            self.table_time,
+            self.table_value,
+            self.wind,
+            self.lin,
+        )
+        kernel.record_initial(self.Y, *args, self.rec_cols, self.records)
+        chunk = max(1, min(self.n_steps, 200_000 // max(1, len(self.members))))
+        k = 0
+        while k < self.n_steps:
+            k_end = min(self.n_steps, k + chunk)
+            kernel.run_chunk(
+                k,
+                k_end,
+                self.h,
+                self.Y,
+                *args,
+                self.stop_table,
+                self.status,
+                self.history,
+                self.rec_cols,
+                self.records,
+            )
+            k = k_end
+            self.steps_done = k
+            if progress is not None:
+                progress(k / self.n_steps)
+            if np.all(self.status[:, 0] != 0):
+                break
+
+    def integrate_adaptive(self, progress) -> None:
+        from scipy.integrate import solve_ivp
+
+        prm, table = self.aircraft._prm, self.aircraft._table
+        times = np.arange(self.n_records) * self.every * self.h
+        sig = np.empty(kernel.N_SIGNALS)
+        for i, _m in enumerate(self.members):
+            args = (
+                self.cfg,
+                prm,
+                table,
+                self.X0[i],
+                self.U0[i],
+                self.pieces[i],
+                self.table_time,
+                self.table_value,
+                self.wind[i],
+                self.lin[i],
+            )
+
+            def rhs(t, y, args=args):
+                return kernel.derivative_one(t, y, *args)
+
+            events = [_event(s) for s in self.stops]
+            solution = solve_ivp(
+                rhs,
+                (0.0, times[-1]),
+                self.Y[i].copy(),
+                t_eval=times,
+                method=self.scenario.integrator.method.upper()
+                if self.scenario.integrator.method != "lsoda"
+                else "LSODA",
+                rtol=self.scenario.integrator.rtol,
+                atol=self.scenario.integrator.atol,
+                events=events,
+            )
+            for row, t in enumerate(solution.t):
+                kernel.signal_vector(t, solution.y[:, row], *args, sig)
+                self.records[i, row] = sig[self.rec_cols]
+            self.Y[i] = solution.y[:, -1]
+            stopped = [j for j, ev in enumerate(solution.t_events) if len(ev)]
+            if stopped:
+                j = stopped[0]
+                self.status[i, 0] = j + 2
+                self.status[i, 1] = round(solution.t_events[j][0] / self.h)
+            elif solution.status != 0 or not np.all(np.isfinite(solution.y)):
+                self.status[i, 0] = kernel.NOT_FINITE
+                self.status[i, 1] = round(solution.t[-1] / self.h)
+            if progress is not None:
+                progress((i + 1) / len(self.members))
+        self.steps_done = self.n_steps
+
+    # --- results -----------------------------------------------------------------------------
+
+    def _reason(self, code: int) -> tuple[str, bool]:
+        if code == kernel.NOT_FINITE:
+            return "a state became infinite or NaN", True
+        stop = self.stops[code - 2]
+        return stop.message, stop.guard
+
+    def results(
+        self,
+        *,
+        scenario_text: str,
+        scenario_file: str,
+        wall_time: float,
+        integration_time: float,
+        interrupted: bool,
+    ):
+        from .results import Results
+
+        n = len(self.members)
+        member_reasons, member_times, guard_stop = [], [], False
+        for i in range(n):
+            code, step = int(self.status[i, 0]), int(self.status[i, 1])
+            if code == 0:
+                member_reasons.append("interrupted" if interrupted else "completed")
+                member_times.append(self.steps_done * self.h)
+                continue
+            message, guard = self._reason(code)
+            guard_stop |= guard
+            kind = "model validity" if guard else "stop condition"
+            member_reasons.append(f"{kind}: {message} at t = {step * self.h:.6g} s")
+            member_times.append(step * self.h)
+        records = self.records
+        time = np.arange(self.n_records) * self.every * self.h
+        if n == 1:
+            # a single run ends at its last recorded sample
+            last = int(
+                min(self.status[0, 1] if self.status[0, 0] else self.steps_done, self.n_steps)
+                // self.every
+            )
+            records, time = records[:, : last + 1], time[: last + 1]
+            stop_reason = member_reasons[0]
+        else:
+            stopped = [r for r in member_reasons if r not in ("completed", "interrupted")]
+            stop_reason = "interrupted" if interrupted else "completed"
+            if stopped:
+                stop_reason = f"{len(stopped)} of {n} members stopped early; first: {stopped[0]}"
+        groups, units, descriptions = {}, {}, {}
+        column = 0
+        for group in self.groups:
+            groups[group], units[group], descriptions[group] = {}, {}, {}
+            for signal in GROUP_SIGNALS[group]:
+                data = records[:, :, column]
+                groups[group][signal.name] = data[0].copy() if n == 1 else data.copy()
+                units[group][signal.name] = signal.units
+                descriptions[group][signal.name] = signal.description
+                column += 1
+        scenario = self.scenario
+        import hashlib
+
+        metadata = {
+            "fdc_version": __version__,
+            "scenario_file": scenario_file,
+            "scenario_text": scenario_text or scenario.model_dump_json(indent=2),
+            "scenario_sha256": hashlib.sha256(
+                (scenario_text or scenario.model_dump_json()).encode()
+            ).hexdigest(),
+            "aircraft": self.aircraft.name,
+            "aircraft_file": self.aircraft.file or "",
+            "aircraft_sha256": self.aircraft.file_sha256 or "",
+            "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "seed": scenario.seed,
+            "model": scenario.model,
+            "integrator": scenario.integrator.method,
+            "step": self.h,
+            "output_interval": self.every * self.h,
+            "duration": scenario.time.duration,
+            "simulated_time": float(max(member_times)),
+            "steps": round(max(member_times) / self.h),
+            "member_steps": round(sum(member_times) / self.h),
+            "wall_time": wall_time,
+            "integration_time": integration_time,
+            "complete": not (guard_stop or interrupted),
+            "stop_reason": stop_reason,
+            "warnings": json.dumps(sorted({w for m in self.members for w in m.warnings})),
+        }
+        if n > 1:
+            metadata["member_stop_reason"] = member_reasons
+            metadata["member_stop_time"] = np.array(member_times)
+            metadata["member_seed"] = np.array([m.seed for m in self.members], dtype=np.int64)
+        return Results(
+            time=time,
+            members=None if n == 1 else n,
+            groups=groups,
+            units=units,
+            descriptions=descriptions,
+            trim=self.members[0].trim,
+            metadata=metadata,
+        )
+
+
+def _event(stop: StopCondition):
+    """A terminal solve_ivp event for a stop condition (zero crossing of the bound)."""
+
+    def crossing(t, y):
+        value = y[stop.state]
+        if stop.kind == kernel.STOP_ABS_ABOVE:
+            return stop.limit - abs(value)
+        return value - stop.limit if stop.kind == kernel.STOP_BELOW else stop.limit - value
+
+    crossing.terminal = True
+    crossing.direction = -1
+    return crossing

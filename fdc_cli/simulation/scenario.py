@@ -1,0 +1,280 @@
+"""The scenario: what to simulate. A validated pydantic model, independent of any file.
+
+Scenario files (YAML or TOML, fdc_cli.formats.scenario_file) are this model written out; every
+field below is documented in the JSON Schema printed by `fdc schema` and in
+docs/scenario-file.md. SI units and radians, except where a field name says otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from ..model.signals import INPUT_NAMES, STATE_NAMES
+from .pilot_inputs import InputsSection
+
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
+NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+def _one_of(model, names: tuple[str, ...], what: str, required: bool = False):
+    given = [n for n in names if getattr(model, n) is not None]
+    if len(given) > 1:
+        raise ValueError(f"give at most one of {', '.join(names)} for {what} (got {given})")
+    if required and not given:
+        raise ValueError(f"give one of {', '.join(names)} for {what}")
+    return given[0] if given else None
+
+
+class TrimSpec(Strict):
+    """A steady flight condition, trimmed before the run (the options of `fdc trim`)."""
+
+    speed: Positive = Field(45.0, description="airspeed [m/s] of type speed_type")
+    speed_type: Literal["true", "indicated", "calibrated", "equivalent"] = Field(
+        "true", description="which airspeed `speed` is"
+    )
+    altitude: Number = Field(0.0, description="altitude H [m]")
+    heading_deg: Number = Field(0.0, description="heading psi [deg]")
+    flaps_deg: Number = Field(0.0, description="flap deflection [deg]")
+    rpm: Positive = Field(1800.0, description="engine speed n [rpm]")
+    gamma_deg: Number | None = Field(None, description="flight-path angle [deg] (pz solved)")
+    climb_rate: Number | None = Field(None, description="rate of climb [m/s] (pz solved)")
+    pz: Positive | None = Field(None, description="manifold pressure [inHg] (gamma solved)")
+    turn_rate_deg_s: Number | None = Field(None, description="coordinated turn rate [deg/s]")
+    radius: Number | None = Field(None, description="coordinated turn radius [m]")
+    bank_deg: Number | None = Field(None, description="bank angle [deg]")
+    pull_up_deg_s: Number = Field(0.0, description="pull-up pitch rate [deg/s]")
+    roll_rate_deg_s: Number = Field(0.0, description="steady roll rate [deg/s]")
+    roll_axis: Literal["stability", "body"] = Field("stability", description="roll axis")
+
+    @model_validator(mode="after")
+    def _check(self):
+        _one_of(self, ("gamma_deg", "climb_rate", "pz"), "the vertical condition")
+        _one_of(self, ("turn_rate_deg_s", "radius"), "the turn")
+        return self
+
+    def condition(self):
+        """The trim library's TrimCondition (SI, rad)."""
+        from ..analysis.trim import TrimCondition
+
+        def rad(value):
+            return None if value is None else math.radians(value)
+
+        return TrimCondition(
+            speed=self.speed, altitude=self.altitude, speed_type=self.speed_type,
+            heading=math.radians(self.heading_deg), flaps=math.radians(self.flaps_deg),
+            rpm=self.rpm, gamma=rad(self.gamma_deg), climb_rate=self.climb_rate, pz=self.pz,
+            turn_rate=rad(self.turn_rate_deg_s), radius=self.radius, bank=rad(self.bank_deg),
+            pitch_rate=math.radians(self.pull_up_deg_s),
+            roll_rate=math.radians(self.roll_rate_deg_s), roll_axis=self.roll_axis,
+        )  # fmt: skip
+
+
+class InitialSection(Strict):
+    """The initial condition: an inline trim, a trim file, or an explicit state and inputs."""
+
+    trim: TrimSpec | None = Field(None, description="trim this condition first")
+    trim_file: str | None = Field(
+        None,
+        description="a trim file written by `fdc trim -o` (or an FDC .tri file), "
+        "relative to the scenario file",
+    )
+    state: dict[str, Number] | None = Field(
+        None,
+        description="explicit state by canonical name (SI, rad); missing names are 0, "
+        "V defaults to 45 m/s",
+    )
+    inputs: dict[str, Number] | None = Field(
+        None,
+        description="explicit inputs by canonical name (rad, rpm, inHg) with state; "
+        "defaults n = 1800, pz = 20, others 0",
+    )
+
+    @model_validator(mode="after")
+    def _check(self):
+        kind = _one_of(self, ("trim", "trim_file", "state"), "the initial condition")
+        if self.inputs is not None and kind != "state":
+            raise ValueError("inputs go with an explicit state")
+        for names, given, what in (
+            (STATE_NAMES, self.state, "state"),
+            (INPUT_NAMES, self.inputs, "inputs"),
+        ):
+            unknown = sorted(set(given or {}) - set(names))
+            if unknown:
+                raise ValueError(f"unknown {what} names {unknown} (allowed: {', '.join(names)})")
+        if self.state is not None and self.state.get("V", 45.0) <= 0:
+            raise ValueError("the initial airspeed V must be positive")
+        return self
+
+
+class TimeSection(Strict):
+    duration: Positive = Field(description="simulated time [s]")
+    step: Positive = Field(0.01, description="integration step [s] (fixed-step integrators)")
+    output_interval: Positive | None = Field(
+        None,
+        description="recording interval [s], a whole multiple of step (default: "
+        "the step, or 0.1 s when that is a whole multiple)",
+    )
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.step > self.duration:
+            raise ValueError("the step must not exceed the duration")
+        if not _whole_multiple(self.duration, self.step):
+            raise ValueError(
+                f"duration {self.duration:g} s is not a whole number of steps of {self.step:g} s"
+            )
+        if self.output_interval is not None and not (
+            _whole_multiple(self.output_interval, self.step)
+            and self.output_interval <= self.duration
+        ):
+            raise ValueError(
+                f"output_interval {self.output_interval:g} s must be a whole multiple of the "
+                f"step {self.step:g} s and not longer than the duration"
+            )
+        return self
+
+    @property
+    def steps(self) -> int:
+        return round(self.duration / self.step)
+
+    @property
+    def record_every(self) -> int:
+        """Steps between recorded samples."""
+        interval = self.output_interval
+        if interval is None:
+            interval = (
+                0.1 if _whole_multiple(0.1, self.step) and self.duration >= 0.1 else self.step
+            )
+        every = round(interval / self.step)
+        while self.steps % every:  # keep the final time on the recording grid
+            every -= 1
+        return every
+
+
+def _whole_multiple(value: float, unit: float) -> bool:
+    n = round(value / unit)
+    return n >= 1 and abs(n * unit - value) <= 1e-9 * max(value, 1.0)
+
+
+FIXED_STEP = ("rk4", "euler", "ab2", "ab3")
+ADAPTIVE = ("rk45", "dop853", "lsoda")
+
+
+class IntegratorSection(Strict):
+    method: Literal["rk4", "euler", "ab2", "ab3", "rk45", "dop853", "lsoda"] = Field(
+        "rk4",
+        description="rk4 (default), euler, ab2/ab3 (Adams-Bashforth; fixed step), or "
+        "scipy's adaptive rk45, dop853, lsoda",
+    )
+    rtol: Positive = Field(1e-8, description="relative tolerance (adaptive methods)")
+    atol: Positive = Field(1e-10, description="absolute tolerance (adaptive methods)")
+
+
+class ConstantWind(Strict):
+    """A constant, uniform wind, given as meteorologists do: where it blows from."""
+
+    speed: NonNegative = Field(description="horizontal wind speed [m/s]")
+    from_deg: Number = Field(
+        description="direction the wind blows FROM [deg], clockwise from north (270 = westerly)"
+    )
+    vertical: Number = Field(0.0, description="vertical wind [m/s], positive UP")
+
+
+class WindSection(Strict):
+    constant: ConstantWind | None = Field(None, description="constant, uniform wind")
+
+
+class StopSection(Strict):
+    """Conditions that end a run early; each is recorded as the stop reason."""
+
+    altitude_below: Number | None = Field(None, description="stop when H falls below [m]")
+    altitude_above: Number | None = Field(None, description="stop when H rises above [m]")
+    airspeed_outside: tuple[Number, Number] | None = Field(
+        None, description="stop when V leaves [low, high] [m/s]"
+    )
+    theta_abs_above_deg: Positive | None = Field(
+        None, description="stop when |theta| exceeds [deg]"
+    )
+    phi_abs_above_deg: Positive | None = Field(None, description="stop when |phi| exceeds [deg]")
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.airspeed_outside and self.airspeed_outside[0] >= self.airspeed_outside[1]:
+            raise ValueError("airspeed_outside: the lower limit must be below the upper limit")
+        return self
+
+
+RECORD_GROUPS = ("states", "inputs", "wind", "derivatives", "outputs")
+
+
+class Distribution(Strict):
+    """Per-member values of one scenario field: a list, or a random distribution."""
+
+    path: str = Field(
+        description="scenario field, as for --set (e.g. initial.trim.speed, "
+        "inputs.deltae[0].amplitude_deg)"
+    )
+    values: list[Number] | None = Field(None, description="one value per member")
+    normal: tuple[Number, NonNegative] | None = Field(
+        None, description="[mean, standard deviation]"
+    )
+    uniform: tuple[Number, Number] | None = Field(None, description="[low, high]")
+
+    @model_validator(mode="after")
+    def _check(self):
+        _one_of(self, ("values", "normal", "uniform"), f"the variation of {self.path}", True)
+        if self.uniform and self.uniform[0] > self.uniform[1]:
+            raise ValueError("uniform: low must not exceed high")
+        return self
+
+
+class EnsembleSection(Strict):
+    members: Annotated[int, Field(strict=True, ge=1, le=1_000_000)] = Field(
+        description="number of members run together"
+    )
+    vary: list[Distribution] = Field(default_factory=list, description="per-member variations")
+
+    @model_validator(mode="after")
+    def _check(self):
+        for item in self.vary:
+            if item.values is not None and len(item.values) != self.members:
+                raise ValueError(
+                    f"vary {item.path}: {len(item.values)} values for {self.members} members"
+                )
+        return self
+
+
+class Scenario(Strict):
+    """A simulation scenario."""
+
+    description: str = Field("", description="what the scenario shows")
+    aircraft: str = Field(
+        "beaver", description="aircraft data file (relative to the scenario file) or a bundled name"
+    )
+    initial: InitialSection = Field(
+        default_factory=lambda: InitialSection(trim=TrimSpec()),
+        description="initial condition (default: level trim at 45 m/s, H = 0)",
+    )
+    time: TimeSection
+    integrator: IntegratorSection = Field(default_factory=IntegratorSection)
+    model: Literal["nonlinear", "linear"] = Field(
+        "nonlinear", description="nonlinear model, or the linear model about the initial trim"
+    )
+    inputs: InputsSection = Field(
+        default_factory=InputsSection, description="pilot inputs added to the trim values"
+    )
+    wind: WindSection = Field(default_factory=WindSection)
+    stop: StopSection = Field(default_factory=StopSection)
+    record: list[Literal["states", "inputs", "wind", "derivatives", "outputs"]] = Field(
+        default_factory=lambda: list(RECORD_GROUPS), description="signal groups to record"
+    )
+    seed: Annotated[int, Field(strict=True, ge=0)] = Field(0, description="random seed")
+    ensemble: EnsembleSection | None = Field(None, description="run N members at once")

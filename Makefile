@@ -22,6 +22,7 @@ lint: install
 	$(BIN)/ruff format --check fdc_cli tests bench
 
 bench: install
+	$(BIN)/python -m pip install --quiet -e ".[test,bench]"
 	$(BIN)/python bench/bench.py
 
 demo: install

@@ -41,7 +41,7 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     # Atmosphere, air data, engine.
     g, T, ps, rho, mu = atmosphere(H)
-    a, M, qdyn, qc, Ve, Vc, Tt, Re, Rc = air_data(V, rho, ps, T, mu, cbar)
+    qdyn = 0.5 * rho * V * V
     P, dpt = engine(u[4], u[5], rho, V, prm[P_ENGINE:P_TERMS])
 
     # Force and moment coefficients from the generic term model.
@@ -80,7 +80,7 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     # Translational equations in airspeed, angle of attack and sideslip.
     Vdot = (Fx * ca * cb + Fy * sb + Fz * sa * cb) / m
-    alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - np.tan(beta) * (p * ca + r * sa)
+    alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - sb / cb * (p * ca + r * sa)
     betadot0 = (-Fx * ca * sb + Fy * cb - Fz * sa * sb) / (m * V) + p * sa - r * ca
     # Implicit CY_betadot term moved to the left-hand side (spec 02 §2.4).
     betadot = betadot0 / (1.0 - rho * b * S * CYbetadot * cb / (4.0 * m))
@@ -114,6 +114,8 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     if out.shape[0] == 0:
         return
+
+    a, M, qdyn, qc, Ve, Vc, Tt, Re, Rc = air_data(V, rho, ps, T, mu, cbar)
 
     mg0 = m * G0
     ratio = Hdot / V

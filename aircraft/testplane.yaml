@@ -89,5 +89,9 @@ propulsion:
 envelope:
   airspeed_valid: [30.0, 60.0]
 limits:
+  deltae_deg: [-25.0, 20.0]
+  deltaa_deg: [-20.0, 20.0]
+  deltar_deg: [-25.0, 25.0]
+  deltaf_deg: [0.0, 30.0]
   n_rpm: [1200.0, 2700.0]
   pz_inHg: [10.0, 30.0]

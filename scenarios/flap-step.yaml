@@ -10,4 +10,4 @@ inputs:
   deltaf:
     - {type: rate_limited_step, start: 2, amplitude_deg: 5, rate_deg_s: 1}
 # With 10° at 2°/s and the elevator fixed, the nose-up moment slows the Beaver below its
-# valid envelope: fdc stops the run at the angle-of-attack guard (exit status 4).
+# valid envelope and departs: fdc stops the run at a model-validity guard (exit status 4).

@@ -228,23 +228,28 @@ def _disambiguate(found: list[Mode]) -> None:
 
 
 def _pbh_rank(A: np.ndarray, M: np.ndarray, stack: str) -> int:
-    """n minus the number of uncontrollable (unobservable) modes by the PBH test."""
-    n = A.shape[0]
+    """Dimension of the controllable (stack 'h': M = B) or observable (stack 'v': M = C)
+    subspace, by an orthogonal Krylov staircase: robust where A has repeated eigenvalues or
+    Jordan blocks (a PBH count of eigen-directions is not)."""
     if M.size == 0:
         return 0
-    lam = np.linalg.eigvals(A)
-    scale = max(1.0, float(np.max(np.abs(A))), float(np.max(np.abs(M))))
-    distinct: list[complex] = []
-    for v in lam:
-        if all(abs(v - d) > 1e-8 * scale for d in distinct):
-            distinct.append(complex(v))
-    missing = 0
-    for v in distinct:
-        shifted = A - v * np.eye(n)
-        test = np.hstack([shifted, M]) if stack == "h" else np.vstack([shifted, M])
-        s = np.linalg.svd(test, compute_uv=False)
-        missing += n - int(np.sum(s > 1e-10 * scale))
-    return n - missing
+    if stack == "v":
+        A, M = A.T, M.T
+    n = A.shape[0]
+    scale = max(1.0, float(np.linalg.norm(A, 2)))
+    tolerance = 1e-10 * scale * max(1.0, float(np.linalg.norm(M, 2)))
+    basis = np.zeros((n, 0))
+    new = M.astype(float)
+    while basis.shape[1] < n:
+        for _ in range(2):  # orthogonalise twice against the basis found so far
+            new = new - basis @ (basis.T @ new)
+        u, s, _ = np.linalg.svd(new, full_matrices=False)
+        directions = u[:, s > tolerance]
+        if directions.shape[1] == 0:
+            break
+        basis = np.hstack([basis, directions])
+        new = A @ directions
+    return int(basis.shape[1])
 
 
 def analyse(model, controls_only: bool = True) -> ModalAnalysis:

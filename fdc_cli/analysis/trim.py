@@ -248,7 +248,8 @@ def climb_pitch(alpha, beta, phi, gamma):
     a = np.cos(alpha) * np.cos(beta)
     b = np.sin(phi) * np.sin(beta) + np.cos(phi) * np.sin(alpha) * np.cos(beta)
     sg = np.sin(gamma)
-    return np.arctan((a * b + sg * np.sqrt(a**2 - sg**2 + b**2)) / (a**2 - sg**2))
+    # arctan2 keeps θ on the right branch when sin γ exceeds cos α cos β (steep paths)
+    return np.arctan2(a * b + sg * np.sqrt(a**2 - sg**2 + b**2), a**2 - sg**2)
 
 
 class _Problem:
@@ -575,6 +576,12 @@ def _finish(aircraft, problem: _Problem, z, method, tolerance, evaluations) -> T
         warnings.append(
             f"airspeed {V:.4g} m/s is outside the model's valid range "
             f"{low:g}–{high:g} m/s (true airspeed); results are extrapolated"
+        )
+    power = aircraft.outputs(x, u)["P"]
+    if power < 0:
+        warnings.append(
+            f"the engine delivers negative power (P = {power:.3g} kW: the propeller is "
+            "windmilling at this manifold pressure)"
         )
     return TrimResult(
         condition=c,

@@ -18,6 +18,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from ..errors import InputFileError, Problem
 from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
 from ..model.aircraft import Aircraft, Envelope, Term
+from ..model.constants import RHO0, TROPOPAUSE
 from ..model.inertia import inertia_tensor
 from ..model.propulsion import ENGINE_PARAMETERS
 from .documents import Document, problems_from_pydantic, read_document
@@ -189,32 +190,52 @@ class EnvelopeSpec(_Strict):
     alpha_guard_deg: Range = Field(
         (-15.0, 30.0), description="a simulation stops outside this angle-of-attack band [deg]"
     )
-    altitude_max: Positive = Field(11000.0, description="upper altitude of the atmosphere [m]")
+    beta_guard_deg: Range = Field(
+        (-30.0, 30.0), description="a simulation stops outside this sideslip band [deg]"
+    )
+    altitude_max: Positive = Field(
+        TROPOPAUSE,
+        le=TROPOPAUSE,
+        description="upper altitude [m]; the atmosphere is a troposphere model (≤ 11 000 m)",
+    )
 
     @model_validator(mode="after")
     def _check(self):
         _ordered(self.airspeed_valid, "airspeed_valid")
         _ordered(self.airspeed_guard, "airspeed_guard")
-        _ordered(self.alpha_guard_deg, "alpha_guard_deg")
+        for name in ("alpha_guard_deg", "beta_guard_deg"):
+            low, high = _ordered(getattr(self, name), name)
+            if low < -90.0 or high > 90.0:
+                raise ValueError(f"{name}: the band must lie within ±90°")
         if self.airspeed_guard[0] <= 0:
             raise ValueError("airspeed_guard: the lower limit must be positive")
+        valid, guard = self.airspeed_valid, self.airspeed_guard
+        if not (guard[0] <= valid[0] and valid[1] <= guard[1]):
+            raise ValueError(
+                "airspeed_valid must lie inside airspeed_guard (simulations would stop inside "
+                "the valid band)"
+            )
         return self
 
 
 class Limits(_Strict):
-    """Control limits (assumed for the Beaver; not from LR-556)."""
+    """Control limits [low, high]: trims that need more fail. Every aircraft states its own."""
 
-    deltae_deg: Range = (-25.0, 20.0)
-    deltaa_deg: Range = (-20.0, 20.0)
-    deltar_deg: Range = (-25.0, 25.0)
-    deltaf_deg: Range = (0.0, 40.0)
-    n_rpm: Range = (1500.0, 2300.0)
-    pz_inHg: Range = (10.0, 36.5)
+    deltae_deg: Range = Field(description="elevator [deg]")
+    deltaa_deg: Range = Field(description="ailerons [deg]")
+    deltar_deg: Range = Field(description="rudder [deg]")
+    deltaf_deg: Range = Field(description="flaps [deg]")
+    n_rpm: Range = Field(description="engine speed [rpm]")
+    pz_inHg: Range = Field(description="manifold pressure [inch Hg]")
 
     @model_validator(mode="after")
     def _check(self):
         for name in type(self).model_fields:
-            _ordered(getattr(self, name), name)
+            low, high = _ordered(getattr(self, name), name)
+            if name.endswith("_deg") and (low < -90.0 or high > 90.0):
+                raise ValueError(f"{name}: deflections must lie within ±90°")
+            if not name.endswith("_deg") and low <= 0:
+                raise ValueError(f"{name}: the lower limit must be positive")
         return self
 
     def si(self) -> dict[str, tuple[float, float]]:
@@ -239,11 +260,12 @@ class AircraftFile(_Strict):
     mass_properties: MassProperties
     aerodynamics: Aerodynamics
     propulsion: Propulsion
-    envelope: EnvelopeSpec = Field(default_factory=EnvelopeSpec)
-    limits: Limits = Field(default_factory=Limits)
+    envelope: EnvelopeSpec
+    limits: Limits
 
     @model_validator(mode="after")
     def _betadot_only_in_cy(self):
+        constant = 0.0
         for coefficient, name, term in self.iter_terms():
             power = term.powers.get(VARIABLE_NAMES[BETADOT], 0)
             if power and (coefficient != "CY" or power != 1):
@@ -251,6 +273,17 @@ class AircraftFile(_Strict):
                     f"term {coefficient}.{name}: betadot_b2V may appear only in CY and only "
                     "to the first power (the model solves it implicitly)"
                 )
+            if power and len(term.powers) == 1:
+                constant += term.value
+        # the implicit sideslip equation divides by 1 - rho b S CY_betadot / 4m (spec 02 §2.4)
+        g, m = self.geometry, self.mass_properties
+        divisor = 1.0 - RHO0 * g.span * g.wing_area * constant / (4.0 * m.mass)
+        if divisor < 0.5:
+            raise ValueError(
+                f"CY_betadot = {constant:g} is not physical: the sideslip-rate equation's "
+                f"divisor 1 - rho b S CY_betadot / 4m would be {divisor:.3g} at sea level "
+                "(expect a small negative CY_betadot)"
+            )
         return self
 
     def iter_terms(self):
@@ -276,6 +309,7 @@ class AircraftFile(_Strict):
                 airspeed_valid=env.airspeed_valid,
                 airspeed_guard=env.airspeed_guard,
                 alpha_guard=tuple(math.radians(a) for a in env.alpha_guard_deg),
+                beta_guard=tuple(math.radians(b) for b in env.beta_guard_deg),
                 altitude_max=env.altitude_max,
                 input_limits=self.limits.si(),
             ),

@@ -7,6 +7,7 @@ errors become one `Problem` per error: file, line, dotted field path, and what i
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -81,9 +82,20 @@ def _parse_toml(path: Path, text: str) -> Document:
     return Document(path, data, {}, text)
 
 
+class _Loader(yaml.SafeLoader):
+    """Safe YAML with YAML 1.2 numbers: `1e-3` is a float (YAML 1.1 reads it as text)."""
+
+
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$"),
+    list("-+0123456789"),
+)
+
+
 def _parse_yaml(path: Path, text: str) -> Document:
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
@@ -91,7 +103,7 @@ def _parse_yaml(path: Path, text: str) -> Document:
         raise InputFileError([Problem(str(path), "", f"invalid YAML: {reason}", line)]) from None
     lines: dict[Path_, int] = {}
     problems: list[Problem] = []
-    constructor = yaml.SafeLoader("")
+    constructor = _Loader("")
     try:
         data = _construct(root, (), lines, problems, path, constructor) if root else {}
     except yaml.YAMLError as exc:  # e.g. an invalid timestamp or a bad tag

@@ -17,6 +17,12 @@ from ..errors import InputFileError, Problem
 from ..model.propulsion import BEAVER_ENGINE
 from .aircraft_file import AircraftFile, format_product
 
+#: Assumed control limits of the Beaver (spec 01 §1.4; not in FDC's file, not from LR-556).
+BEAVER_LIMITS = {
+    "deltae_deg": (-25.0, 20.0), "deltaa_deg": (-20.0, 20.0), "deltar_deg": (-25.0, 25.0),
+    "deltaf_deg": (0.0, 40.0), "n_rpm": (1500.0, 2300.0), "pz_inHg": (10.0, 36.5),
+}  # fmt: skip
+
 #: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
 AM_REGRESSOR = (
     "1", "alpha", "alpha^2", "alpha^3", "beta", "beta^2", "beta^3", "pb2V", "qc_V", "rb2V",
@@ -106,6 +112,8 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             },
             "aerodynamics": aero,
             "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
+            "envelope": {},  # fdc's defaults: the Beaver's envelope
+            "limits": BEAVER_LIMITS,
         }
     )
 

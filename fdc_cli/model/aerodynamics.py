@@ -50,6 +50,8 @@ def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.nda
     table = np.zeros((len(terms), TABLE_WIDTH), dtype=np.int64)
     for k, (target, value, powers) in enumerate(terms):
         factors = [(VARIABLE_NAMES.index(name), p) for name, p in powers.items() if p]
+        if powers.get("betadot_b2V", 0) and (target != "CY" or powers["betadot_b2V"] != 1):
+            raise ValueError("betadot_b2V may appear only in CY terms, to the first power")
         if len(factors) > MAX_FACTORS:
             raise ValueError(f"a term may multiply at most {MAX_FACTORS} variables")
         values[k] = value

@@ -36,6 +36,7 @@ class Envelope:
     airspeed_valid: tuple[float, float] = (35.0, 55.0)
     airspeed_guard: tuple[float, float] = (15.0, 90.0)
     alpha_guard: tuple[float, float] = (np.radians(-15.0), np.radians(30.0))
+    beta_guard: tuple[float, float] = (np.radians(-30.0), np.radians(30.0))
     altitude_max: float = 11000.0
     input_limits: Mapping[str, tuple[float, float]] = field(default_factory=dict)
 

@@ -83,7 +83,9 @@ def evaluate(x, u, w, prm, table, xdot, out):
     alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - sb / cb * (p * ca + r * sa)
     betadot0 = (-Fx * ca * sb + Fy * cb - Fz * sa * sb) / (m * V) + p * sa - r * ca
     # Implicit CY_betadot term moved to the left-hand side (spec 02 §2.4).
-    betadot = betadot0 / (1.0 - rho * b * S * CYbetadot * cb / (4.0 * m))
+    divisor = 1.0 - rho * b * S * CYbetadot * cb / (4.0 * m)
+    # a divisor near zero means a non-physical CY_betadot: NaN stops a simulation there
+    betadot = betadot0 / divisor if divisor > 0.2 else np.nan
 
     # Rotational equations with the inertia coefficients.
     rates = (L, Mm, N, p * p, p * q, p * r, q * q, q * r, r * r)

@@ -73,10 +73,20 @@ OUTPUTS = (
     Signal("dpt", "1", "dimensionless total-pressure increase across the propeller"),
     Signal("P", "kW", "engine power"),
     Signal("Ax", "g", "specific force along X (aerodynamic + propulsive), accelerometer at c.g."),
-    Signal("Ay", "g", "specific force along Y (aerodynamic + propulsive), accelerometer at c.g."),
+    Signal(
+        "Ay",
+        "g",
+        "specific force along Y (aerodynamic + propulsive, without the CY_betadot "
+        "term), accelerometer at c.g.",
+    ),
     Signal("Az", "g", "specific force along Z (aerodynamic + propulsive), accelerometer at c.g."),
     Signal("axk", "g", "kinematic acceleration along X relative to the air (all forces) / g0"),
-    Signal("ayk", "g", "kinematic acceleration along Y relative to the air (all forces) / g0"),
+    Signal(
+        "ayk",
+        "g",
+        "kinematic acceleration along Y relative to the air (all forces but the "
+        "CY_betadot term) / g0",
+    ),
     Signal("azk", "g", "kinematic acceleration along Z relative to the air (all forces) / g0"),
     Signal("CX", "1", "aerodynamic force coefficient along X"),
     Signal("CY", "1", "aerodynamic force coefficient along Y (without the CY_betadot term)"),

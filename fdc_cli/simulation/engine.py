@@ -261,6 +261,12 @@ def stop_conditions(scenario: Scenario, aircraft) -> list[StopCondition]:
             True,
         ),
         StopCondition(
+            2, below, env.beta_guard[0], f"sideslip below {deg(env.beta_guard[0]):.3g}°", True
+        ),
+        StopCondition(
+            2, above, env.beta_guard[1], f"sideslip above {deg(env.beta_guard[1]):.3g}°", True
+        ),
+        StopCondition(
             7, absolute, THETA_GUARD, "|theta| above 85° (Euler-angle singularity at 90°)", True
         ),
         StopCondition(

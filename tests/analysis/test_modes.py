@@ -130,3 +130,14 @@ def test_named_from_eigenvectors_not_order():
     P = np.ix_(order, order)
     found = {m.name for m in modes(A[P], [names[i] for i in order])}
     assert found == {"short period", "phugoid"}
+
+
+def test_rank_counts_the_controllable_subspace_of_jordan_blocks():
+    from fdc_cli.analysis.modes import _pbh_rank
+
+    A = np.array([[0.0, 1.0], [0.0, 0.0]])  # a double integrator: one eigen-direction
+    assert _pbh_rank(A, np.zeros((2, 1)), "h") == 0
+    assert _pbh_rank(A, np.array([[0.0], [1.0]]), "h") == 2  # force on the velocity
+    assert _pbh_rank(A, np.array([[1.0], [0.0]]), "h") == 1
+    assert _pbh_rank(A, np.array([[1.0, 0.0]]), "v") == 2  # position measured
+    assert _pbh_rank(A, np.array([[0.0, 1.0]]), "v") == 1

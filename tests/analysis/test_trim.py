@@ -240,3 +240,11 @@ def test_sweep_warm_start_and_failures(beaver):
     assert isinstance(mixed[1], TrimError)
     with pytest.raises(UsageError):
         sweep(beaver, TrimCondition(), "colour", [1.0])
+
+
+def test_windmilling_engine_is_warned(beaver):
+    from fdc_cli.analysis.trim import TrimCondition, trim
+
+    result = trim(beaver, TrimCondition(speed=45, altitude=609.6, pz=12.0))
+    assert result.converged
+    assert any("windmilling" in w for w in result.warnings)

@@ -67,7 +67,7 @@ def test_envelope_exit_writes_incomplete_file_and_exits_4(fdc, tmp_path):
         "inputs.deltaf[0].rate_deg_s=2",
     )
     assert result.code == 4, result.err
-    assert "model validity: angle of attack above 30°" in result.err
+    assert "simulation stopped: model validity: " in result.err
     assert "INCOMPLETE" in result.out
     r = Results.from_hdf5(out)
     assert not r.metadata["complete"] and r.time[-1] < 90

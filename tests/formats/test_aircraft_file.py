@@ -117,6 +117,26 @@ def line_of(text, fragment):
         ),
         ("  n_rpm: [1500.0, 2300.0]", "  n_rpm: [2300.0, 1500.0]", "limits", "lower limit"),
         ("    d1: 191.18", "    d1: .nan", "propulsion.engine.d1", "finite number"),
+        (
+            "  altitude_max: 11000.0",
+            "  altitude_max: 50000.0",
+            "envelope.altitude_max",
+            "less than or equal to 11000",
+        ),
+        ("  pz_inHg: [10.0, 36.5]", "  pz_inHg: [-10.0, 36.5]", "limits", "must be positive"),
+        ("  deltaf_deg: [0.0, 40.0]", "  deltaf_deg: [0.0, 400.0]", "limits", "within ±90°"),
+        (
+            "  airspeed_guard: [15.0, 90.0]",
+            "  airspeed_guard: [40.0, 90.0]",
+            "envelope",
+            "inside airspeed_guard",
+        ),
+        (
+            "    CYbdot: {value: -0.1600, times: betadot_b2V}",
+            "    CYbdot: {value: 30.0, times: betadot_b2V}",
+            "",
+            "not physical",
+        ),
     ],
 )
 def test_invalid_files_give_one_clear_message_per_problem(tmp_path, old, new, field, message):
@@ -132,6 +152,32 @@ def test_invalid_files_give_one_clear_message_per_problem(tmp_path, old, new, fi
     assert message in problem.message
     if field.count(".") >= 1:  # a leaf field: the line is the one edited
         assert problem.line == line_of(text, new.strip().splitlines()[0])
+
+
+def test_limits_are_required_and_yaml_12_numbers_accepted(tmp_path):
+    text = edit("  pz_inHg: [10.0, 36.5]\n", "")
+    (found,) = problems(tmp_path, text)
+    assert found.field == "limits.pz_inHg" and "missing" in found.message
+    path = tmp_path / "ok.yaml"
+    path.write_text(edit("    rho_ref: 1.225", "    rho_ref: 1225e-3"))
+    assert load_aircraft(path).engine["rho_ref"] == pytest.approx(1.225)
+
+
+def test_model_api_rejects_misplaced_betadot_terms(beaver):
+    from fdc_cli.model import Aircraft, Term
+
+    terms = [*beaver.terms, Term("Cn", "bad", 1.0, {"betadot_b2V": 1})]
+    with pytest.raises(ValueError, match="betadot_b2V may appear only in CY"):
+        Aircraft(
+            name="x",
+            cbar=1.0,
+            span=10.0,
+            area=15.0,
+            mass=1000.0,
+            inertia=beaver.inertia,
+            terms=terms,
+            engine=beaver.engine,
+        )
 
 
 def test_missing_fields_and_several_problems(tmp_path):

@@ -122,6 +122,16 @@ def main() -> None:
         "member-steps/s"
     )
 
+    calm, _, _ = fdc_run(["time.duration=600"], repeat=5)
+    turbulent, _, _ = fdc_run(
+        ["time.duration=600", "turbulence={model: dryden, sigma: 1.0, scale_length: 150.0}"],
+        repeat=5,
+    )
+    print(
+        f"sim: Dryden turbulence adds {100 * (turbulent / calm - 1):.0f} % to a 600 s run's "
+        "integration time (target ≤ 30 %)"
+    )
+
     print(
         f"sim: `fdc sim oloop1` end to end (process start to file written): "
         f"{end_to_end_seconds():.2f} s (target ≤ 2 s)"

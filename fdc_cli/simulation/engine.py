@@ -21,18 +21,37 @@ import numpy as np
 
 from .. import __version__
 from ..errors import ExitStatus, FdcError, UsageError
-from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATES, WIND
+from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATES, WIND, Signal
 from . import kernel
+from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
-from .wind import constant_wind_vector
+from .turbulence import stationary_initial_state, white_noise
 
-GROUP_SIGNALS = {
-    "states": STATES, "inputs": INPUTS, "wind": WIND, "derivatives": DERIVATIVES,
-    "outputs": OUTPUTS,
-}  # fmt: skip
-_GROUP_OFFSET = {"states": 0, "inputs": 12, "wind": 18, "derivatives": 24, "outputs": 36}
+EARTH_WIND = (
+    Signal("WN", "m/s", "wind velocity toward the north (Earth axes, deterministic wind)"),
+    Signal("WE", "m/s", "wind velocity toward the east (Earth axes, deterministic wind)"),
+    Signal("WD", "m/s", "wind velocity downward (Earth axes, deterministic wind)"),
+)
+TURBULENCE = (
+    Signal("ug", "m/s", "turbulence velocity along the X body axis"),
+    Signal("vg", "m/s", "turbulence velocity along the Y body axis"),
+    Signal("wg", "m/s", "turbulence velocity along the Z body axis"),
+    Signal("ugdot", "m/s^2", "time derivative of ug"),
+    Signal("vgdot", "m/s^2", "time derivative of vg"),
+    Signal("wgdot", "m/s^2", "time derivative of wg"),
+)
+#: (signal, column of the kernel's signal vector) of every recordable group
+GROUP_COLUMNS = {
+    "states": [(s, kernel.SIG_STATES + j) for j, s in enumerate(STATES)],
+    "inputs": [(s, kernel.SIG_INPUTS + j) for j, s in enumerate(INPUTS)],
+    "wind": [(s, kernel.SIG_WIND + j) for j, s in enumerate(WIND)]
+    + [(s, kernel.SIG_EARTH_WIND + j) for j, s in enumerate(EARTH_WIND)],
+    "turbulence": [(s, kernel.SIG_TURBULENCE + j) for j, s in enumerate(TURBULENCE)],
+    "derivatives": [(s, kernel.SIG_DERIVATIVES + j) for j, s in enumerate(DERIVATIVES)],
+    "outputs": [(s, kernel.SIG_OUTPUTS + j) for j, s in enumerate(OUTPUTS)],
+}
 THETA_GUARD = math.radians(85.0)
 
 
@@ -68,7 +87,9 @@ class Member:
     pieces: np.ndarray
     table_time: np.ndarray
     table_value: np.ndarray
-    wind: np.ndarray
+    wind: np.ndarray  # wind component table (wind.py)
+    gusts: int
+    turbulence: np.ndarray  # filter rows (turbulence.py)
     seed: int
     warnings: list[str] = field(default_factory=list)
 
@@ -109,9 +130,29 @@ def simulate(
         wall_time=finished - started, integration_time=finished - integration_started,
         interrupted=interrupted,
     )  # fmt: skip
+    if scenario.navaids.root and "navigation" in scenario.record and "states" in results.groups:
+        record_navigation(results, members, scenario)
     if interrupted:
         raise SimulationInterrupted(results)
     return results
+
+
+def record_navigation(results, members: list[Member], scenario: Scenario) -> None:
+    """Add the groups navigation/<aid> of every navigation aid, evaluated on the states."""
+    from ..model.signals import STATE_NAMES
+    from ..navigation.signals import encode_navaids, navigation_signals, signal_info
+
+    encoded = [encode_navaids(m.scenario.navaids, m.x0) for m in members]
+    X = np.stack([results.groups["states"][name] for name in STATE_NAMES], axis=-1)
+    single = results.members is None
+    signals = navigation_signals(
+        encoded[0] if single else encoded, results.time, X,
+        members[0].seed if single else [m.seed for m in members],
+        sample_time=scenario.time.step,
+    )  # fmt: skip
+    info = signal_info(encoded[0])
+    for aid, values in signals.items():
+        results.add_group(f"navigation/{aid}", values, info[aid])
 
 
 # --- preparation -----------------------------------------------------------------------------
@@ -209,24 +250,14 @@ def prepare_members(scenario: Scenario, aircraft, base_dir: Path, source: str = 
         if inputs_key not in encoded:
             encoded[inputs_key] = encode_inputs(member_scenario.inputs, base_dir, source)
         inputs = encoded[inputs_key]
-        wind = np.zeros(3)
-        if member_scenario.wind.constant is not None:
-            c = member_scenario.wind.constant
-            wind = constant_wind_vector(c.speed, c.from_deg, c.vertical)
+        wind, gusts = encode_wind(member_scenario.wind)
+        rows = encode_turbulence(member_scenario.turbulence, float(x0[11]))
         members.append(
-            Member(
-                member_scenario,
-                x0,
-                u0,
-                trim_info,
-                inputs.pieces,
-                inputs.table_time,
-                inputs.table_value,
-                wind,
-                seed,
-                list(warnings),
-            )
-        )
+            Member(member_scenario, x0, u0, trim_info, inputs.pieces, inputs.table_time,
+                   inputs.table_value, wind, gusts, rows, seed, list(warnings))
+        )  # fmt: skip
+    if len({(m.wind.shape, m.gusts) for m in members}) > 1:
+        raise UsageError("ensemble members must share the structure of their wind components")
     shapes = {m.pieces.shape for m in members}
     tables = {(m.table_time.tobytes(), m.table_value.tobytes()) for m in members}
     if len(shapes) > 1 or len(tables) > 1:
@@ -329,30 +360,47 @@ class _Run:
         self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
         self.n_records = self.n_steps // self.every + 1
         self.linear = scenario.model == "linear"
-        groups = [g for g in RECORD_GROUPS if g in scenario.record]
-        if self.linear:
-            groups = [g for g in groups if g != "outputs"]  # undefined for the linear model
-        self.groups = groups
-        self.rec_cols = np.array(
-            [_GROUP_OFFSET[g] + j for g in groups for j in range(len(GROUP_SIGNALS[g]))],
-            dtype=np.int64,
-        )
+        turbulent = scenario.turbulence is not None
+        excluded = {"outputs"} if self.linear else set()  # undefined for the linear model
+        if not turbulent:
+            excluded.add("turbulence")
+        self.groups = [g for g in RECORD_GROUPS if g in scenario.record and g not in excluded]
+        self.columns = [(g, s, c) for g in self.groups for s, c in GROUP_COLUMNS[g]]
+        self.rec_cols = np.array([c for _, _, c in self.columns], dtype=np.int64)
         n = len(members)
-        self.Y = np.array([m.x0 for m in members])
-        self.X0 = self.Y.copy()
+        gusts = members[0].gusts
+        self.X0 = np.array([m.x0 for m in members])
         self.U0 = np.array([m.u0 for m in members])
-        self.pieces = np.ascontiguousarray(np.array([m.pieces for m in members]))
-        self.table_time = members[0].table_time
-        self.table_value = members[0].table_value
-        self.wind = np.array([m.wind for m in members])
-        self.lin = self._linear_models() if self.linear else np.zeros((n, 12, 25))
-        method = (
-            0
-            if scenario.integrator.method in ADAPTIVE
-            else kernel.METHODS[scenario.integrator.method]
+        wind = np.array([m.wind for m in members]).reshape(n, -1, members[0].wind.shape[1])
+        turbulence_rows = np.array([m.turbulence for m in members])
+        self.noise = self._noise() if turbulent else np.zeros((n, 1, 3))
+        self.members_arrays = (
+            self.X0, self.U0, np.ascontiguousarray(np.array([m.pieces for m in members])),
+            members[0].table_time, members[0].table_value, wind, turbulence_rows,
+            self._linear_models() if self.linear else np.zeros((n, 12, 25)),
+        )  # fmt: skip
+        self.model = (aircraft._prm, aircraft._table)
+        # combined state: aircraft, ground distance, gust distances, turbulence filters
+        filters = [
+            stationary_initial_state(rows, m.x0[0], np.random.default_rng(m.seed),
+                                     self.noise_intensity)
+            if turbulent and scenario.turbulence.stationary_start
+            else np.zeros(int(rows[:, 0].sum()))
+            for m, rows in zip(members, turbulence_rows)
+        ]
+        self.Y = np.array(
+            [np.concatenate([m.x0, np.zeros(1 + gusts), f]) for m, f in zip(members, filters)]
         )
-        has_wind = int(np.any(self.wind != 0.0))
-        self.cfg = np.array([int(self.linear), method, self.every, has_wind], dtype=np.int64)
+        method = 0 if scenario.integrator.method in ADAPTIVE else kernel.METHODS[
+            scenario.integrator.method]  # fmt: skip
+        self.cfg = np.zeros(kernel.CFG_SIZE, dtype=np.int64)
+        self.cfg[kernel.CFG_MODEL] = int(self.linear)
+        self.cfg[kernel.CFG_METHOD] = method
+        self.cfg[kernel.CFG_EVERY] = self.every
+        self.cfg[kernel.CFG_WIND] = int(wind.size > 0)
+        self.cfg[kernel.CFG_GUSTS] = gusts
+        self.cfg[kernel.CFG_TURBULENCE] = int(turbulent)
+        self.cfg[kernel.CFG_NOISE_EVERY] = self.noise_every if turbulent else self.n_steps + 1
         self.stops = stop_conditions(scenario, aircraft)
         self.stop_table = np.array(
             [[s.state, s.kind, s.limit, i + 2] for i, s in enumerate(self.stops)], dtype=float
@@ -361,6 +409,20 @@ class _Run:
         self.history = np.zeros((n, 3, self.Y.shape[1]))
         self.records = np.full((n, self.n_records, len(self.rec_cols)), np.nan)
         self.steps_done = 0
+
+    def _noise(self) -> np.ndarray:
+        """White-noise samples (N, n_samples, 3) of every member, from its own seed."""
+        section = self.scenario.turbulence
+        if section.fdc_noise:
+            self.noise_every = 1  # FDC: a new sample every solver step
+        else:
+            sample = section.noise_sample_time or self.h
+            self.noise_every = round(sample / self.h)
+        samples = self.n_steps // self.noise_every + 2
+        dt = self.noise_every * self.h
+        # the intensity of the held noise: 1 (unit white noise), or dt for FDC's variance 1
+        self.noise_intensity = dt if section.fdc_noise else 1.0
+        return np.array([white_noise(m.seed, samples, dt, section.fdc_noise) for m in self.members])
 
     def _linear_models(self) -> np.ndarray:
         from ..analysis.linearize import linearize
@@ -380,36 +442,14 @@ class _Run:
         return lin
 
     def integrate_fixed(self, progress) -> None:
-        prm, table = self.aircraft._prm, self.aircraft._table
-        args = (
-            self.cfg,
-            prm,
-            table,
-            self.X0,
-            self.U0,
-            self.pieces,
-            self.table_time,
-            self.table_value,
-            self.wind,
-            self.lin,
-        )
-        kernel.record_initial(self.Y, *args, self.rec_cols, self.records)
+        common = (self.cfg, self.model, self.members_arrays, self.noise)
+        kernel.record_initial(self.Y, *common, self.rec_cols, self.records)
         chunk = max(1, min(self.n_steps, 200_000 // max(1, len(self.members))))
         k = 0
         while k < self.n_steps:
             k_end = min(self.n_steps, k + chunk)
-            kernel.run_chunk(
-                k,
-                k_end,
-                self.h,
-                self.Y,
-                *args,
-                self.stop_table,
-                self.status,
-                self.history,
-                self.rec_cols,
-                self.records,
-            )
+            kernel.run_chunk(k, k_end, self.h, self.Y, *common, self.stop_table, self.status,
+                             self.history, self.rec_cols, self.records)  # fmt: skip
             k = k_end
             self.steps_done = k
             if progress is not None:
@@ -420,41 +460,29 @@ class _Run:
     def integrate_adaptive(self, progress) -> None:
         from scipy.integrate import solve_ivp
 
-        prm, table = self.aircraft._prm, self.aircraft._table
         times = np.arange(self.n_records) * self.every * self.h
-        sig = np.empty(kernel.N_SIGNALS)
-        for i, _m in enumerate(self.members):
-            args = (
-                self.cfg,
-                prm,
-                table,
-                self.X0[i],
-                self.U0[i],
-                self.pieces[i],
-                self.table_time,
-                self.table_value,
-                self.wind[i],
-                self.lin[i],
-            )
+        noise_dt = self.cfg[kernel.CFG_NOISE_EVERY] * self.h
+        method = self.scenario.integrator.method
+        for i in range(len(self.members)):
+            member = kernel._member(self.members_arrays, i)
+            noise = self.noise[i]
 
-            def rhs(t, y, args=args):
-                return kernel.derivative_one(t, y, *args)
+            def at(t, noise=noise):
+                return noise[min(int(t / noise_dt + 1e-9), len(noise) - 1)]
 
-            events = [_event(s) for s in self.stops]
+            def rhs(t, y, member=member, at=at):
+                return kernel.derivative_one(t, y, self.cfg, self.model, member, at(t))
+
             solution = solve_ivp(
-                rhs,
-                (0.0, times[-1]),
-                self.Y[i].copy(),
-                t_eval=times,
-                method=self.scenario.integrator.method.upper()
-                if self.scenario.integrator.method != "lsoda"
-                else "LSODA",
-                rtol=self.scenario.integrator.rtol,
-                atol=self.scenario.integrator.atol,
-                events=events,
-            )
+                rhs, (0.0, times[-1]), self.Y[i].copy(), t_eval=times,
+                method="LSODA" if method == "lsoda" else method.upper(),
+                rtol=self.scenario.integrator.rtol, atol=self.scenario.integrator.atol,
+                events=[_event(s) for s in self.stops],
+                # held noise: the solver must not step over a sample
+                max_step=noise_dt if self.scenario.turbulence else np.inf,
+            )  # fmt: skip
             for row, t in enumerate(solution.t):
-                kernel.signal_vector(t, solution.y[:, row], *args, sig)
+                sig = kernel.signals_one(t, solution.y[:, row], self.cfg, self.model, member, at(t))
                 self.records[i, row] = sig[self.rec_cols]
             self.Y[i] = solution.y[:, -1]
             stopped = [j for j, ev in enumerate(solution.t_events) if len(ev)]
@@ -517,15 +545,11 @@ class _Run:
             if stopped:
                 stop_reason = f"{len(stopped)} of {n} members stopped early; first: {stopped[0]}"
         groups, units, descriptions = {}, {}, {}
-        column = 0
-        for group in self.groups:
-            groups[group], units[group], descriptions[group] = {}, {}, {}
-            for signal in GROUP_SIGNALS[group]:
-                data = records[:, :, column]
-                groups[group][signal.name] = data[0].copy() if n == 1 else data.copy()
-                units[group][signal.name] = signal.units
-                descriptions[group][signal.name] = signal.description
-                column += 1
+        for column, (group, signal, _) in enumerate(self.columns):
+            data = records[:, :, column]
+            groups.setdefault(group, {})[signal.name] = data[0].copy() if n == 1 else data.copy()
+            units.setdefault(group, {})[signal.name] = signal.units
+            descriptions.setdefault(group, {})[signal.name] = signal.description
         scenario = self.scenario
         import hashlib
 

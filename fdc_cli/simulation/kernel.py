@@ -1,62 +1,80 @@
 """The compiled simulation loop: fixed-step integration of an ensemble, with recording.
 
-The combined state of a member is the aircraft state (12) — later components append their own
-states. For each member the loop integrates steps k0..k1 with the chosen method, checks the
-stop conditions after every step, and records the signal vector (states, inputs, wind,
-derivatives, outputs) every `record_every` steps. The Python driver (engine.py) calls it in
-chunks so that progress can be shown and Ctrl-C honoured between chunks.
+The combined state of a member is y = [aircraft state (12), ground distance flown [m],
+distance flown through each gust [m] (n_gusts), turbulence filter states]. For each member the
+loop integrates steps k0..k1 with the chosen method, checks the stop conditions after every
+step, and records the signal vector every `record_every` steps. The Python driver (engine.py)
+calls it in chunks so that progress can be shown and Ctrl-C honoured between chunks.
 
-Configuration arrays (built by engine.py):
-  cfg     int64 [model (0 nonlinear, 1 linear), method (METHODS), record_every, wind (0/1)]
+Arrays are passed grouped in tuples:
+  model   (prm, table)                         the aircraft (equations_of_motion)
+  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin) of one member:
+          trim state and inputs, pilot-input pieces and tables (pilot_inputs), wind
+          components (wind.py), turbulence filter rows (turbulence.py), linear model
+          [xdot0 | A | B] (12 x 25)
+  cfg     int64 configuration, indices CFG_*
   stops   float64 (n, 4): [state index, kind (STOP_*), limit, reason code]
   status  int64 (N, 3): [stopped reason code or 0, step at the stop, history count]
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
 from .pilot_inputs import pilot_inputs
-from .wind import body_wind, earth_wind
+from .turbulence import turbulence
+from .wind import body_wind, earth_wind, gust_rates
 
 METHODS = {"euler": 0, "rk4": 1, "ab2": 2, "ab3": 3}
 STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
 NOT_FINITE = 1  # reason code of a non-finite state
-N_SIGNALS = 12 + 6 + 6 + 12 + N_OUTPUTS  # the full signal vector, in RECORD order
-
 MODEL_NONLINEAR, MODEL_LINEAR = 0, 1
 
+CFG_MODEL, CFG_METHOD, CFG_EVERY, CFG_WIND, CFG_GUSTS, CFG_TURBULENCE, CFG_NOISE_EVERY = range(7)
+CFG_SIZE = 7
+GROUND = 12  # state index of the ground distance flown
+FIRST_GUST = 13  # gust distances follow; then the turbulence filter states
+
+#: The full signal vector, in this order (engine.py names the groups).
+SIG_STATES, SIG_INPUTS, SIG_WIND, SIG_DERIVATIVES, SIG_OUTPUTS = 0, 12, 18, 24, 36
+SIG_EARTH_WIND = SIG_OUTPUTS + N_OUTPUTS  # W north, east, down
+SIG_TURBULENCE = SIG_EARTH_WIND + 3  # ug, vg, wg, ugdot, vgdot, wgdot
+N_SIGNALS = SIG_TURBULENCE + 6
+
 
 @inline_kernel
-def inputs_and_wind(t, y, cfg, u0, pieces, table_t, table_v, wprm, u, w, E):
-    """Control inputs u (6,) and body-axis wind w (6,) of a member at time t.
+def derivative(t, y, ydot, cfg, model, member, noise, work, out):
+    """Combined state derivative ydot of one member at time t.
 
-    E (6,) is work space for the Earth-axis wind; without wind (cfg[3] == 0) w is left as the
-    caller set it (zero).
+    noise (3,): white-noise samples of this step; work = (u, w, E, G, S) scratch arrays that
+    return the inputs (6), body-axis wind (6), Earth wind (12, see wind.earth_wind) and
+    turbulence (6), and scratch space S (6); with `out` non-empty also the model outputs.
     """
+    prm, table = model
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = member
+    u, w, E, G, S = work
     for j in range(6):
-        u[j] = 0.0
+        u[j] = u0[j]
     pilot_inputs(t, pieces, table_t, table_v, u)
-    for j in range(6):
-        u[j] += u0[j]
-    if cfg[3] != 0:
-        earth_wind(t, y, wprm, E)
+    n_gusts = cfg[CFG_GUSTS]
+    if cfg[CFG_WIND] != 0:
+        earth_wind(t, y, y[FIRST_GUST : FIRST_GUST + n_gusts], wind, E)
         body_wind(y, E, w)
-
-
-@inline_kernel
-def derivative(
-    t, y, ydot, cfg, prm, table, x0, u0, pieces, table_t, table_v, wprm, lin, u, w, E, out
-):
-    """Combined state derivative ydot of one member at time t; u, w, E: work arrays (6,)
-    that return the inputs and the wind; with `out` non-empty also the model outputs."""
-    inputs_and_wind(t, y, cfg, u0, pieces, table_t, table_v, wprm, u, w, E)
-    if cfg[0] == MODEL_NONLINEAR:
+    elif cfg[CFG_TURBULENCE] != 0:
+        for j in range(6):
+            w[j] = 0.0
+    if cfg[CFG_TURBULENCE] != 0:
+        turbulence(y, FIRST_GUST + n_gusts, turb, noise, ydot, G, S)
+        for j in range(6):
+            w[j] += G[j]
+    if cfg[CFG_MODEL] == MODEL_NONLINEAR:
         evaluate(y, u, w, prm, table, ydot, out)
     else:
-        # linear model about (x0, u0): xdot = xdot0 + A dx + B [du, w]  (lin: 12 x 25)
+        # linear model about (x0, u0): xdot = xdot0 + A dx + B [du, w]
         for r in range(12):
             acc = lin[r, 0]
             for c in range(12):
@@ -66,25 +84,36 @@ def derivative(
             for c in range(6):
                 acc += lin[r, 19 + c] * w[c]
             ydot[r] = acc
+    ydot[GROUND] = math.hypot(ydot[9], ydot[10])
+    if n_gusts:
+        gust_rates(t, y, y[GROUND], wind, ydot[FIRST_GUST : FIRST_GUST + n_gusts])
 
 
 @kernel
-def signal_vector(t, y, cfg, prm, table, x0, u0, pieces, table_t, table_v, wprm, lin, sig):
-    """Fill sig (N_SIGNALS,) with states, inputs, wind, derivatives and outputs at t."""
+def new_work():
+    """Scratch arrays (u, w, E, G, S) of `derivative`; w, E and G start at zero."""
+    return np.empty(6), np.zeros(6), np.zeros(12), np.zeros(6), np.empty(6)
+
+
+@kernel
+def signal_vector(t, y, cfg, model, member, noise, sig):
+    """Fill sig (N_SIGNALS,) with the recorded signals at time t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
-    u, w, E = np.empty(6), np.zeros(6), np.empty(6)
-    derivative(
-        t, y, ydot, cfg, prm, table, x0, u0, pieces, table_t, table_v, wprm, lin, u, w, E, out
-    )
+    work = new_work()
+    derivative(t, y, ydot, cfg, model, member, noise, work, out)
+    u, w, E, G, _ = work
     for j in range(12):
-        sig[j] = y[j]
-        sig[24 + j] = ydot[j]
+        sig[SIG_STATES + j] = y[j]
+        sig[SIG_DERIVATIVES + j] = ydot[j]
     for j in range(6):
-        sig[12 + j] = u[j]
-        sig[18 + j] = w[j]
+        sig[SIG_INPUTS + j] = u[j]
+        sig[SIG_WIND + j] = w[j]
+        sig[SIG_TURBULENCE + j] = G[j]
     for j in range(N_OUTPUTS):
-        sig[36 + j] = out[j]
+        sig[SIG_OUTPUTS + j] = out[j]
+    for j in range(3):
+        sig[SIG_EARTH_WIND + j] = E[j]
 
 
 @kernel
@@ -106,171 +135,76 @@ def _stopped(y, stops):
     return 0
 
 
+@kernel
+def _member(members, i):
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = members
+    return (x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i])
+
+
+@kernel
+def _noise_row(noise, i, k, every):
+    """White-noise samples (3,) of member i held over step k."""
+    return noise[i, k // every]
+
+
+@inline_kernel
+def _push(hist, f):
+    """Shift the Adams-Bashforth history and store the newest derivative."""
+    for j in range(f.shape[0]):
+        hist[2, j] = hist[1, j]
+        hist[1, j] = hist[0, j]
+        hist[0, j] = f[j]
+
+
 @parallel_kernel
-def run_chunk(
-    k0,
-    k1,
-    h,
-    Y,
-    cfg,
-    prm,
-    table,
-    X0,
-    U0,
-    pieces,
-    table_t,
-    table_v,
-    wprm,
-    lin,
-    stops,
-    status,
-    history,
-    rec_cols,
-    records,
-):
+def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, rec_cols, records):
     """Advance every running member from step k0 to step k1 (time k h), recording as it goes.
 
-    Y (N, ny) states, updated in place; history (N, 3, ny) derivative history of the
-    Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
+    Y (N, ny) states, updated in place; members: the tuple of per-member arrays (stacked along
+    a first axis N, tables shared); noise (N, n_samples, 3); history (N, 3, ny) derivative
+    history of the Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
     """
     n_members, ny = Y.shape
-    method, every = cfg[1], cfg[2]
+    method, every, noise_every = cfg[CFG_METHOD], cfg[CFG_EVERY], cfg[CFG_NOISE_EVERY]
     for i in prange(n_members):
         if status[i, 0] != 0:
             continue
+        member = _member(members, i)
         sig = np.empty(N_SIGNALS)
         no_out = np.empty(0)
-        u, w, E = np.empty(6), np.zeros(6), np.empty(6)
+        work = new_work()
         y = Y[i]
-        x0, u0, pc, wp, ln = X0[i], U0[i], pieces[i], wprm[i], lin[i]
-        k1v = np.empty(ny)
-        k2v = np.empty(ny)
-        k3v = np.empty(ny)
-        k4v = np.empty(ny)
+        f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
         tmp = np.empty(ny)
         hist = history[i]
         for k in range(k0, k1):
             t = k * h
+            n_k = _noise_row(noise, i, k, noise_every)
             if method == 1 or (method >= 2 and status[i, 2] < method - 1):
                 # RK4 (also starts the Adams-Bashforth methods)
-                derivative(
-                    t,
-                    y,
-                    k1v,
-                    cfg,
-                    prm,
-                    table,
-                    x0,
-                    u0,
-                    pc,
-                    table_t,
-                    table_v,
-                    wp,
-                    ln,
-                    u,
-                    w,
-                    E,
-                    no_out,
-                )
+                derivative(t, y, f1, cfg, model, member, n_k, work, no_out)
                 for j in range(ny):
-                    tmp[j] = y[j] + 0.5 * h * k1v[j]
-                derivative(
-                    t + 0.5 * h,
-                    tmp,
-                    k2v,
-                    cfg,
-                    prm,
-                    table,
-                    x0,
-                    u0,
-                    pc,
-                    table_t,
-                    table_v,
-                    wp,
-                    ln,
-                    u,
-                    w,
-                    E,
-                    no_out,
-                )
+                    tmp[j] = y[j] + 0.5 * h * f1[j]
+                derivative(t + 0.5 * h, tmp, f2, cfg, model, member, n_k, work, no_out)
                 for j in range(ny):
-                    tmp[j] = y[j] + 0.5 * h * k2v[j]
-                derivative(
-                    t + 0.5 * h,
-                    tmp,
-                    k3v,
-                    cfg,
-                    prm,
-                    table,
-                    x0,
-                    u0,
-                    pc,
-                    table_t,
-                    table_v,
-                    wp,
-                    ln,
-                    u,
-                    w,
-                    E,
-                    no_out,
-                )
+                    tmp[j] = y[j] + 0.5 * h * f2[j]
+                derivative(t + 0.5 * h, tmp, f3, cfg, model, member, n_k, work, no_out)
                 for j in range(ny):
-                    tmp[j] = y[j] + h * k3v[j]
-                derivative(
-                    t + h,
-                    tmp,
-                    k4v,
-                    cfg,
-                    prm,
-                    table,
-                    x0,
-                    u0,
-                    pc,
-                    table_t,
-                    table_v,
-                    wp,
-                    ln,
-                    u,
-                    w,
-                    E,
-                    no_out,
-                )
+                    tmp[j] = y[j] + h * f3[j]
+                derivative(t + h, tmp, f4, cfg, model, member, n_k, work, no_out)
                 if method >= 2:  # keep f(t_k) for the multistep methods
-                    for j in range(ny):
-                        hist[2, j] = hist[1, j]
-                        hist[1, j] = hist[0, j]
-                        hist[0, j] = k1v[j]
+                    _push(hist, f1)
                     status[i, 2] += 1
                 for j in range(ny):
-                    y[j] += h / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j])
+                    y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
             else:
-                derivative(
-                    t,
-                    y,
-                    k1v,
-                    cfg,
-                    prm,
-                    table,
-                    x0,
-                    u0,
-                    pc,
-                    table_t,
-                    table_v,
-                    wp,
-                    ln,
-                    u,
-                    w,
-                    E,
-                    no_out,
-                )
+                derivative(t, y, f1, cfg, model, member, n_k, work, no_out)
                 if method == 0:
                     for j in range(ny):
-                        y[j] += h * k1v[j]
+                        y[j] += h * f1[j]
                 else:
-                    for j in range(ny):
-                        hist[2, j] = hist[1, j]
-                        hist[1, j] = hist[0, j]
-                        hist[0, j] = k1v[j]
+                    _push(hist, f1)
+                    status[i, 2] += 1
                     if method == 2:
                         for j in range(ny):
                             y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
@@ -281,12 +215,11 @@ def run_chunk(
                                 * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j])
                                 / 12.0
                             )
-                    status[i, 2] += 1
             reason = _stopped(y, stops)
             if reason == 0 and (k + 1) % every == 0:
-                signal_vector(
-                    (k + 1) * h, y, cfg, prm, table, x0, u0, pc, table_t, table_v, wp, ln, sig
-                )
+                # with the noise sample of the step that starts here
+                n_next = _noise_row(noise, i, k + 1, noise_every)
+                signal_vector((k + 1) * h, y, cfg, model, member, n_next, sig)
                 row = (k + 1) // every
                 for c in range(rec_cols.shape[0]):
                     records[i, row, c] = sig[rec_cols[c]]
@@ -297,52 +230,26 @@ def run_chunk(
 
 
 @kernel
-def record_initial(
-    Y, cfg, prm, table, X0, U0, pieces, table_t, table_v, wprm, lin, rec_cols, records
-):
+def record_initial(Y, cfg, model, members, noise, rec_cols, records):
     """Record sample 0 (t = 0) of every member."""
     sig = np.empty(N_SIGNALS)
     for i in range(Y.shape[0]):
-        signal_vector(
-            0.0,
-            Y[i],
-            cfg,
-            prm,
-            table,
-            X0[i],
-            U0[i],
-            pieces[i],
-            table_t,
-            table_v,
-            wprm[i],
-            lin[i],
-            sig,
-        )
+        signal_vector(0.0, Y[i], cfg, model, _member(members, i), noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
 
 
 @kernel
-def derivative_one(t, y, cfg, prm, table, x0, u0, pieces, table_t, table_v, wprm, lin):
+def derivative_one(t, y, cfg, model, member, noise):
     """Combined state derivative of one member (for scipy's adaptive integrators)."""
     ydot = np.empty(y.shape[0])
-    derivative(
-        t,
-        y,
-        ydot,
-        cfg,
-        prm,
-        table,
-        x0,
-        u0,
-        pieces,
-        table_t,
-        table_v,
-        wprm,
-        lin,
-        np.empty(6),
-        np.zeros(6),
-        np.empty(6),
-        np.empty(0),
-    )
+    derivative(t, y, ydot, cfg, model, member, noise, new_work(), np.empty(0))
     return ydot
+
+
+@kernel
+def signals_one(t, y, cfg, model, member, noise):
+    """The signal vector of one member (for scipy's adaptive integrators)."""
+    sig = np.empty(N_SIGNALS)
+    signal_vector(t, y, cfg, model, member, noise, sig)
+    return sig

@@ -13,6 +13,8 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..navigation.navaids import NavaidsSection
+from .disturbances import TurbulenceSection, WindSection
 from .pilot_inputs import InputsSection
 
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
@@ -178,20 +180,6 @@ class IntegratorSection(Strict):
     atol: Positive = Field(1e-10, description="absolute tolerance (adaptive methods)")
 
 
-class ConstantWind(Strict):
-    """A constant, uniform wind, given as meteorologists do: where it blows from."""
-
-    speed: NonNegative = Field(description="horizontal wind speed [m/s]")
-    from_deg: Number = Field(
-        description="direction the wind blows FROM [deg], clockwise from north (270 = westerly)"
-    )
-    vertical: Number = Field(0.0, description="vertical wind [m/s], positive UP")
-
-
-class WindSection(Strict):
-    constant: ConstantWind | None = Field(None, description="constant, uniform wind")
-
-
 class StopSection(Strict):
     """Conditions that end a run early; each is recorded as the stop reason."""
 
@@ -212,7 +200,8 @@ class StopSection(Strict):
         return self
 
 
-RECORD_GROUPS = ("states", "inputs", "wind", "derivatives", "outputs")
+RECORD_GROUPS = ("states", "inputs", "wind", "turbulence", "derivatives", "outputs")
+RECORDABLE = (*RECORD_GROUPS, "navigation")
 
 
 class Distribution(Strict):
@@ -271,10 +260,30 @@ class Scenario(Strict):
     inputs: InputsSection = Field(
         default_factory=InputsSection, description="pilot inputs added to the trim values"
     )
-    wind: WindSection = Field(default_factory=WindSection)
+    wind: WindSection = Field(default_factory=WindSection, description="deterministic wind")
+    turbulence: TurbulenceSection | None = Field(None, description="atmospheric turbulence")
+    navaids: NavaidsSection = Field(
+        default_factory=lambda: NavaidsSection({}),
+        description="radio navigation aids by name (ILS, VOR, DME, VOR/DME); recorded under "
+        "navigation/<name>",
+    )
     stop: StopSection = Field(default_factory=StopSection)
-    record: list[Literal["states", "inputs", "wind", "derivatives", "outputs"]] = Field(
-        default_factory=lambda: list(RECORD_GROUPS), description="signal groups to record"
+    record: list[
+        Literal["states", "inputs", "wind", "turbulence", "derivatives", "outputs", "navigation"]
+    ] = Field(
+        default_factory=lambda: list(RECORDABLE),
+        description="signal groups to record (turbulence and navigation only when the "
+        "scenario has them; navigation needs the states)",
     )
     seed: Annotated[int, Field(strict=True, ge=0)] = Field(0, description="random seed")
     ensemble: EnsembleSection | None = Field(None, description="run N members at once")
+
+    @model_validator(mode="after")
+    def _check(self):
+        sample = self.turbulence.noise_sample_time if self.turbulence else None
+        if sample is not None and not _whole_multiple(sample, self.time.step):
+            raise ValueError(
+                f"turbulence.noise_sample_time {sample:g} s must be a whole multiple of the "
+                f"step {self.time.step:g} s"
+            )
+        return self

@@ -33,7 +33,7 @@ def test_oloop1_file_layout(fdc, tmp_path):
         assert f.attrs["complete"] and f.attrs["integrator"] == "rk4"
         assert len(f.attrs["scenario_sha256"]) == 64 and len(f.attrs["aircraft_sha256"]) == 64
         assert f["time"].shape == (1201,)
-        for group, count in (("states", 12), ("inputs", 6), ("wind", 6), ("outputs", 66)):
+        for group, count in (("states", 12), ("inputs", 6), ("wind", 9), ("outputs", 66)):
             assert len(f[group]) == count
             for name, ds in f[group].items():
                 assert ds.attrs["units"] and ds.attrs["description"], name

@@ -232,7 +232,7 @@ def test_explicit_initial_state():
 
 def test_signals_have_units_and_descriptions():
     r = run(time={"duration": 1, "step": 0.01})
-    assert len(r.signal_names()) == 12 + 6 + 6 + 12 + 66
+    assert len(r.signal_names()) == 12 + 6 + 9 + 12 + 66  # wind: body axes and Earth axes
     assert r.units_of("V") == "m/s" and r.units_of("outputs/P") == "kW"
     assert r.units_of("derivatives/qdot") == "rad/s^2"
 

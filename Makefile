@@ -29,9 +29,12 @@ demo: install
 	$(BIN)/fdc trim --speed 45 --altitude 609.6
 	@echo
 	$(BIN)/fdc sim scenarios/oloop1-elevator-block.yaml -o results/oloop1.h5
+	$(BIN)/fdc plot results/oloop1.h5 -o results/oloop1.png
+	@echo "demo: results in results/oloop1.h5, figure in results/oloop1.png"
 
 docs: install
 	$(BIN)/fdc signals --markdown > docs/signals.md
+	$(BIN)/python -m fdc_cli.postprocessing.schema_doc > docs/scenario-file.md
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

@@ -43,6 +43,23 @@ def format_modes(analysis, title: str) -> str:
     return "\n".join(lines)
 
 
+def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
+    from ..postprocessing.analysis_plots import linear_model_figures
+    from ..postprocessing.plots import FORMATS
+
+    if not str(path).lower().endswith(FORMATS):
+        raise UsageError(f"--plot {path}: images are written as {', '.join(FORMATS)}")
+    pairs = []
+    for text in bode_pairs:
+        source, sep, target = text.partition(":")
+        if not sep or not source.strip() or not target.strip():
+            raise UsageError(f"--bode {text!r}: expected INPUT:OUTPUT, e.g. deltae:q")
+        pairs.append((source.strip(), target.strip()))
+    linear_model_figures(
+        lin, path, analysis=analysis, title=title, bode_pairs=pairs, step_inputs=step_inputs
+    )
+
+
 @click.command("linearize")
 @click.argument("trimfile", type=click.Path(dir_okay=False))
 @click.option(
@@ -71,7 +88,28 @@ def format_modes(analysis, title: str) -> str:
     help="comma-separated output signals (default: the 12 states, Hdot, pb2V, qc_V, rb2V)",
 )
 @click.option("--json", "as_json", is_flag=True, help="print modes and matrices as JSON")
-def linearize(trimfile, aircraft, output, subset, output_names, as_json):
+@click.option(
+    "--plot",
+    type=click.Path(dir_okay=False),
+    help="save the pole map (with mode names) as .png, .svg or .pdf",
+)
+@click.option(
+    "--bode",
+    "bode_pairs",
+    multiple=True,
+    metavar="INPUT:OUTPUT",
+    help="with --plot: add a Bode plot of this pair, e.g. deltae:q (repeatable)",
+)
+@click.option(
+    "--step",
+    "step_inputs",
+    multiple=True,
+    metavar="INPUT",
+    help="with --plot: add the step response to this input (1°, 100 rpm, 1 inch Hg; repeatable)",
+)
+def linearize(
+    trimfile, aircraft, output, subset, output_names, as_json, plot, bode_pairs, step_inputs
+):
     """Linearise the model about the trim in TRIMFILE and print its modes.
 
     TRIMFILE is a trim file from `fdc trim -o` (.yaml, .toml, .json) or an FDC .tri/.lin file.
@@ -122,6 +160,10 @@ def linearize(trimfile, aircraft, output, subset, output_names, as_json):
     extra = {"modes": analysis.to_dict(), "trim_file": str(trimfile), "subset": subset}
     if output:
         write_linear(output, lin, extra)
+    if plot:
+        _plot(plot, lin, analysis, f"{subset} model about {trimfile}", bode_pairs, step_inputs)
+    elif bode_pairs or step_inputs:
+        raise UsageError("--bode and --step need --plot FILE")
     if as_json:
         click.echo(
             json.dumps(

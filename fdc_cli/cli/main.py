@@ -30,6 +30,11 @@ COMMANDS = {
     "sim": ("fdc_cli.cli.sim", "sim",
             "Simulate a scenario file and write an HDF5 results file."),
     "schema": ("fdc_cli.cli.sim", "schema", "Print the JSON Schema of scenario files."),
+    "nav": ("fdc_cli.cli.nav", "nav", "ILS, VOR and DME signals at an aircraft position."),
+    "plot": ("fdc_cli.cli.plot", "plot",
+             "Plot signals of results files (FDC's figures, presets, comparisons)."),
+    "results": ("fdc_cli.cli.results", "results",
+                "Describe a results file; statistics; export to CSV or JSON."),
 }  # fmt: skip
 
 

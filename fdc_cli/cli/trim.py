@@ -141,21 +141,12 @@ def _write_sweep(path, rows) -> None:
 
 
 def _plot_sweep(path, name, rows) -> None:
-    import matplotlib
+    from ..postprocessing.analysis_plots import trim_curve_from_rows
+    from ..postprocessing.plots import FORMATS, save_figures
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    good = [r for r in rows if r.get("converged")]
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot([r[name] for r in good], [-r["deltae_deg"] for r in good], "o-")
-    ax.set_xlabel(name)
-    ax.set_ylabel("−δe [deg]")
-    ax.set_title("elevator trim curve")
-    ax.grid(True)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    if not str(path).lower().endswith(FORMATS):
+        raise UsageError(f"--plot {path}: images are written as {', '.join(FORMATS)}")
+    save_figures(trim_curve_from_rows(rows, name), path)
 
 
 @click.command("trim")

@@ -382,8 +382,9 @@ class _Run:
         self.model = (aircraft._prm, aircraft._table)
         # combined state: aircraft, ground distance, gust distances, turbulence filters
         filters = [
-            stationary_initial_state(rows, m.x0[0], np.random.default_rng(m.seed),
-                                     self.noise_intensity)
+            stationary_initial_state(
+                rows, m.x0[0], np.random.default_rng(m.seed), self.noise_intensity
+            )
             if turbulent and scenario.turbulence.stationary_start
             else np.zeros(int(rows[:, 0].sum()))
             for m, rows in zip(members, turbulence_rows)

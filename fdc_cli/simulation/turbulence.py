@@ -172,8 +172,9 @@ def state_count(rows):
     return total
 
 
-def stationary_initial_state(rows: np.ndarray, V: float, rng: np.random.Generator,
-                             intensity: float = 1.0) -> np.ndarray:
+def stationary_initial_state(
+    rows: np.ndarray, V: float, rng: np.random.Generator, intensity: float = 1.0
+) -> np.ndarray:
     """A draw from the filters' stationary distribution (so turbulence is stationary at t = 0).
 
     Solves the Lyapunov equation A P + P Aᵀ + q B Bᵀ = 0 for each axis at airspeed V, with q

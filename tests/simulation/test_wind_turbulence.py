@@ -51,8 +51,9 @@ def test_logarithmic_and_power_law_profiles():
     log = [{"type": "logarithmic", "speed_20ft": 10.0, "from_deg": 270, "roughness": 0.15}]
     assert earth(log, level_state(6.096))[1] == pytest.approx(10.0)  # W20 at 20 ft, toward east
     assert earth(log, level_state(0.1))[1] == 0.0  # below z0
-    power = [{"type": "power_law", "speed_ref": 8.0, "height_ref": 10.0, "exponent": 0.2,
-              "from_deg": 90}]
+    power = [
+        {"type": "power_law", "speed_ref": 8.0, "height_ref": 10.0, "exponent": 0.2, "from_deg": 90}
+    ]
     assert earth(power, level_state(40.0))[1] == pytest.approx(-8.0 * 4**0.2)
 
 
@@ -89,8 +90,14 @@ def test_gust_shapes():
 
 
 def test_constant_wind_switched_on_and_ramped():
-    r = run(wind={"components": [{"type": "constant", "speed": 6.0, "from_deg": 270,
-                                  "switch_on": 2.0, "ramp": 4.0}]}, record=["wind"])
+    r = run(
+        wind={
+            "components": [
+                {"type": "constant", "speed": 6.0, "from_deg": 270, "switch_on": 2.0, "ramp": 4.0}
+            ]
+        },
+        record=["wind"],
+    )
     WE = r["WE"]
     assert WE[np.searchsorted(r.time, 1.9)] == 0.0
     assert WE[np.searchsorted(r.time, 4.0)] == pytest.approx(3.0)
@@ -99,9 +106,14 @@ def test_constant_wind_switched_on_and_ramped():
 
 def test_vertical_gust_changes_alpha_by_dw_over_v():
     dw = 2.0
-    r = run(wind={"components": [{"type": "gust", "axis": "up", "amplitude": dw, "length": 3.0,
-                                  "start_time": 1.0}]},
-            time={"duration": 1.5, "step": 0.001, "output_interval": 0.001})
+    r = run(
+        wind={
+            "components": [
+                {"type": "gust", "axis": "up", "amplitude": dw, "length": 3.0, "start_time": 1.0}
+            ]
+        },
+        time={"duration": 1.5, "step": 0.001, "output_interval": 0.001},
+    )
     still = run(time={"duration": 1.5, "step": 0.001, "output_interval": 0.001})
     # the gust peaks 3 m (1/15 s) after t = 1 s: short against the short period (about 2 s)
     # and the heave response (1/Z_w about 0.7 s)
@@ -112,18 +124,28 @@ def test_vertical_gust_changes_alpha_by_dw_over_v():
 
 def test_headwind_loss_shows_as_airspeed_loss():
     # inertia keeps the ground speed at first: the airspeed falls by the headwind lost
-    r = run(wind={"constant": {"speed": 8.0, "from_deg": 0},
-                  "components": [{"type": "constant", "speed": 8.0, "from_deg": 180,
-                                  "switch_on": 1.0, "ramp": 0.5}]},
-            time={"duration": 1.6, "step": 0.01})
+    r = run(
+        wind={
+            "constant": {"speed": 8.0, "from_deg": 0},
+            "components": [
+                {"type": "constant", "speed": 8.0, "from_deg": 180, "switch_on": 1.0, "ramp": 0.5}
+            ],
+        },
+        time={"duration": 1.6, "step": 0.01},
+    )
     loss = r["V"][0] - r["V"][-1]
     assert loss == pytest.approx(8.0, rel=0.1)
 
 
 def test_shear_descent_changes_airspeed_as_the_shear_implies():
     # descending at 3° through a linear headwind shear of 0.1 (m/s)/m
-    shear = {"type": "power_law", "speed_ref": 30.0, "height_ref": 300.0, "exponent": 1.0,
-             "from_deg": 0}
+    shear = {
+        "type": "power_law",
+        "speed_ref": 30.0,
+        "height_ref": 300.0,
+        "exponent": 1.0,
+        "from_deg": 0,
+    }
     initial = {"trim": {"speed": 45, "altitude": 300.0, "gamma_deg": -3}}
     r = run(initial=initial, wind={"components": [shear]}, time={"duration": 2, "step": 0.01})
     still = run(initial=initial, time={"duration": 2, "step": 0.01})
@@ -158,21 +180,31 @@ def test_dryden_rows_are_fdcs_airspeed_varying_forms():
     a, c = ac[:3], ac[3:]
     np.testing.assert_allclose(a[:2], [(V / L) ** 2, 2 * V / L], rtol=1e-14)
     np.testing.assert_allclose(
-        c[:2], [sigma * math.sqrt(L / V) * (V / L) ** 2, sigma * math.sqrt(3 * L / V) * (V / L)],
-        rtol=1e-14)
+        c[:2],
+        [sigma * math.sqrt(L / V) * (V / L) ** 2, sigma * math.sqrt(3 * L / V) * (V / L)],
+        rtol=1e-14,
+    )
     row = turb.encode_axis("dryden", "u", sigma, L)
     turb._coefficients(row, V, ac)
     assert a[0] == pytest.approx(V / L) and c[0] == pytest.approx(sigma * math.sqrt(2 * V / L))
 
 
-TURBULENCE = {"model": "dryden", "sigma": [1.5, 1.0, 0.8], "scale_length": [200.0, 150.0, 100.0],
-              "fixed_airspeed": 45.0}
+TURBULENCE = {
+    "model": "dryden",
+    "sigma": [1.5, 1.0, 0.8],
+    "scale_length": [200.0, 150.0, 100.0],
+    "fixed_airspeed": 45.0,
+}
 
 
 def turbulent_ensemble(members=24, duration=240.0, step=0.01, **extra):
-    return run(turbulence={**TURBULENCE, **extra}, record=["turbulence"], seed=11,
-               time={"duration": duration, "step": step, "output_interval": 0.05},
-               ensemble={"members": members})
+    return run(
+        turbulence={**TURBULENCE, **extra},
+        record=["turbulence"],
+        seed=11,
+        time={"duration": duration, "step": step, "output_interval": 0.05},
+        ensemble={"members": members},
+    )
 
 
 @pytest.fixture(scope="module")
@@ -211,8 +243,12 @@ def test_intensity_independent_of_the_step():
 
 def test_seeds_reproduce_and_members_equal_single_runs():
     def once(seed, members=None):
-        fields = {"turbulence": {"sigma": 1.0}, "seed": seed, "record": ["turbulence", "states"],
-                  "time": {"duration": 5, "step": 0.01}}
+        fields = {
+            "turbulence": {"sigma": 1.0},
+            "seed": seed,
+            "record": ["turbulence", "states"],
+            "time": {"duration": 5, "step": 0.01},
+        }
         if members:
             fields["ensemble"] = {"members": members}
         return run(**fields)
@@ -234,15 +270,22 @@ def test_same_turbulence_whatever_the_integrator_and_output_interval():
     fine = run(**base, time={"duration": 4, "step": 0.01, "output_interval": 0.02})
     np.testing.assert_array_equal(fine["ug"][::5], coarse["ug"])
     # an adaptive reference integrator sees the same held noise (it never steps over a sample)
-    adaptive = run(**base, integrator={"method": "dop853", "rtol": 1e-9, "atol": 1e-9},
-                   time={"duration": 4, "step": 0.01, "output_interval": 0.1})
+    adaptive = run(
+        **base,
+        integrator={"method": "dop853", "rtol": 1e-9, "atol": 1e-9},
+        time={"duration": 4, "step": 0.01, "output_interval": 0.1},
+    )
     np.testing.assert_allclose(adaptive["ug"], coarse["ug"], atol=1e-5)
 
 
 def test_fdc_noise_option_depends_on_the_step():
     common = {"model": "dryden", "sigma": 1.0, "fixed_airspeed": 45.0, "fdc_noise": True}
-    a = run(turbulence=common, record=["turbulence"], time={"duration": 100, "step": 0.01},
-            ensemble={"members": 8})
+    a = run(
+        turbulence=common,
+        record=["turbulence"],
+        time={"duration": 100, "step": 0.01},
+        ensemble={"members": 8},
+    )
     # variance-1 samples at 0.01 s carry 1/100 of the unit intensity: sigma/10
     assert np.std(a["ug"]) == pytest.approx(0.1, rel=0.1)
 
@@ -265,8 +308,10 @@ def test_mil_schedule_low_altitude():
     [
         ({"turbulence": {"sigma": -1.0}}, "greater than 0"),
         ({"turbulence": {"model": "karman"}}, "'dryden' or 'von_karman'"),
-        ({"wind": {"components": [{"type": "gust", "axis": "up", "amplitude": 2,
-                                   "length": 0}]}}, "greater than 0"),
+        (
+            {"wind": {"components": [{"type": "gust", "axis": "up", "amplitude": 2, "length": 0}]}},
+            "greater than 0",
+        ),
         ({"wind": {"components": [{"type": "breeze"}]}}, "does not match any of the expected"),
     ],
 )

@@ -1,0 +1,18 @@
+"""Post-processing of fdc results: figures, summary statistics and export (FDC's RESULTS and
+RESPLOT, spec 06 §6.5).
+
+Every plotting function returns a `matplotlib.figure.Figure` built without pyplot's global
+state, so notebooks and scripts can restyle, combine and save them:
+
+    from fdc_cli.simulation.results import Results
+    from fdc_cli.postprocessing import plots
+
+    res = Results.from_hdf5("oloop1.h5")
+    fig = plots.time_history(res, ["V", "alpha", "outputs/C*"], deg=True)
+    fig.savefig("oloop1.png")
+
+Modules: `plots` (time histories, FDC's four standard figures, presets, run comparison,
+ensembles), `analysis_plots` (trim curve, pole map, Bode, step and impulse responses),
+`statistics` (min, max, mean, final value per signal), `export` (CSV and JSON),
+`schema_doc` (the scenario-file reference generated from the JSON Schema).
+"""

@@ -1,0 +1,1 @@
+from tests.postprocessing.fixtures import loaded, result_files  # noqa: F401

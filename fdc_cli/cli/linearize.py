@@ -8,6 +8,7 @@ import math
 import click
 
 from ..errors import UsageError
+from .trim import CONDITION_NAMES, condition_from_options, condition_options
 
 
 def _num(value, fmt="{:.4f}", width=10) -> str:
@@ -61,7 +62,8 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
 
 
 @click.command("linearize")
-@click.argument("trimfile", type=click.Path(dir_okay=False))
+@click.argument("trimfile", type=click.Path(dir_okay=False), required=False)
+@condition_options
 @click.option(
     "-a",
     "--aircraft",
@@ -108,21 +110,68 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     help="with --plot: add the step response to this input (1°, 100 rpm, 1 inch Hg; repeatable)",
 )
 def linearize(
-    trimfile, aircraft, output, subset, output_names, as_json, plot, bode_pairs, step_inputs
+    trimfile,
+    aircraft,
+    output,
+    subset,
+    output_names,
+    as_json,
+    plot,
+    bode_pairs,
+    step_inputs,
+    **condition,
 ):
-    """Linearise the model about the trim in TRIMFILE and print its modes.
+    """Linearise the model about a trim and print its modes.
 
-    TRIMFILE is a trim file from `fdc trim -o` (.yaml, .toml, .json) or an FDC .tri/.lin file.
+    TRIMFILE is a trim file from `fdc trim -o` (.yaml, .toml, .json) or an FDC .tri/.lin file;
+    without it, the trim options (as for `fdc trim`) say where to trim first.
     """
+
+    from ..formats.aircraft_file import load_aircraft
+
+    context = click.get_current_context()
+    given = [
+        n
+        for n in CONDITION_NAMES
+        if context.get_parameter_source(n) is not click.core.ParameterSource.DEFAULT
+    ]
+    if trimfile is None:
+        from ..analysis.trim import trim as solve
+
+        model = load_aircraft(aircraft or "beaver")
+        result = solve(model, condition_from_options(**condition))
+        x, u, warnings = result.x, result.u, list(result.warnings)
+        source = result.condition.describe()
+    elif given:
+        raise UsageError(
+            f"give a trim file or trim options (--{given[0].replace('_', '-')}), not both"
+        )
+    else:
+        model, x, u, warnings = _from_trim_file(trimfile, aircraft)
+        source = str(trimfile)
+    return _analyse(
+        model,
+        x,
+        u,
+        source,
+        output,
+        subset,
+        output_names,
+        as_json,
+        plot,
+        bode_pairs,
+        step_inputs,
+        warnings,
+    )
+
+
+def _from_trim_file(trimfile, aircraft):
+    """The model, state, inputs and warnings of a trim file."""
     from pathlib import Path
 
     import numpy as np
 
-    from ..analysis.linearize import DEFAULT_OUTPUTS
-    from ..analysis.linearize import linearize as linearise
-    from ..analysis.modes import analyse
     from ..formats.aircraft_file import load_aircraft
-    from ..formats.linear_file import write_linear
     from ..formats.trim_file import read_trim
 
     point = read_trim(trimfile)
@@ -138,12 +187,36 @@ def linearize(
             f"the aircraft file {model.file} has changed since the trim was made "
             f"(sha256 differs); the point may no longer be an equilibrium"
         )
+    return model, np.array(point.x), np.array(point.u), warnings
+
+
+def _analyse(
+    model,
+    x,
+    u,
+    trimfile,
+    output,
+    subset,
+    output_names,
+    as_json,
+    plot,
+    bode_pairs,
+    step_inputs,
+    warnings,
+):
+    """Linearise about (x, u), print the modes, write the files asked for."""
+    import numpy as np
+
+    from ..analysis.linearize import DEFAULT_OUTPUTS
+    from ..analysis.linearize import linearize as linearise
+    from ..analysis.modes import analyse
+    from ..formats.linear_file import write_linear
+
     outputs = DEFAULT_OUTPUTS
     if output_names:
         outputs = tuple(n.strip() for n in output_names.split(",") if n.strip())
         if not outputs:
             raise UsageError("--outputs: give at least one signal name")
-    x, u = np.array(point.x), np.array(point.u)
     residual = float(np.linalg.norm(model.derivatives(x, u)[:6]))
     if residual > 1e-6:
         warnings.append(

@@ -149,42 +149,92 @@ def _plot_sweep(path, name, rows) -> None:
     save_figures(trim_curve_from_rows(rows, name), path)
 
 
+_CONDITION_OPTIONS = [
+    click.option("--speed", type=float, default=45.0, show_default=True, help="airspeed [m/s]"),
+    click.option("--altitude", type=float, default=0.0, show_default=True, help="altitude H [m]"),
+    click.option(
+        "--airspeed-type",
+        type=click.Choice(["true", "indicated", "calibrated", "equivalent"]),
+        default="true",
+        show_default=True,
+        help="what --speed is (indicated = calibrated: no instrument error)",
+    ),
+    click.option("--gamma", type=float, metavar="DEG", help="flight-path angle [deg] (pz solved)"),
+    click.option("--climb-rate", type=float, metavar="M_S", help="rate of climb [m/s] (pz solved)"),
+    click.option(
+        "--pz",
+        type=float,
+        metavar="INHG",
+        help="manifold pressure [inch Hg] (flight-path angle solved)",
+    ),
+    click.option("--turn-rate", type=float, metavar="DEG_S", help="coordinated turn rate [deg/s]"),
+    click.option("--radius", type=float, metavar="M", help="coordinated turn radius [m] (+ right)"),
+    click.option(
+        "--bank",
+        type=float,
+        metavar="DEG",
+        help="bank angle [deg]: coordinated turn at "
+        "this bank; with --turn-rate or --radius an uncoordinated turn",
+    ),
+    click.option("--pull-up", type=float, metavar="DEG_S", help="pull-up pitch rate [deg/s]"),
+    click.option("--roll-rate", type=float, metavar="DEG_S", help="steady roll rate [deg/s]"),
+    click.option(
+        "--roll-axis",
+        type=click.Choice(["stability", "body"]),
+        default="stability",
+        show_default=True,
+    ),
+    click.option("--flaps", type=float, default=0.0, show_default=True, metavar="DEG"),
+    click.option("--rpm", type=float, default=1800.0, show_default=True, metavar="RPM"),
+    click.option("--heading", type=float, default=0.0, show_default=True, metavar="DEG"),
+]
+
+
+def condition_options(function):
+    """The click options of a trim condition (shared by `fdc trim` and `fdc linearize`)."""
+    for option in reversed(_CONDITION_OPTIONS):
+        function = option(function)
+    return function
+
+
+CONDITION_NAMES = (
+    "speed", "altitude", "airspeed_type", "gamma", "climb_rate", "pz", "turn_rate", "radius",
+    "bank", "pull_up", "roll_rate", "roll_axis", "flaps", "rpm", "heading",
+)  # fmt: skip
+
+
+def condition_from_options(
+    speed,
+    altitude,
+    airspeed_type,
+    gamma,
+    climb_rate,
+    pz,
+    turn_rate,
+    radius,
+    bank,
+    pull_up,
+    roll_rate,
+    roll_axis,
+    flaps,
+    rpm,
+    heading,
+):
+    """The TrimCondition of the command-line options (degrees converted once, here)."""
+    from ..analysis.trim import TrimCondition
+
+    return TrimCondition(
+        speed=speed, altitude=altitude, speed_type=airspeed_type,
+        heading=math.radians(heading), flaps=math.radians(flaps), rpm=rpm,
+        gamma=_radians(gamma), climb_rate=climb_rate, pz=pz, turn_rate=_radians(turn_rate),
+        radius=radius, bank=_radians(bank), pitch_rate=_radians(pull_up) or 0.0,
+        roll_rate=_radians(roll_rate) or 0.0, roll_axis=roll_axis,
+    )  # fmt: skip
+
+
 @click.command("trim")
 @click.argument("aircraft", required=False, default="beaver")
-@click.option("--speed", type=float, default=45.0, show_default=True, help="airspeed [m/s]")
-@click.option("--altitude", type=float, default=0.0, show_default=True, help="altitude H [m]")
-@click.option(
-    "--airspeed-type",
-    type=click.Choice(["true", "indicated", "calibrated", "equivalent"]),
-    default="true",
-    show_default=True,
-    help="what --speed is (indicated = calibrated: no instrument error)",
-)
-@click.option("--gamma", type=float, metavar="DEG", help="flight-path angle [deg] (pz solved)")
-@click.option("--climb-rate", type=float, metavar="M_S", help="rate of climb [m/s] (pz solved)")
-@click.option(
-    "--pz",
-    type=float,
-    metavar="INHG",
-    help="manifold pressure [inch Hg] (flight-path angle solved)",
-)
-@click.option("--turn-rate", type=float, metavar="DEG_S", help="coordinated turn rate [deg/s]")
-@click.option("--radius", type=float, metavar="M", help="coordinated turn radius [m] (+ right)")
-@click.option(
-    "--bank",
-    type=float,
-    metavar="DEG",
-    help="bank angle [deg]: coordinated turn at "
-    "this bank; with --turn-rate or --radius an uncoordinated turn",
-)
-@click.option("--pull-up", type=float, metavar="DEG_S", help="pull-up pitch rate [deg/s]")
-@click.option("--roll-rate", type=float, metavar="DEG_S", help="steady roll rate [deg/s]")
-@click.option(
-    "--roll-axis", type=click.Choice(["stability", "body"]), default="stability", show_default=True
-)
-@click.option("--flaps", type=float, default=0.0, show_default=True, metavar="DEG")
-@click.option("--rpm", type=float, default=1800.0, show_default=True, metavar="RPM")
-@click.option("--heading", type=float, default=0.0, show_default=True, metavar="DEG")
+@condition_options
 @click.option(
     "--method",
     type=click.Choice(["root", "fdc"]),
@@ -210,59 +260,21 @@ def _plot_sweep(path, name, rows) -> None:
     type=click.Path(dir_okay=False),
     help="with --sweep: save the elevator trim curve (-δe) as an image",
 )
-def trim(
-    aircraft,
-    speed,
-    altitude,
-    airspeed_type,
-    gamma,
-    climb_rate,
-    pz,
-    turn_rate,
-    radius,
-    bank,
-    pull_up,
-    roll_rate,
-    roll_axis,
-    flaps,
-    rpm,
-    heading,
-    method,
-    output,
-    as_json,
-    sweep_spec,
-    plot,
-):
+def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_options):
     """Trim the aircraft (default: the bundled Beaver) in steady flight.
 
     Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with pz solved.
     Exit status 3 when no steady condition exists (the message says why), 2 for bad
     arguments.
     """
-    from ..analysis.trim import TrimCondition, sweep
+    from ..analysis.trim import sweep
     from ..analysis.trim import trim as solve
     from ..formats.aircraft_file import load_aircraft
     from ..formats.trim_file import write_trim
 
     if plot and not sweep_spec:
         raise UsageError("--plot needs --sweep")
-    condition = TrimCondition(
-        speed=speed,
-        altitude=altitude,
-        speed_type=airspeed_type,
-        heading=math.radians(heading),
-        flaps=math.radians(flaps),
-        rpm=rpm,
-        gamma=_radians(gamma),
-        climb_rate=climb_rate,
-        pz=pz,
-        turn_rate=_radians(turn_rate),
-        radius=radius,
-        bank=_radians(bank),
-        pitch_rate=_radians(pull_up) or 0.0,
-        roll_rate=_radians(roll_rate) or 0.0,
-        roll_axis=roll_axis,
-    )
+    condition = condition_from_options(**condition_options)
     model = load_aircraft(aircraft)
     if sweep_spec:
         name, field, values = parse_sweep(sweep_spec)

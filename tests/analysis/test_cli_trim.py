@@ -160,3 +160,26 @@ def test_sweep_csv_and_plot(capsys, tmp_path):
     assert rows[0]["converged"] and not rows[1]["converged"]
     code, _, err = run(capsys, "trim", "--sweep", "speed=80:90:10")
     assert code == 3
+
+
+def test_linearize_with_trim_options_equals_the_trim_file_route(capsys, tmp_path):
+    trim_file = tmp_path / "t.yaml"
+    assert run(capsys, "trim", "--speed", "45", "--altitude", "609.6", "-o", str(trim_file))[0] == 0
+    code, out, _ = run(capsys, "linearize", str(trim_file), "--json")
+    from_file = json.loads(out)
+    code2, out2, _ = run(capsys, "linearize", "--speed", "45", "--altitude", "609.6", "--json")
+    assert code == code2 == 0
+    direct = json.loads(out2)
+    np.testing.assert_allclose(
+        direct["linear_model"]["A"], from_file["linear_model"]["A"], rtol=1e-9, atol=1e-12
+    )
+    assert "level flight at 45 m/s" in direct["trim_file"]
+
+
+def test_linearize_trim_options_errors(capsys, tmp_path):
+    trim_file = tmp_path / "t.yaml"
+    run(capsys, "trim", "-o", str(trim_file))
+    code, _, err = run(capsys, "linearize", str(trim_file), "--speed", "50")
+    assert code == 2 and "not both" in err
+    code, _, err = run(capsys, "linearize", "--speed", "15")
+    assert code == 3 and "valid range" in err

@@ -320,3 +320,28 @@ def test_bad_disturbances_are_rejected(section, message):
         Scenario.model_validate({"time": {"duration": 1}, **section})
     assert message in str(info.value)
     assert not isinstance(info.value, InputFileError)
+
+
+def test_von_karman_turbulence_follows_its_own_spectrum():
+    r = turbulent_ensemble(members=24, duration=240.0, model="von_karman")
+    for k, name in enumerate(("ug", "vg", "wg")):
+        sigma, L = TURBULENCE["sigma"][k], TURBULENCE["scale_length"][k]
+        assert np.std(r[name]) == pytest.approx(sigma, rel=0.04), name
+        f, pxx = signal.welch(r[name], fs=20.0, nperseg=2048, axis=-1)
+        omega = 2 * math.pi * f
+        model = 2.0 * turb.psd("von_karman", "u" if k == 0 else "v", sigma, L, 45.0, omega)
+        centre = 45.0 / L
+        # a decade from 0.6 V/L (the lowest bands carry few independent estimates)
+        for lo in centre * np.array([0.6, 1.2, 2.4]):
+            band = (omega >= lo) & (omega < 2 * lo)
+            assert pxx.mean(axis=0)[band].mean() / model[band].mean() == pytest.approx(
+                1.0, rel=0.15
+            ), (name, lo)
+
+
+def test_bad_turbulence_exits_2_through_the_cli(fdc, tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("time: {duration: 1}\nturbulence: {sigma: -1.0, model: dryden}\n")
+    result = fdc("sim", path, "-o", tmp_path / "r.h5")
+    assert result.code == 2
+    assert ":2: turbulence.sigma" in result.err and "Traceback" not in result.err

@@ -101,18 +101,22 @@ def simulate(
     scenario_text: str = "",
     scenario_file: str = "",
     progress: Callable[[float], None] | None = None,
+    aircraft=None,
 ):
     """Run a scenario and return its Results (see fdc_cli.simulation.results).
 
     base_dir: folder that relative paths in the scenario are relative to. progress: called
-    with the fraction done between chunks. A run stopped by a model-validity guard returns
-    results marked incomplete; Ctrl-C raises SimulationInterrupted carrying partial results.
+    with the fraction done between chunks. aircraft: a model (fdc_cli.model.Aircraft) to fly
+    instead of loading the scenario's aircraft file. A run stopped by a model-validity guard
+    returns results marked incomplete; Ctrl-C raises SimulationInterrupted carrying partial
+    results.
     """
-    from ..formats.aircraft_file import load_aircraft, resolve_relative
-
     base_dir = Path(base_dir)
     started = wallclock.perf_counter()
-    aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
+    if aircraft is None:
+        from ..formats.aircraft_file import load_aircraft, resolve_relative
+
+        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
     members = prepare_members(scenario, aircraft, base_dir, scenario_file)
     run = _Run(scenario, aircraft, members)
     interrupted = False

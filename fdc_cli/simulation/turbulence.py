@@ -24,6 +24,9 @@ forms use L where MIL-HDBK-1797 writes 2L with half the length (the von Kármán
 above, written with 2L_1797/V in the handbook, have τ = L/V here). The scenario converts a
 MIL-HDBK-1797 length once, at the boundary.
 
+The rates ug', vg', wg' contain the white noise itself (relative degree one), so their sampled
+variance grows as 1/Δt; the velocities, and the airspeed and attitudes they drive, do not.
+
 White noise: a Gaussian sequence held over a fixed noise sample time Δt with variance 1/Δt
 (Simulink's band-limited white noise of power 1), an independent seeded stream per axis, so the
 turbulence depends on the seed and Δt only, not on the integrator or the output interval.

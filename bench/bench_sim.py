@@ -118,7 +118,7 @@ def main() -> None:
     print(line)
     integration, whole, _ = fdc_run(["time.duration=60", f"ensemble.members={members}"], repeat=1)
     print(
-        f"sim: the same, recording all 102 signals: {members * 6000 / integration:12,.0f} "
+        f"sim: the same, recording every signal group: {members * 6000 / integration:12,.0f} "
         "member-steps/s"
     )
 

@@ -14,7 +14,9 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	@touch $(STAMP)
 
+# the checked scenarios of scenarios/ci (JUnit report in results/ci), then the test suite
 test: install
+	$(BIN)/fdc batch scenarios/ci -o results/ci --junit results/ci/junit.xml --summary results/ci/summary.csv
 	$(BIN)/python -m pytest
 
 lint: install

@@ -14,6 +14,7 @@ class ExitStatus(IntEnum):
     USAGE = 2  # bad command-line arguments or an invalid input file
     TRIM_FAILED = 3  # no steady flight condition was found
     SIM_STOPPED = 4  # a simulation left the model's validity envelope (partial results written)
+    CHECK_FAILED = 5  # a pass/fail check of a scenario (or of a run in a batch) failed
     INTERRUPTED = 130  # Ctrl-C
 
 

@@ -35,6 +35,10 @@ COMMANDS = {
              "Plot signals of results files (FDC's figures, presets, comparisons)."),
     "results": ("fdc_cli.cli.results", "results",
                 "Describe a results file; statistics; export to CSV or JSON."),
+    "batch": ("fdc_cli.cli.batch", "batch",
+              "Run many scenarios in parallel: summary, checks, JUnit report."),
+    "campaign": ("fdc_cli.cli.batch", "campaign",
+                 "Run campaigns (grids, samples, seeds) of a scenario; plot summaries."),
 }  # fmt: skip
 
 
@@ -62,7 +66,7 @@ def cli():
     """fdc: flight dynamics and control of the DHC-2 Beaver (and other aircraft).
 
     Exit status: 0 success, 1 internal error, 2 usage or validation error, 3 trim failure,
-    4 simulation stopped by a model-validity guard, 130 interrupted.
+    4 simulation stopped by a model-validity guard, 5 check failed, 130 interrupted.
     """
 
 

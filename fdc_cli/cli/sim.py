@@ -18,6 +18,12 @@ class SimulationStopped(FdcError):
     exit_status = ExitStatus.SIM_STOPPED
 
 
+class ChecksFailed(FdcError):
+    """One or more of the scenario's checks failed (the results file records them)."""
+
+    exit_status = ExitStatus.CHECK_FAILED
+
+
 class Progress:
     """A progress bar on stderr, shown only on a terminal and only after the first second."""
 
@@ -65,7 +71,8 @@ def sim(scenario_file, output, overrides, quiet):
     """Simulate a scenario file (YAML or TOML) and write one HDF5 results file.
 
     Exit status 4 when a model-validity guard stopped the run (the partial results are
-    written and marked incomplete), 130 when interrupted (likewise).
+    written and marked incomplete), 5 when one of the scenario's `checks:` failed (the results
+    file records every check), 130 when interrupted (likewise).
     """
     from ..formats.scenario_file import read_scenario
     from ..simulation.engine import SimulationInterrupted, simulate
@@ -87,13 +94,28 @@ def sim(scenario_file, output, overrides, quiet):
         click.echo(f"fdc: interrupted; partial results written to {out}", err=True)
         raise SystemExit(int(ExitStatus.INTERRUPTED)) from None
     progress.close()
+    outcomes = []
+    if loaded.scenario.checks:
+        from ..simulation.checks import evaluate_checks, format_outcomes, outcomes_json
+
+        outcomes = evaluate_checks(loaded.scenario.checks, results)
+        results.metadata["checks"] = outcomes_json(outcomes)
+        results.metadata["checks_passed"] = all(o.passed for o in outcomes)
     results.to_hdf5(out)
     if not quiet:
         click.echo(summary(results, out))
+    failed = [o for o in outcomes if not o.passed]
+    if outcomes and (failed or not quiet):
+        click.echo(format_outcomes(outcomes))
     if not results.metadata["complete"]:
         raise SimulationStopped(
             f"simulation stopped: {results.metadata['stop_reason']}; partial results written "
             f"to {out} (marked incomplete)"
+        )
+    if failed:
+        raise ChecksFailed(
+            f"{len(failed)} of {len(outcomes)} checks failed: "
+            + "; ".join(f"{o.name}: {o.message}" for o in failed)
         )
 
 

@@ -12,6 +12,7 @@ import yaml
 from pydantic import ValidationError
 
 from ..errors import InputFileError, Problem
+from ..simulation.checks import CHECK_TYPES
 from ..simulation.overrides import set_path
 from ..simulation.pilot_inputs import PIECE_TYPES
 from ..simulation.scenario import Scenario
@@ -64,7 +65,7 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
     try:
         scenario = Scenario.model_validate(data)
     except ValidationError as exc:
-        found = problems_from_pydantic(document, exc, frozenset(PIECE_TYPES))
+        found = problems_from_pydantic(document, exc, frozenset(PIECE_TYPES + CHECK_TYPES))
         raise InputFileError([_mark_override(p, overridden) for p in found]) from None
     _check_files(scenario, document)
     text = document.text

@@ -14,6 +14,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
+from .checks import Check
 from .disturbances import TurbulenceSection, WindSection
 from .pilot_inputs import InputsSection
 
@@ -277,6 +278,11 @@ class Scenario(Strict):
     )
     seed: Annotated[int, Field(strict=True, ge=0)] = Field(0, description="random seed")
     ensemble: EnsembleSection | None = Field(None, description="run N members at once")
+    checks: list[Check] = Field(
+        default_factory=list,
+        description="pass/fail criteria evaluated on the results (`fdc sim` exits 5 when one "
+        "fails); see docs/batch-and-campaigns.md",
+    )
 
     @model_validator(mode="after")
     def _check(self):

@@ -1,0 +1,457 @@
+"""Campaign files: a base scenario and its variations, planned into ensembles and single runs.
+
+    scenario: ../oloop2-dryden.yaml     # the base scenario (relative to the campaign file)
+    set: {time.duration: 60}           # overrides of the base, as `--set`
+    seed: 7                            # the campaign seed: samples and run seeds follow from it
+    seeds: 200                         # runs per point with seeds derived from the campaign seed
+    grid:                              # full factorial
+      - {path: initial.trim.speed, values: [40, 45, 50]}
+    sample:                            # random or Latin-hypercube samples (times the grid)
+      method: latin_hypercube
+      count: 20
+      vary:
+        - {path: "inputs.deltae[0].amplitude_deg", uniform: [1, 4]}
+    metrics: [{name: theta_max, signal: theta_deg, stat: max_abs}]
+    checks: [...]                      # more checks for every run (besides the scenario's)
+
+Runs: every grid point times every sample (a point), times `seeds` replicates. The seeds of a
+point's replicates are those of the members of an ensemble with the campaign seed (engine's
+member_seeds), so the replicates of a point run as ONE vectorised ensemble and give the same
+numbers as single runs with those seeds. Without `seeds`, points that differ only in numeric
+fields an ensemble can vary (initial, inputs, wind) of a deterministic scenario (no turbulence,
+no noise) are merged into ensembles of up to `execution.max_members`; anything else runs as
+single runs in processes. Reference: docs/batch-and-campaigns.md.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import hashlib
+import itertools
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .runner import WorkItem
+
+#: scenario sections whose numeric fields an ensemble can vary per member
+ENSEMBLE_PREFIXES = ("initial.", "inputs.", "wind.")
+#: fields inside inputs that change the structure of the encoded tables
+STRUCTURAL = re.compile(r"(^|\.)(type|time|value|value_deg|file|file_value_deg|interpolation)$")
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class GridAxis(_Strict):
+    """One axis of the grid: a scenario field and its values."""
+
+    path: str = Field(min_length=1, description="scenario field, as for --set")
+    values: list[Any] = Field(min_length=1, description="the values (any YAML value)")
+
+
+class SampledField(_Strict):
+    """A scenario field drawn per sample: uniform, normal or one of a list."""
+
+    path: str = Field(min_length=1, description="scenario field, as for --set")
+    uniform: tuple[float, float] | None = Field(None, description="[low, high]")
+    normal: tuple[float, float] | None = Field(None, description="[mean, standard deviation]")
+    choice: list[Any] | None = Field(None, min_length=1, description="equally likely values")
+    integer: bool = Field(False, description="round the drawn value to an integer")
+
+    @model_validator(mode="after")
+    def _check(self):
+        given = [k for k in ("uniform", "normal", "choice") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"{self.path}: give exactly one of uniform, normal, choice")
+        if self.uniform and self.uniform[0] > self.uniform[1]:
+            raise ValueError(f"{self.path}: uniform low must not exceed high")
+        if self.normal and self.normal[1] < 0:
+            raise ValueError(f"{self.path}: the standard deviation must not be negative")
+        return self
+
+    def value(self, u: float):
+        """The value at the probability u in [0, 1)."""
+        if self.choice is not None:
+            return self.choice[min(int(u * len(self.choice)), len(self.choice) - 1)]
+        if self.uniform is not None:
+            low, high = self.uniform
+            value = low + u * (high - low)
+        else:
+            from statistics import NormalDist
+
+            mean, sigma = self.normal
+            u = min(max(u, 1e-12), 1 - 1e-12)
+            value = mean + sigma * NormalDist().inv_cdf(u) if sigma > 0 else mean
+        return round(value) if self.integer else float(value)
+
+
+class SampleSection(_Strict):
+    method: Literal["random", "latin_hypercube"] = Field(
+        description="independent random samples, or a Latin hypercube (stratified per field)"
+    )
+    count: int = Field(ge=1, le=1_000_000, description="number of samples")
+    vary: list[SampledField] = Field(min_length=1, description="the sampled fields")
+
+
+class ExecutionSection(_Strict):
+    ensembles: Literal["auto", "never"] = Field(
+        "auto", description="auto: run what an ensemble can express as ensembles; never"
+    )
+    max_members: int = Field(1000, ge=1, description="largest merged ensemble")
+
+
+class CampaignFile(_Strict):
+    """A campaign: a base scenario and its variations."""
+
+    description: str = Field("", description="what the campaign shows")
+    scenario: str = Field(description="the base scenario file, relative to the campaign file")
+    set: dict[str, Any] | list[str] = Field(
+        default_factory=dict,
+        description="overrides of the base scenario: {path: value} or ['path=value', ...]",
+    )
+    seed: int = Field(0, ge=0, description="campaign seed (samples and the derived run seeds)")
+    seeds: int | None = Field(
+        None, ge=1, le=1_000_000, description="runs per point, with seeds derived from `seed`"
+    )
+    grid: list[GridAxis] = Field(default_factory=list, description="full-factorial axes")
+    sample: SampleSection | None = Field(None, description="random or Latin-hypercube samples")
+    metrics: list[dict] = Field(default_factory=list, description="summary metrics")
+    checks: list[dict] = Field(default_factory=list, description="more checks for every run")
+    execution: ExecutionSection = Field(default_factory=ExecutionSection)
+
+    @model_validator(mode="after")
+    def _check(self):
+        paths = [a.path for a in self.grid] + [v.path for v in (self.sample.vary if self.sample
+                                                                 else [])]  # fmt: skip
+        repeated = sorted({p for p in paths if paths.count(p) > 1})
+        if repeated:
+            raise ValueError(f"fields varied twice: {', '.join(repeated)}")
+        if "seed" in paths:
+            raise ValueError("vary the seed with `seeds: N`, not as a field")
+        return self
+
+
+@dataclass
+class Plan:
+    """The runs of a campaign and the work items that execute them."""
+
+    campaign: CampaignFile
+    path: Path
+    text: str
+    outdir: Path
+    runs: list[dict]  # {id, parameters, seed}
+    items: list[WorkItem] = field(default_factory=list)
+
+    @property
+    def ensembles(self) -> int:
+        return sum(1 for item in self.items if item.runs and len(item.runs) > 1)
+
+    def info(self) -> dict:
+        return {
+            "campaign_file": str(self.path),
+            "campaign_text": self.text,
+            "campaign_sha256": hashlib.sha256(self.text.encode()).hexdigest(),
+            "campaign_seed": self.campaign.seed,
+            "runs": len(self.runs),
+        }
+
+
+def _yaml_value(value) -> str:
+    import yaml
+
+    text = yaml.safe_dump(value, default_flow_style=True, width=1_000_000).strip()
+    if text.endswith("\n..."):
+        text = text[: -len("\n...")]
+    return text.removesuffix("...").strip()
+
+
+def _override(path: str, value) -> str:
+    return f"{path}={_yaml_value(value)}"
+
+
+def read_campaign(path: str | Path) -> tuple[CampaignFile, str, Path]:
+    """Read and validate a campaign file; InputFileError with lines for every problem."""
+    from ..errors import InputFileError
+    from ..formats.documents import problems_from_pydantic, read_document
+    from .metrics import Metric
+
+    document = read_document(path)
+    if not isinstance(document.data, dict):
+        raise InputFileError([document.problem((), "a campaign must be a mapping of fields")])
+    try:
+        campaign = CampaignFile.model_validate(document.data)
+    except ValidationError as exc:
+        raise InputFileError(problems_from_pydantic(document, exc)) from None
+    problems = []
+    for i, metric in enumerate(campaign.metrics):
+        try:
+            Metric.model_validate(metric)
+        except ValidationError as exc:
+            problems += [
+                document.problem(("metrics", i, *p.field.split(".")), p.message)
+                for p in problems_from_pydantic(document, exc)
+            ]
+    if campaign.checks:
+        from pydantic import TypeAdapter
+
+        from ..simulation.checks import CHECK_TYPES, Check
+
+        try:
+            TypeAdapter(list[Check]).validate_python(campaign.checks)
+        except ValidationError as exc:
+            for p in problems_from_pydantic(document, exc, frozenset(CHECK_TYPES)):
+                problems.append(document.problem(("checks", *_split(p.field)), p.message))
+    base = document.path.parent / campaign.scenario
+    if not base.is_file():
+        problems.append(document.problem(("scenario",), f"scenario file not found: {base}"))
+    if problems:
+        raise InputFileError(problems)
+    return campaign, document.text, document.path
+
+
+def _split(field: str) -> list:
+    parts: list = []
+    for part in re.split(r"[.\[\]]+", field):
+        if part:
+            parts.append(int(part) if part.isdigit() else part)
+    return parts
+
+
+def _set_list(campaign: CampaignFile) -> list[str]:
+    if isinstance(campaign.set, list):
+        return list(campaign.set)
+    return [_override(k, v) for k, v in campaign.set.items()]
+
+
+def points(campaign: CampaignFile) -> list[dict]:
+    """Every point of the campaign: grid product times samples ({path: value})."""
+    import numpy as np
+
+    grid = [dict(zip([a.path for a in campaign.grid], combo))
+            for combo in itertools.product(*[a.values for a in campaign.grid])]  # fmt: skip
+    samples = [{}]
+    if campaign.sample is not None:
+        section = campaign.sample
+        rng = np.random.default_rng([campaign.seed, 0x5A4D])  # "SM": the sampling stream
+        n, d = section.count, len(section.vary)
+        if section.method == "random":
+            u = rng.random((n, d))
+        else:
+            u = np.empty((n, d))
+            for j in range(d):
+                u[:, j] = (rng.permutation(n) + rng.random(n)) / n
+        samples = [
+            {f.path: f.value(float(u[i, j])) for j, f in enumerate(section.vary)} for i in range(n)
+        ]
+    return [{**g, **s} for g in grid for s in samples]
+
+
+def _is_deterministic(scenario) -> bool:
+    """No turbulence and no noise: the seed does not change the run."""
+    if scenario.turbulence is not None:
+        return False
+
+    def noisy(node) -> bool:
+        if isinstance(node, dict):
+            return any(
+                ("noise" in str(k) and v not in (None, False, {}, "none")) or noisy(v)
+                for k, v in node.items()
+            )
+        if isinstance(node, list):
+            return any(noisy(v) for v in node)
+        return False
+
+    return not noisy(scenario.navaids.model_dump())
+
+
+def _ensemble_path(path: str, values: list) -> bool:
+    if not path.startswith(ENSEMBLE_PREFIXES) or STRUCTURAL.search(path):
+        return False
+    return all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
+
+
+def plan_campaign(path: str | Path, outdir: str | Path | None = None,
+                  resume: bool = True) -> Plan:  # fmt: skip
+    """Validate a campaign and plan its work items (nothing is simulated)."""
+    from ..errors import FdcError, InputFileError
+    from ..formats.scenario_file import read_scenario
+    from ..simulation.engine import member_seeds
+    from ..simulation.overrides import set_path
+    from ..simulation.scenario import Scenario
+
+    campaign, text, cpath = read_campaign(path)
+    base = str((cpath.parent / campaign.scenario).resolve())
+    outdir = Path(outdir) if outdir else cpath.parent / f"{cpath.stem}-results"
+    common = _set_list(campaign)
+
+    def problem(location, message):
+        from ..formats.documents import read_document
+
+        return read_document(cpath).problem(location, message)
+
+    try:
+        first = read_scenario(base, common)
+    except FdcError as exc:
+        raise InputFileError(
+            [problem(("set",), f"the base scenario with `set`: {m}") for m in exc.messages()]
+        ) from None
+    pts = points(campaign)
+    replicates = campaign.seeds or 1
+    seeds = member_seeds(campaign.seed, replicates) if campaign.seeds else [first.scenario.seed]
+    runs = []
+    for p, point in enumerate(pts):
+        for k, seed in enumerate(seeds):
+            runs.append({"id": f"run-{len(runs) + 1:05d}", "parameters": dict(point),
+                         "seed": int(seed), "point": p, "replicate": k})  # fmt: skip
+    if len(runs) > 2_000_000:
+        raise InputFileError([problem((), f"{len(runs)} runs: too many (at most 2,000,000)")])
+    # validate every point (the run's scenario) before anything runs
+    data = first.scenario.model_dump(exclude_none=True)
+    for p, point in enumerate(pts):
+        trial = copy.deepcopy(data)
+        try:
+            for key, value in point.items():
+                set_path(trial, key, value)
+            Scenario.model_validate(trial)
+        except (ValueError, ValidationError) as exc:
+            where = ", ".join(f"{k}={_yaml_value(v)}" for k, v in point.items())
+            text_error = str(exc).splitlines()
+            detail = "; ".join(line.strip() for line in text_error[:4])
+            message = f"point {p + 1} ({where}): {detail}"
+            raise InputFileError([problem(_where(campaign, point), message)]) from None
+    plan = Plan(campaign, cpath, text, outdir, runs)
+    extra = dict(checks=list(campaign.checks), metrics=list(campaign.metrics), resume=resume)
+    vary_paths = list(pts[0]) if pts else []
+    has_ensemble = first.scenario.ensemble is not None
+    use_ensembles = campaign.execution.ensembles == "auto" and not has_ensemble
+    if use_ensembles and replicates > 1:
+        for p, point in enumerate(pts):
+            group = [r for r in runs if r["point"] == p]
+            ensemble = _override("ensemble", {"members": replicates})
+            overrides = [*common, *(_override(k, v) for k, v in point.items()),
+                         f"seed={campaign.seed}", ensemble]  # fmt: skip
+            plan.items.append(WorkItem(
+                id=f"ens-{p + 1:05d}", scenario=base, overrides=tuple(overrides),
+                output=str(outdir / "ensembles" / f"ens-{p + 1:05d}.h5"),
+                runs=[_public(r) for r in group], **extra,
+            ))  # fmt: skip
+        return plan
+    mergeable = (
+        use_ensembles
+        and len(pts) > 1
+        and _is_deterministic(first.scenario)
+        and all(_ensemble_path(k, [pt[k] for pt in pts]) for k in vary_paths)
+    )
+    if mergeable:
+        size = campaign.execution.max_members
+        for g, start in enumerate(range(0, len(runs), size)):
+            group = runs[start : start + size]
+            vary = [{"path": k, "values": [float(r["parameters"][k]) for r in group]}
+                    for k in vary_paths]  # fmt: skip
+            ensemble = {"members": len(group), "vary": vary}
+            if len(group) == 1:
+                overrides = [*common, *(_override(k, v) for k, v in group[0]["parameters"].items())]
+            else:
+                overrides = [*common, _override("ensemble", ensemble)]
+            plan.items.append(WorkItem(
+                id=f"ens-{g + 1:05d}", scenario=base, overrides=tuple(overrides),
+                output=str(outdir / "ensembles" / f"ens-{g + 1:05d}.h5"),
+                runs=[_public(r) for r in group], **extra,
+            ))  # fmt: skip
+        return plan
+    for run in runs:
+        overrides = [*common, *(_override(k, v) for k, v in run["parameters"].items())]
+        if campaign.seeds:
+            overrides.append(f"seed={run['seed']}")
+        plan.items.append(WorkItem(
+            id=run["id"], scenario=base, overrides=tuple(overrides),
+            output=str(outdir / "runs" / f"{run['id']}.h5"), runs=[_public(run)], **extra,
+        ))  # fmt: skip
+    return plan
+
+
+def _public(run: dict) -> dict:
+    return {"id": run["id"], "parameters": run["parameters"], "seed": run["seed"]}
+
+
+def _where(campaign: CampaignFile, point: dict) -> tuple:
+    for i, axis in enumerate(campaign.grid):
+        if axis.path in point:
+            return ("grid", i)
+    return ("sample",)
+
+
+def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
+                 progress=None) -> list[dict]:  # fmt: skip
+    """Execute a plan; returns the records in run order and writes the summaries
+    (summary.csv, summary.h5 in the output folder)."""
+    from .runner import run_items
+
+    records_by_id: dict[str, dict] = {}
+
+    def done(item, records):
+        for record in records:
+            records_by_id[record["id"]] = record
+        if progress is not None:
+            progress.update(records)
+
+    run_items(plan.items, jobs, done, scheduler)
+    records = [records_by_id[r["id"]] for r in plan.runs if r["id"] in records_by_id]
+    write_campaign_summaries(plan, records)
+    return records
+
+
+def campaign_records(plan: Plan, records: list[dict]) -> list[dict]:
+    """Records as written to campaign summaries: deterministic columns only (no wall time;
+    file paths relative to the output folder)."""
+    out = []
+    for record in records:
+        record = dict(record)
+        record.pop("wall_time", None)
+        record.pop("resumed", None)
+        record["scenario"] = plan.campaign.scenario
+        if record.get("file"):
+            with contextlib.suppress(ValueError):
+                file = Path(record["file"]).resolve()
+                record["file"] = str(file.relative_to(plan.outdir.resolve()))
+        out.append(record)
+    return out
+
+
+def write_campaign_summaries(plan: Plan, records: list[dict]) -> None:
+    from .summary import write_summary
+
+    clean = campaign_records(plan, records)
+    info = plan.info()
+    write_summary(clean, plan.outdir / "summary.csv", info)
+    write_summary(clean, plan.outdir / "summary.h5", info)
+
+
+def nan_to_none(value):
+    return None if isinstance(value, float) and math.isnan(value) else value
+
+
+def plan_text(plan: Plan) -> str:
+    """What `fdc campaign run --dry-run` prints."""
+    lines = [
+        f"campaign {plan.path}: {len(plan.runs)} runs in {len(plan.items)} work items "
+        f"({plan.ensembles} ensembles), results in {plan.outdir}",
+    ]
+    for item in plan.items[:20]:
+        members = len(item.runs or [])
+        lines.append(f"  {item.id}: {members} run{'s' if members != 1 else ''} -> {item.output}")
+    if len(plan.items) > 20:
+        lines.append(f"  ... and {len(plan.items) - 20} more")
+    return "\n".join(lines)
+
+
+def _json(value) -> str:
+    return json.dumps(value, sort_keys=True)

@@ -1,0 +1,95 @@
+"""Scalar metrics of a run for summaries: `{name, signal, stat, window}`.
+
+    metric_value(results, Metric(name="theta_max", signal="theta_deg", stat="max_abs"))
+
+stat: max, min, max_abs, mean, rms, std, final, initial, range (max - min). A signal name ending
+in `_deg` is an angle in degrees, as in checks. NaN samples are left out; a metric without
+samples (or of an unknown signal) is NaN.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+STATS = ("max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range")
+
+#: key figures of every batch run: (name, signal, stat)
+KEY_FIGURES = (
+    ("V_min", "V", "min"),
+    ("V_max", "V", "max"),
+    ("H_final", "H", "final"),
+    ("theta_max_abs_deg", "theta_deg", "max_abs"),
+    ("phi_max_abs_deg", "phi_deg", "max_abs"),
+)
+
+
+class Metric(BaseModel):
+    """A scalar figure of each run, written to the campaign summary."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(min_length=1, description="column name in the summary")
+    signal: str = Field(min_length=1, description="signal name (a _deg suffix: in degrees)")
+    stat: Literal["max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range"] = (
+        Field(description="statistic of the signal over the window")
+    )
+    window: tuple[float, float] | None = Field(None, description="[start, end] [s]")
+
+
+def _reduce(values: np.ndarray, stat: str) -> float:
+    if values.size == 0:
+        return math.nan
+    if stat == "max":
+        return float(np.max(values))
+    if stat == "min":
+        return float(np.min(values))
+    if stat == "max_abs":
+        return float(np.max(np.abs(values)))
+    if stat == "mean":
+        return float(np.mean(values))
+    if stat == "rms":
+        return float(np.sqrt(np.mean(values**2)))
+    if stat == "std":
+        return float(np.std(values))
+    if stat == "final":
+        return float(values[..., -1]) if values.ndim == 1 else float(np.mean(values[..., -1]))
+    if stat == "initial":
+        return float(values[0])
+    return float(np.max(values) - np.min(values))
+
+
+def metric_value(results, metric: Metric) -> float:
+    """The metric on a single run (for an ensemble: over all members' finite samples)."""
+    from ..simulation.checks import _signal
+
+    try:
+        values, _ = _signal(results, metric.signal)
+    except KeyError:
+        return math.nan
+    t = np.asarray(results.time)
+    keep = np.ones(len(t), bool)
+    if metric.window is not None:
+        keep = (t >= metric.window[0] - 1e-9) & (t <= metric.window[1] + 1e-9)
+    values = values[..., keep]
+    if values.ndim == 2:
+        if metric.stat in ("final", "initial"):
+            picks = [_reduce(row[np.isfinite(row)], metric.stat) for row in values]
+            return float(np.nanmean(picks)) if np.isfinite(picks).any() else math.nan
+        values = values[np.isfinite(values)]
+    else:
+        values = values[np.isfinite(values)]
+    return _reduce(values, metric.stat)
+
+
+def key_figures(results) -> dict[str, float]:
+    """The key figures of a run that has the signals (V, H, theta, phi)."""
+    figures = {}
+    for name, signal, stat in KEY_FIGURES:
+        value = metric_value(results, Metric(name=name, signal=signal, stat=stat))
+        if not math.isnan(value):
+            figures[name] = value
+    return figures

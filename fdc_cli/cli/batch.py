@@ -1,0 +1,256 @@
+"""`fdc batch` (many scenarios in parallel) and `fdc campaign` (variations of one scenario)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from ..errors import ExitStatus, FdcError, UsageError
+
+SCENARIO_SUFFIXES = (".yaml", ".yml", ".toml")
+
+
+class RunsFailed(FdcError):
+    """Some runs of a batch or campaign did not pass; the status is the most serious one."""
+
+    def __init__(self, message: str, status: int):
+        super().__init__(message)
+        self.exit_status = ExitStatus(status)
+
+
+def expand_paths(paths: tuple[str, ...]) -> list[Path]:
+    """Scenario files from files, folders (recursively) and glob patterns, in order."""
+    import glob
+
+    found: list[Path] = []
+    for text in paths:
+        path = Path(text)
+        if any(c in text for c in "*?["):
+            matches = sorted(Path(p) for p in glob.glob(text, recursive=True))
+            matches = [m for m in matches if m.is_file() and m.suffix in SCENARIO_SUFFIXES]
+            if not matches:
+                raise UsageError(f"{text}: no scenario files match")
+            found += matches
+        elif path.is_dir():
+            matches = sorted(p for p in path.rglob("*") if p.suffix in SCENARIO_SUFFIXES)
+            if not matches:
+                raise UsageError(f"{text}: no scenario files (*.yaml, *.yml, *.toml) in the folder")
+            found += matches
+        elif path.is_file():
+            found.append(path)
+        else:
+            raise UsageError(f"{text}: no such file or folder")
+    unique: list[Path] = []
+    for path in found:
+        if path.resolve() not in {p.resolve() for p in unique}:
+            unique.append(path)
+    return unique
+
+
+def run_ids(paths: list[Path]) -> list[str]:
+    """Unique names of the runs: the file stems, with parent folders where stems repeat."""
+    ids = [p.stem for p in paths]
+    for depth in range(1, 6):
+        repeated = {i for i in ids if ids.count(i) > 1}
+        if not repeated:
+            break
+        ids = [
+            "-".join([*p.resolve().parent.parts[-depth:], p.stem]) if i in repeated else i
+            for i, p in zip(ids, paths)
+        ]
+    seen: dict[str, int] = {}
+    unique = []
+    for i in ids:
+        seen[i] = seen.get(i, 0) + 1
+        unique.append(i if seen[i] == 1 else f"{i}-{seen[i]}")
+    return unique
+
+
+def _finish(records: list[dict], quiet: bool, what: str) -> None:
+    from ..batch.runner import STATUS_CODES, worst_status
+    from ..batch.summary import counts_line, format_table
+
+    if not quiet:
+        click.echo(format_table(records))
+    click.echo(counts_line(records))
+    worst = worst_status(records)
+    if worst != "passed":
+        bad = [r for r in records if r["status"] != "passed"]
+        names = ", ".join(f"{r['id']} ({r['status']})" for r in bad[:10])
+        more = f" and {len(bad) - 10} more" if len(bad) > 10 else ""
+        raise RunsFailed(f"{len(bad)} of {len(records)} {what} did not pass: {names}{more}",
+                         STATUS_CODES[worst])  # fmt: skip
+
+
+def _jobs(jobs: int | None) -> int:
+    from ..batch.runner import default_jobs
+
+    if jobs is not None and jobs < 1:
+        raise UsageError("-j/--jobs must be at least 1")
+    return jobs or default_jobs()
+
+
+@click.command()
+@click.argument("paths", nargs=-1, required=True)
+@click.option("-j", "--jobs", type=int, help="parallel processes (default: all cores)")
+@click.option(
+    "-o", "--output", "outdir", type=click.Path(file_okay=False), default="batch-results",
+    show_default=True, help="folder for the results files (one per scenario)",
+)  # fmt: skip
+@click.option("--junit", type=click.Path(dir_okay=False), help="write a JUnit XML report")
+@click.option(
+    "--summary", "summary_file", type=click.Path(dir_okay=False),
+    help="summary table, .csv, .json or .h5 (default: OUTDIR/summary.csv)",
+)  # fmt: skip
+@click.option("--set", "overrides", multiple=True, metavar="PATH=VALUE",
+              help="override a field of every scenario (repeatable)")  # fmt: skip
+@click.option("--scheduler", metavar="URL|FILE",
+              help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
+@click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
+def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet):
+    """Run many scenarios (files, folders, glob patterns) in parallel processes.
+
+    Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
+    status, wall time, checks, key figures) and, with --junit, a JUnit XML report (one test
+    case per scenario and per check). A failing or crashing run never stops the batch. Exit
+    status: 0 when every run passed, else that of the most serious outcome (1 crash or
+    internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed).
+    """
+    from ..batch.runner import BatchProgress, WorkItem, run_items
+    from ..batch.summary import write_summary
+
+    summary_path = Path(summary_file) if summary_file else Path(outdir) / "summary.csv"
+    if summary_path.suffix.lower() not in (".csv", ".json", ".h5", ".hdf5"):
+        raise UsageError(f"--summary {summary_path}: use a .csv, .json or .h5 name")
+    files = expand_paths(paths)
+    outdir = Path(outdir)
+    items = [
+        WorkItem(
+            id=run_id,
+            scenario=str(path),
+            overrides=tuple(overrides),
+            output=str(outdir / f"{run_id}.h5"),
+        )
+        for run_id, path in zip(run_ids(files), files)
+    ]
+    order = {item.id: k for k, item in enumerate(items)}
+    records: list[dict] = []
+    progress = BatchProgress(len(items), enabled=not quiet)
+
+    def done(item, item_records):
+        records.extend(item_records)
+        progress.update(item_records)
+
+    try:
+        run_items(items, _jobs(jobs), done, scheduler)
+    finally:
+        progress.close()
+    records.sort(key=lambda r: order.get(r["id"], len(order)))
+    write_summary(records, summary_path)
+    if junit:
+        from ..batch.junit import write_junit
+
+        write_junit(records, junit, "fdc batch")
+    _finish(records, quiet, "runs")
+
+
+@click.group()
+def campaign():
+    """Campaigns: grids, random and Latin-hypercube samples and seeds over a scenario."""
+
+
+@campaign.command("run")
+@click.argument("campaign_file", type=click.Path(dir_okay=False))
+@click.option("-j", "--jobs", type=int, help="parallel processes (default: all cores)")
+@click.option("-o", "--output", "outdir", type=click.Path(file_okay=False),
+              help="results folder (default: CAMPAIGN-results beside it)")  # fmt: skip
+@click.option("--junit", type=click.Path(dir_okay=False), help="write a JUnit XML report")
+@click.option("--scheduler", metavar="URL|FILE",
+              help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
+@click.option("--no-resume", is_flag=True, help="rerun runs whose results already exist")
+@click.option("--dry-run", is_flag=True, help="validate and print the plan, run nothing")
+@click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
+def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet):
+    """Run a campaign file; write results, summary.csv and summary.h5 into the output folder.
+
+    Rerunning skips the runs whose results exist and were made from the same scenario text,
+    checks and metrics (resumable). Exit status as for `fdc batch`.
+    """
+    import time
+
+    from ..batch.campaign import plan_campaign, plan_text, run_campaign
+    from ..batch.runner import BatchProgress
+
+    started = time.perf_counter()
+    plan = plan_campaign(campaign_file, outdir, resume=not no_resume)
+    if dry_run or not quiet:
+        click.echo(plan_text(plan))
+    if dry_run:
+        return
+    progress = BatchProgress(len(plan.runs), enabled=not quiet)
+    try:
+        records = run_campaign(plan, _jobs(jobs), scheduler, progress)
+    finally:
+        progress.close()
+    if junit:
+        from ..batch.junit import write_junit
+
+        write_junit(records, junit, f"fdc campaign {plan.path.stem}")
+    resumed = sum(bool(r.get("resumed")) for r in records)
+    click.echo(
+        f"campaign {plan.path.name}: {len(records)} runs in {time.perf_counter() - started:.2f} s"
+        f" ({resumed} resumed from existing results); summary: {plan.outdir / 'summary.csv'}, "
+        f"{plan.outdir / 'summary.h5'}"
+    )
+    _finish(records, True, "runs")
+
+
+@campaign.command("plot")
+@click.argument("summary", type=click.Path(dir_okay=False, exists=True))
+@click.argument("metric")
+@click.option("--against", metavar="COLUMN", help="scatter against a parameter (param.PATH)")
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False),
+    help="image file (.png, .pdf, .svg; default: SUMMARY-METRIC.png)",
+)
+@click.option("--bins", type=int, default=30, show_default=True, help="histogram bins")
+def campaign_plot(summary, metric, against, output, bins):
+    """Histogram of a metric of a campaign summary (.h5 or .csv), or a scatter against a
+    parameter with --against."""
+    data = _summary_columns(summary)
+    for name in (metric, against):
+        if name and name not in data:
+            options = ", ".join(k for k in data if not k.startswith("check.")) or "none"
+            raise UsageError(f"{summary}: no column {name!r} (columns: {options})")
+    from pathlib import Path
+
+    from ..postprocessing.campaign_plots import campaign_figure
+
+    fig = campaign_figure(data, metric, against, bins)
+    output = output or f"{Path(summary).stem}-{metric}.png"
+    fig.savefig(output, dpi=120)
+    click.echo(f"figure written to {output}")
+
+
+def _summary_columns(path: str) -> dict:
+    if path.endswith((".h5", ".hdf5")):
+        from ..batch.summary import read_summary_h5
+
+        return read_summary_h5(path)[0]
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    if not rows:
+        raise UsageError(f"{path}: empty summary")
+
+    def number(text):
+        try:
+            return float(text)
+        except ValueError:
+            return float("nan")
+
+    return {k: [number(r[k]) for r in rows] for k in rows[0]}

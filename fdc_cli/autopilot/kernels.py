@@ -1,0 +1,293 @@
+"""The autopilot's top-level compiled kernels, called by the integration loop (spec 07 §7.1,
+§7.6, §7.7).
+
+Signal flow: sensors → control laws → computational delay → ±10 V limiters → actuators and
+cables → Δδe, Δδa, Δδr added to the trim inputs.
+
+    autopilot_deflections(y, offset, prm, u_command)
+        Δδe, Δδa, Δδr [rad] from the actuator states (a function of the state only): call it
+        before the aircraft model and add u_command to the trim inputs u0[0:3].
+    autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, work)
+        every autopilot state derivative into ydot[offset : offset + S_COUNT]; also fills
+        u_command. meas: build_measurements(y, ydot, meas) after the aircraft model (Ḣ).
+    autopilot_update(t, y, offset, prm, disc, meas, nav, work) -> int
+        the per-step discrete logic at the start of each step: events, captures, the held
+        altitude sample, and (discrete FCC) the sampled control laws and their command queue.
+        Returns CHANGED_* bits: CHANGED_DERIVATIVE means the derivative at (t, y) computed
+        before the call is stale and must be re-evaluated. May reset FCC filter states in y at
+        a mode engagement (a discrete reset at the step boundary).
+    autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig)
+        the recorded signals (encode.SIGNALS) into sig.
+
+Continuous FCC (FDC's structure): the law filters are states in y, the 0.03 s delay is a Padé
+approximation per channel. Discrete FCC: the laws run at the sample instants on their own
+(forward-Euler) filter states in disc, the commands take effect T later (queue) and are held
+(zero-order hold); only the sensors and the actuators are continuous.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model._jit import kernel
+from .actuators import ACT_WIDTH, actuator_derivative, actuator_output
+from .asymmetric import asymmetric_law
+from .delay import DELAY_WIDTH, pade_derivative, pade_output, queue_pop_due, queue_push
+from .layout import (
+    B_ACT,
+    B_DELAY,
+    CHANGED_DERIVATIVE,
+    D_ALT_CAPT,
+    D_ASYM,
+    D_ASYM_PHASE,
+    D_FCC_NEXT,
+    D_FILT,
+    D_GS_CAPT,
+    D_HELD_E,
+    D_LOC_CAPT,
+    D_NAV_CAPT,
+    D_Q_COUNT,
+    D_QUEUE,
+    D_SYM,
+    D_SYM_PHASE,
+    D_T_ASYM,
+    D_T_SYM,
+    DL_E,
+    M_P,
+    M_Q,
+    M_R,
+    M_V,
+    N_FILTERS,
+    N_REF,
+    N_W,
+    N_Z,
+    P_B,
+    P_CB,
+    P_FCC,
+    P_LIMIT,
+    P_TDELAY,
+    P_TS,
+    P_Z0,
+    Q_MAX,
+    Q_WIDTH,
+    S_OFF_ACT,
+    S_OFF_DELAY,
+    S_OFF_FILT,
+    W_CMD_A,
+    W_CMD_E,
+    W_CMD_R,
+    W_DPHI_R,
+    W_DTHETA_R,
+    W_GVOR,
+    Z_DH,
+    Z_DHDOT,
+    Z_V,
+)
+from .limiters import saturate
+from .modes import mode_update
+from .references import reference
+from .schedules import N_GAINS, gains
+from .sensors import altitude_update, measured_deviations, sensor_derivative
+from .symmetric import symmetric_law
+
+# work vector partition
+WK_Z = 0
+WK_G = WK_Z + N_Z
+WK_W = WK_G + N_GAINS
+WK_S = WK_W + N_W  # scratch (8)
+WK_FDOT = WK_S + 8
+WK_CMD = WK_FDOT + N_FILTERS  # 3 commands before delay
+WK_LIM = WK_CMD + 3  # 3 actuator inputs (delayed, limited)
+N_WORK = WK_LIM + 3
+
+#: recorded signals (name, unit, description), in the order of autopilot_signals
+SIGNALS = (
+    ("sym_mode", "1", "symmetric mode code: 0 off, 1 PAH, 2 ALH, 3 ALS, 4 GS, 5 GA"),
+    ("sym_phase", "1", "symmetric phase: 0 armed (ALS climbing), 1 coupled (ALS captured)"),
+    ("asym_mode", "1", "asymmetric mode code: 0 off, 1 RAH, 2 HH, 3 NAV, 4 LOC"),
+    ("asym_phase", "1", "asymmetric phase: 0 armed, 1 coupled"),
+    ("loc_captured", "1", "localizer captured"),
+    ("gs_captured", "1", "glideslope captured"),
+    ("nav_captured", "1", "VOR radial captured"),
+    ("alt_captured", "1", "ALS altitude captured (ALH engaged)"),
+    ("t_sym_change", "s", "time of the last symmetric mode change"),
+    ("t_asym_change", "s", "time of the last asymmetric mode change"),
+    ("theta_ref", "rad", "pitch attitude reference"),
+    ("H_ref", "m", "altitude reference (ALH, ALS target)"),
+    ("Hdot_ref", "m/s", "climb-rate reference (ALS)"),
+    ("phi_ref", "rad", "roll attitude reference"),
+    ("psi_ref", "rad", "heading reference"),
+    ("course_ref", "rad", "selected VOR course"),
+    ("dtheta_r", "rad", "pitch attitude command of the inner loop, limited (Δθ_r)"),
+    ("dphi_r", "rad", "roll attitude command of the inner loop, limited (Δφ_r)"),
+    ("Gamma_vor_sel", "rad", "VOR deviation from the selected course (positive: fly right)"),
+    ("cmd_e", "rad", "elevator command before delay and limiter (1 V = 1 deg)"),
+    ("cmd_a", "rad", "aileron command before delay and limiter (1 V = 1 deg)"),
+    ("cmd_r", "rad", "rudder command before delay and limiter (1 V = 1 deg)"),
+    ("act_in_e", "rad", "elevator actuator input: delayed and limited command"),
+    ("act_in_a", "rad", "aileron actuator input: delayed and limited command"),
+    ("act_in_r", "rad", "rudder actuator input: delayed and limited command"),
+    ("ddeltae_ap", "rad", "elevator deflection added by the autopilot"),
+    ("ddeltaa_ap", "rad", "aileron deflection added by the autopilot"),
+    ("ddeltar_ap", "rad", "rudder deflection added by the autopilot"),
+    ("V_meas", "m/s", "sensed airspeed"),
+    ("dH_meas", "m", "sensed altitude deviation (delay, quantiser, moving average)"),
+    ("dHdot_meas", "m/s", "sensed climb-rate deviation"),
+)
+N_SIGNALS = len(SIGNALS)
+
+
+@kernel
+def new_work():
+    """Scratch space of the kernels (one per member and thread)."""
+    return np.zeros(N_WORK)
+
+
+@kernel
+def _delay_block(prm, channel):
+    start = int(prm[B_DELAY]) + (DL_E + channel) * DELAY_WIDTH
+    return prm[start : start + DELAY_WIDTH]
+
+
+@kernel
+def _act_block(prm, channel):
+    start = int(prm[B_ACT]) + channel * ACT_WIDTH
+    return prm[start : start + ACT_WIDTH]
+
+
+@kernel
+def autopilot_deflections(y, offset, prm, u_command):
+    """u_command[0:3] = Δδe, Δδa, Δδr [rad] of the actuator outputs."""
+    k = offset + int(prm[S_OFF_ACT])
+    for c in range(3):
+        u_command[c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
+
+
+@kernel
+def _laws(t, prm, disc, z, g, f, fdot, w, cmd):
+    gains(z[Z_V], g)
+    cmd[0] = symmetric_law(t, prm, disc, z, g, f, fdot, w)
+    a, r = asymmetric_law(t, prm, disc, z, g, f, fdot, w)
+    cmd[1] = a
+    cmd[2] = r
+
+
+@kernel
+def _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, derivatives):
+    """lim[0:3]: the delayed, limited commands; Padé derivatives when `derivatives`."""
+    if prm[P_FCC] == 0.0:
+        k = offset + int(prm[S_OFF_DELAY])
+        for c in range(3):
+            block = _delay_block(prm, c)
+            delayed = pade_output(y, k, block, cmd[c])
+            if derivatives:
+                pade_derivative(y, k, block, cmd[c], ydot)
+            k += int(block[0])
+            lim[c] = saturate(delayed, prm[P_LIMIT])
+    else:
+        for c in range(3):
+            lim[c] = saturate(disc[D_HELD_E + c], prm[P_LIMIT])
+
+
+@kernel
+def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, work):
+    """State derivatives of sensors, FCC filters, delays and actuators into ydot; u_command."""
+    z = work[WK_Z:WK_G]
+    g = work[WK_G:WK_W]
+    w = work[WK_W:WK_S]
+    scratch = work[WK_S:WK_FDOT]
+    cmd = work[WK_CMD:WK_LIM]
+    lim = work[WK_LIM:N_WORK]
+    sensor_derivative(y, offset, prm, meas, ydot)
+    if prm[P_FCC] == 0.0:
+        measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
+        k = offset + int(prm[S_OFF_FILT])
+        _laws(t, prm, disc, z, g, y[k : k + N_FILTERS], ydot[k : k + N_FILTERS], w, cmd)
+    _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, True)
+    V0 = prm[P_Z0 + M_V]
+    V = meas[M_V]
+    rates = (
+        prm[P_CB] * (meas[M_Q] / V - prm[P_Z0 + M_Q] / V0),
+        0.5 * prm[P_B] * (meas[M_P] / V - prm[P_Z0 + M_P] / V0),
+        0.5 * prm[P_B] * (meas[M_R] / V - prm[P_Z0 + M_R] / V0),
+    )
+    k = offset + int(prm[S_OFF_ACT])
+    for c in range(3):
+        block = _act_block(prm, c)
+        actuator_derivative(y, k + 3 * c, block, lim[c], rates[c], ydot)
+        u_command[c] = actuator_output(y, k + 3 * c, block)
+
+
+@kernel
+def autopilot_update(t, y, offset, prm, disc, meas, nav, work):
+    """Per-step discrete logic at time t (start of a step); returns CHANGED_* bits."""
+    z = work[WK_Z:WK_G]
+    g = work[WK_G:WK_W]
+    w = work[WK_W:WK_S]
+    scratch = work[WK_S:WK_FDOT]
+    fdot = work[WK_FDOT:WK_CMD]
+    cmd = work[WK_CMD:WK_LIM]
+    changed = 0
+    if altitude_update(t, y, offset, prm, disc, meas, scratch):
+        changed |= CHANGED_DERIVATIVE
+    measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
+    changed |= mode_update(t, y, offset, prm, disc, meas, nav, z)
+    if prm[P_FCC] != 0.0:
+        Ts = prm[P_TS]
+        f = disc[D_FILT : D_FILT + N_FILTERS]
+        while t >= disc[D_FCC_NEXT] - 1e-9:
+            _laws(t, prm, disc, z, g, f, fdot, w, cmd)
+            for j in range(N_FILTERS):
+                f[j] += Ts * fdot[j]
+            queue_push(disc, D_QUEUE, Q_MAX, Q_WIDTH, D_Q_COUNT, disc[D_FCC_NEXT] + prm[P_TDELAY],
+                       cmd)  # fmt: skip
+            disc[D_FCC_NEXT] += Ts
+        if queue_pop_due(disc, D_QUEUE, Q_WIDTH, D_Q_COUNT, t, disc[D_HELD_E : D_HELD_E + 3]):
+            changed |= CHANGED_DERIVATIVE
+    return changed
+
+
+@kernel
+def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
+    """The recorded signals (SIGNALS order) at (t, y) into sig (N_SIGNALS,)."""
+    z = work[WK_Z:WK_G]
+    g = work[WK_G:WK_W]
+    w = work[WK_W:WK_S]
+    scratch = work[WK_S:WK_FDOT]
+    fdot = work[WK_FDOT:WK_CMD]
+    cmd = work[WK_CMD:WK_LIM]
+    lim = work[WK_LIM:N_WORK]
+    measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
+    if prm[P_FCC] == 0.0:
+        k = offset + int(prm[S_OFF_FILT])
+        f = y[k : k + N_FILTERS]
+    else:
+        f = disc[D_FILT : D_FILT + N_FILTERS]
+    _laws(t, prm, disc, z, g, f, fdot, w, cmd)
+    _actuator_inputs(y, offset, prm, disc, cmd, lim, fdot, False)
+    sig[0] = disc[D_SYM]
+    sig[1] = disc[D_SYM_PHASE]
+    sig[2] = disc[D_ASYM]
+    sig[3] = disc[D_ASYM_PHASE]
+    sig[4] = disc[D_LOC_CAPT]
+    sig[5] = disc[D_GS_CAPT]
+    sig[6] = disc[D_NAV_CAPT]
+    sig[7] = disc[D_ALT_CAPT]
+    sig[8] = disc[D_T_SYM]
+    sig[9] = disc[D_T_ASYM]
+    for c in range(N_REF):
+        sig[10 + c] = reference(t, prm, disc, c)
+    sig[16] = w[W_DTHETA_R]
+    sig[17] = w[W_DPHI_R]
+    sig[18] = w[W_GVOR]
+    sig[19] = w[W_CMD_E]
+    sig[20] = w[W_CMD_A]
+    sig[21] = w[W_CMD_R]
+    for c in range(3):
+        sig[22 + c] = lim[c]
+    k = offset + int(prm[S_OFF_ACT])
+    for c in range(3):
+        sig[25 + c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
+    sig[28] = z[Z_V]
+    sig[29] = z[Z_DH]
+    sig[30] = z[Z_DHDOT]

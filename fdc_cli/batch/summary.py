@@ -18,6 +18,8 @@ import json
 import math
 from pathlib import Path
 
+from ..errors import InputFileError, Problem
+
 BASE_COLUMNS = ("id", "scenario", "member", "seed", "status", "exit_code", "wall_time",
                 "simulated_time", "stop_reason", "checks_failed", "failed_checks", "message",
                 "file")  # fmt: skip
@@ -199,3 +201,22 @@ def counts_line(records: list[dict]) -> str:
         counts[record["status"]] = counts.get(record["status"], 0) + 1
     parts = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
     return f"{len(records)} runs: {parts}"
+
+
+def read_summary_columns(path: str) -> dict:
+    """Columns (name -> list of numbers, NaN where not numeric) of a summary .h5 or .csv."""
+    path = str(path)
+    if path.endswith((".h5", ".hdf5")):
+        return read_summary_h5(path)[0]
+    with open(path, newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    if not rows:
+        raise InputFileError([Problem(path, "", "empty summary")])
+
+    def number(text):
+        try:
+            return float(text)
+        except ValueError:
+            return float("nan")
+
+    return {k: [number(r[k]) for r in rows] for k in rows[0]}

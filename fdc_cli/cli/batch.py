@@ -220,7 +220,9 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
 def campaign_plot(summary, metric, against, output, bins):
     """Histogram of a metric of a campaign summary (.h5 or .csv), or a scatter against a
     parameter with --against."""
-    data = _summary_columns(summary)
+    from ..batch.summary import read_summary_columns
+
+    data = read_summary_columns(summary)
     for name in (metric, against):
         if name and name not in data:
             options = ", ".join(k for k in data if not k.startswith("check.")) or "none"
@@ -233,24 +235,3 @@ def campaign_plot(summary, metric, against, output, bins):
     output = output or f"{Path(summary).stem}-{metric}.png"
     fig.savefig(output, dpi=120)
     click.echo(f"figure written to {output}")
-
-
-def _summary_columns(path: str) -> dict:
-    if path.endswith((".h5", ".hdf5")):
-        from ..batch.summary import read_summary_h5
-
-        return read_summary_h5(path)[0]
-    import csv
-
-    with open(path, newline="", encoding="utf-8") as handle:
-        rows = list(csv.DictReader(handle))
-    if not rows:
-        raise UsageError(f"{path}: empty summary")
-
-    def number(text):
-        try:
-            return float(text)
-        except ValueError:
-            return float("nan")
-
-    return {k: [number(r[k]) for r in rows] for k in rows[0]}

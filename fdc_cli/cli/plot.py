@@ -98,8 +98,23 @@ def _show(figures) -> bool:
     help="the band of --members percentile [%]",
 )
 @click.option("--show", is_flag=True, help="open the figures in a window (when there is a display)")
+@click.option(
+    "--against",
+    metavar="COLUMN",
+    help="campaign summaries: scatter the metric against this column (e.g. a param.PATH)",
+)
 def plot(
-    results_file, signals, preset, output, compare, deg, time_window, members, percentiles, show
+    results_file,
+    signals,
+    preset,
+    output,
+    compare,
+    deg,
+    time_window,
+    members,
+    percentiles,
+    show,
+    against,
 ):
     """Plot signals of a results file written by `fdc sim`.
 
@@ -111,6 +126,10 @@ def plot(
     """
     from ..postprocessing import plots
 
+    if _is_summary(results_file):
+        return _plot_summary(results_file, signals, against, output)
+    if against:
+        raise UsageError("--against applies to campaign summaries (fdc campaign run --summary)")
     files = [results_file, *compare]
     names = []
     for item in signals:
@@ -167,3 +186,36 @@ def plot(
             grid = plots.figure_grid(runs, preset or "fdc", **options) if not names else figures[0]
             plots.save_figures(grid, output)
             click.echo(f"wrote {output}")
+
+
+def _is_summary(path: str) -> bool:
+    """A campaign or batch summary (.csv, or HDF5 with the summary format) rather than results."""
+    if Path(path).suffix.lower() == ".csv":
+        return True
+    try:
+        import h5py
+
+        from ..batch.summary import SUMMARY_FORMAT
+
+        with h5py.File(path, "r") as f:
+            return f.attrs.get("format") == SUMMARY_FORMAT
+    except (OSError, ValueError):
+        return False
+
+
+def _plot_summary(path, signals, against, output) -> None:
+    """Histogram of a summary's metric (the first SIGNAL), or its scatter --against a column."""
+    from ..batch.summary import read_summary_columns
+    from ..postprocessing.campaign_plots import campaign_figure
+
+    columns = read_summary_columns(path)
+    if len(signals) != 1:
+        metrics = ", ".join(k for k in columns if not k.startswith("check.")) or "none"
+        raise UsageError(f"{path} is a summary: name one metric column to plot ({metrics})")
+    for name in (signals[0], against):
+        if name and name not in columns:
+            raise UsageError(f"{path}: no column {name!r}")
+    figure = campaign_figure(columns, signals[0], against)
+    output = output or f"{Path(path).stem}-{signals[0]}.png"
+    figure.savefig(output, dpi=120)
+    click.echo(f"wrote {output}")

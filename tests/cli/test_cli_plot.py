@@ -109,3 +109,16 @@ def test_linearize_and_trim_plots(fdc, tmp_path):
     curve = tmp_path / "curve.svg"
     r = fdc("trim", "--sweep", "speed=40:50:5", "--plot", curve)
     assert r.code == 0 and curve.read_bytes().startswith(MAGIC[".svg"])
+
+
+def test_plot_campaign_summary_histogram_and_scatter(fdc, tmp_path):
+    summary = tmp_path / "summary.csv"
+    summary.write_text("id,param.seed,V_min\nr0,1,40.5\nr1,2,41.0\nr2,3,39.8\n")
+    out = tmp_path / "hist.png"
+    result = fdc("plot", summary, "V_min", "-o", out)
+    assert result.code == 0 and out.stat().st_size > 1000
+    out2 = tmp_path / "scatter.svg"
+    assert fdc("plot", summary, "V_min", "--against", "param.seed", "-o", out2).code == 0
+    assert "<svg" in out2.read_text()
+    bad = fdc("plot", summary, "nope")
+    assert bad.code == 2 and "no column 'nope'" in bad.err

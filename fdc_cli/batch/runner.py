@@ -284,6 +284,21 @@ def _preload() -> None:
     aircraft.derivatives(
         np.array([45.0, 0.1, 0, 0, 0, 0, 0, 0.1, 0, 0, 0, 0]), np.array([0, 0, 0, 0, 1800.0, 20.0])
     )
+    from fdc_cli.simulation.engine import preload_kernels
+
+    preload_kernels(aircraft)
+
+
+def _one_thread_per_worker(jobs: int) -> None:
+    """With as many workers as cores, each worker's ensembles run on one thread (no
+    oversubscription of the cores by the compiled kernels' thread pools)."""
+    if jobs > 1:
+        try:
+            import numba
+
+            numba.set_num_threads(max(1, numba.config.NUMBA_NUM_THREADS // jobs))
+        except (ImportError, ValueError):  # pragma: no cover - JIT disabled
+            pass
 
 
 def _context():
@@ -338,7 +353,10 @@ def run_local(
             on_done(item, records)
         if not pending:
             break
-        pool = ProcessPoolExecutor(max(1, jobs), mp_context=context)
+        pool = ProcessPoolExecutor(
+            max(1, jobs), mp_context=context, initializer=_one_thread_per_worker,
+            initargs=(jobs,),
+        )  # fmt: skip
         running = {}
         try:
             while pending or running:

@@ -141,6 +141,24 @@ def simulate(
     return results
 
 
+def preload_kernels(aircraft) -> None:
+    """Load the serial compiled kernels of a run (from numba's cache) without running one.
+
+    Worker processes forked afterwards start with them in memory. The parallel integration
+    kernel is left alone: loading it starts its thread pool, after which forking is unsafe.
+    """
+    import numba
+
+    scenario = Scenario.model_validate(
+        {"initial": {"state": {"V": 45.0}}, "time": {"duration": 0.01, "step": 0.01}}
+    )
+    run = _Run(scenario, aircraft, prepare_members(scenario, aircraft, Path(".")))
+    common = (run.cfg, run.model, run.members_arrays, run.noise)
+    kernel.record_initial.compile(
+        tuple(numba.typeof(a) for a in (run.Y, *common, run.rec_cols, run.records))
+    )
+
+
 def record_navigation(results, members: list[Member], scenario: Scenario) -> None:
     """Add the groups navigation/<aid> of every navigation aid, evaluated on the states."""
     from ..model.signals import STATE_NAMES

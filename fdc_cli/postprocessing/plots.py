@@ -287,7 +287,8 @@ def events_of(results) -> list[Event]:
             if "mode" not in name.lower() or results.members is not None:
                 continue
             values = np.asarray(values)
-            change = np.nonzero(np.diff(values) != 0)[0]
+            finite = np.isfinite(values[1:]) & np.isfinite(values[:-1])  # NaN: not recorded
+            change = np.nonzero((np.diff(values) != 0) & finite)[0]
             for k in change[:50]:
                 found.append(Event(float(results.time[k + 1]), f"{name} → {values[k + 1]:g}"))
     return found

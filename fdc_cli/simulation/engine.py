@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import __version__
+from ..autopilot import kernels as autopilot_kernels
 from ..errors import ExitStatus, FdcError, UsageError
 from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATES, WIND, Signal
 from . import kernel
@@ -51,6 +52,10 @@ GROUP_COLUMNS = {
     "turbulence": [(s, kernel.SIG_TURBULENCE + j) for j, s in enumerate(TURBULENCE)],
     "derivatives": [(s, kernel.SIG_DERIVATIVES + j) for j, s in enumerate(DERIVATIVES)],
     "outputs": [(s, kernel.SIG_OUTPUTS + j) for j, s in enumerate(OUTPUTS)],
+    "autopilot": [
+        (Signal(name, unit, description), kernel.SIG_AUTOPILOT + j)
+        for j, (name, unit, description) in enumerate(autopilot_kernels.SIGNALS)
+    ],
 }
 THETA_GUARD = math.radians(85.0)
 
@@ -92,6 +97,8 @@ class Member:
     turbulence: np.ndarray  # filter rows (turbulence.py)
     seed: int
     warnings: list[str] = field(default_factory=list)
+    autopilot: object | None = None  # fdc_cli.autopilot.EncodedAutopilot (prepare_autopilot)
+    navaids: object | None = None  # fdc_cli.navigation.signals.EncodedNavaids, with autopilot
 
 
 def simulate(
@@ -274,17 +281,42 @@ def prepare_members(scenario: Scenario, aircraft, base_dir: Path, source: str = 
         inputs = encoded[inputs_key]
         wind, gusts = encode_wind(member_scenario.wind)
         rows = encode_turbulence(member_scenario.turbulence, float(x0[11]))
-        members.append(
-            Member(member_scenario, x0, u0, trim_info, inputs.pieces, inputs.table_time,
-                   inputs.table_value, wind, gusts, rows, seed, list(warnings))
-        )  # fmt: skip
+        member = Member(member_scenario, x0, u0, trim_info, inputs.pieces, inputs.table_time,
+                        inputs.table_value, wind, gusts, rows, seed, list(warnings))  # fmt: skip
+        if member_scenario.autopilot is not None:
+            prepare_autopilot(member, aircraft)
+        members.append(member)
     if len({(m.wind.shape, m.gusts) for m in members}) > 1:
         raise UsageError("ensemble members must share the structure of their wind components")
     shapes = {m.pieces.shape for m in members}
     tables = {(m.table_time.tobytes(), m.table_value.tobytes()) for m in members}
     if len(shapes) > 1 or len(tables) > 1:
         raise UsageError("ensemble members must share the structure of their inputs and tables")
+    if members[0].autopilot is not None:
+        layouts = {(m.autopilot.state_names, m.navaids.params.shape) for m in members}
+        if len(layouts) > 1:
+            raise UsageError(
+                "ensemble members must share the structure of their autopilot and navaids"
+            )
     return members
+
+
+def prepare_autopilot(member: Member, aircraft) -> None:
+    """Encode the member's autopilot section about its initial condition (and its navaids,
+    positioned from the same initial state, which the autopilot's radio modes read)."""
+    from ..autopilot import encode_autopilot
+    from ..navigation.signals import encode_navaids
+
+    scenario = member.scenario
+    member.navaids = encode_navaids(scenario.navaids, member.x0)
+    xdot0 = np.asarray(aircraft.derivatives(member.x0, member.u0), dtype=float)
+    try:
+        member.autopilot = encode_autopilot(
+            scenario.autopilot, member.x0, member.u0, member.navaids, aircraft=aircraft,
+            trim_xdot=xdot0,
+        )  # fmt: skip
+    except ValueError as exc:
+        raise UsageError(f"autopilot: {exc}") from None
 
 
 def stop_conditions(scenario: Scenario, aircraft) -> list[StopCondition]:
@@ -386,6 +418,9 @@ class _Run:
         excluded = {"outputs"} if self.linear else set()  # undefined for the linear model
         if not turbulent:
             excluded.add("turbulence")
+        self.autopilot = scenario.autopilot is not None
+        if not self.autopilot:
+            excluded.add("autopilot")
         self.groups = [g for g in RECORD_GROUPS if g in scenario.record and g not in excluded]
         self.columns = [(g, s, c) for g in self.groups for s, c in GROUP_COLUMNS[g]]
         self.rec_cols = np.array([c for _, _, c in self.columns], dtype=np.int64)
@@ -400,6 +435,7 @@ class _Run:
             self.X0, self.U0, np.ascontiguousarray(np.array([m.pieces for m in members])),
             members[0].table_time, members[0].table_value, wind, turbulence_rows,
             self._linear_models() if self.linear else np.zeros((n, 12, 25)),
+            *self._autopilot_arrays(),
         )  # fmt: skip
         self.model = (aircraft._prm, aircraft._table)
         # combined state: aircraft, ground distance, gust distances, turbulence filters
@@ -411,8 +447,12 @@ class _Run:
             else np.zeros(int(rows[:, 0].sum()))
             for m, rows in zip(members, turbulence_rows)
         ]
+        # the autopilot's continuous states follow (an empty block without it)
         self.Y = np.array(
-            [np.concatenate([m.x0, np.zeros(1 + gusts), f]) for m, f in zip(members, filters)]
+            [
+                np.concatenate([m.x0, np.zeros(1 + gusts), f, self._autopilot_y0(m)])
+                for m, f in zip(members, filters)
+            ]
         )
         method = 0 if scenario.integrator.method in ADAPTIVE else kernel.METHODS[
             scenario.integrator.method]  # fmt: skip
@@ -424,6 +464,10 @@ class _Run:
         self.cfg[kernel.CFG_GUSTS] = gusts
         self.cfg[kernel.CFG_TURBULENCE] = int(turbulent)
         self.cfg[kernel.CFG_NOISE_EVERY] = self.noise_every if turbulent else self.n_steps + 1
+        self.cfg[kernel.CFG_AUTOPILOT] = int(self.autopilot)
+        n_ap = len(self._autopilot_y0(members[0]))
+        self.cfg[kernel.CFG_AP_OFFSET] = self.Y.shape[1] - n_ap
+        self.cfg[kernel.CFG_NAVAIDS] = self.members_arrays[10].shape[1]
         self.stops = stop_conditions(scenario, aircraft)
         self.stop_table = np.array(
             [[s.state, s.kind, s.limit, i + 2] for i, s in enumerate(self.stops)], dtype=float
@@ -432,6 +476,64 @@ class _Run:
         self.history = np.zeros((n, 3, self.Y.shape[1]))
         self.records = np.full((n, self.n_records, len(self.rec_cols)), np.nan)
         self.steps_done = 0
+
+    @staticmethod
+    def _autopilot_y0(member: Member) -> np.ndarray:
+        return np.zeros(0) if member.autopilot is None else member.autopilot.y0
+
+    def _autopilot_arrays(self) -> tuple:
+        """(ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count) stacked per member: the
+        autopilot's parameters (padded to the longest) and discrete state (updated in place by
+        the loop), and the navaids it reads with their noise, identical to the noise of the
+        recorded navigation signals (same seed and sample time). Placeholders without an
+        autopilot."""
+        from ..navigation.layout import N_PARAMS
+        from ..navigation.signals import noise_sequences
+
+        n = len(self.members)
+        if not self.autopilot:
+            no_aids = np.zeros((n, 0, N_PARAMS))
+            no_noise = (np.zeros((n, 0, 1)), np.ones((n, 0)), np.zeros((n, 0), dtype=np.int64))
+            return np.zeros((n, 1)), np.zeros((n, 1)), no_aids, *no_noise
+        encoded = [m.autopilot for m in self.members]
+        width = max(len(e.params) for e in encoded)
+        ap_prm = np.zeros((n, width))
+        for i, e in enumerate(encoded):
+            ap_prm[i, : len(e.params)] = e.params
+        ap_disc = np.array([e.discrete for e in encoded])
+        nav_prm = np.array([m.navaids.params for m in self.members]).reshape(n, -1, N_PARAMS)
+        duration = self.scenario.time.duration
+        tables = [
+            noise_sequences(m.navaids, m.seed, duration, sample_time=self.h) for m in self.members
+        ]
+        samples = max(t.values.shape[1] for t in tables)
+        channels = tables[0].values.shape[0]
+        nav_noise = np.zeros((n, channels, samples))
+        for i, t in enumerate(tables):
+            nav_noise[i, :, : t.values.shape[1]] = t.values
+        nav_dt = np.array([t.dt for t in tables]).reshape(n, channels)
+        nav_count = np.array([t.count for t in tables], dtype=np.int64).reshape(n, channels)
+        return ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count
+
+    def mode_changes(self) -> list[list[dict]]:
+        """The autopilot's mode-change log of every member (from its discrete state)."""
+        from ..autopilot.layout import ASYM_NAMES, D_LOG, D_LOG_COUNT, LOG_WIDTH, SYM_NAMES
+
+        disc = self.members_arrays[9]
+        logs = []
+        for i in range(len(self.members)):
+            rows = disc[i, D_LOG : D_LOG + int(disc[i, D_LOG_COUNT]) * LOG_WIDTH]
+            logs.append(
+                [
+                    {
+                        "time": float(r[0]),
+                        "symmetric": _mode_label(SYM_NAMES[int(r[1])], r[2]),
+                        "asymmetric": _mode_label(ASYM_NAMES[int(r[3])], r[4]),
+                    }
+                    for r in rows.reshape(-1, LOG_WIDTH)
+                ]
+            )
+        return logs
 
     def _noise(self) -> np.ndarray:
         """White-noise samples (N, n_samples, 3) of every member, from its own seed."""
@@ -602,6 +704,11 @@ class _Run:
             "stop_reason": stop_reason,
             "warnings": json.dumps(sorted({w for m in self.members for w in m.warnings})),
         }
+        if self.autopilot:
+            logs = self.mode_changes()
+            metadata["autopilot_mode_changes"] = json.dumps(logs[0] if n == 1 else logs)
+            metadata["autopilot_actuators"] = self.members[0].autopilot.actuator_set
+            metadata["autopilot_states"] = json.dumps(list(self.members[0].autopilot.state_names))
         if n > 1:
             metadata["member_stop_reason"] = member_reasons
             metadata["member_stop_time"] = np.array(member_times)
@@ -615,6 +722,13 @@ class _Run:
             trim=self.members[0].trim,
             metadata=metadata,
         )
+
+
+def _mode_label(mode: str, phase: float) -> str:
+    """'GS armed', 'ALS captured', 'PAH': a mode with its phase where it has one."""
+    phases = {"ALS": ("climbing", "captured"), "GS": ("armed", "coupled"),
+              "NAV": ("armed", "coupled"), "LOC": ("armed", "coupled")}  # fmt: skip
+    return f"{mode} {phases[mode][int(phase != 0)]}" if mode in phases else mode
 
 
 def _event(stop: StopCondition):

@@ -1,17 +1,22 @@
 """The compiled simulation loop: fixed-step integration of an ensemble, with recording.
 
 The combined state of a member is y = [aircraft state (12), ground distance flown [m],
-distance flown through each gust [m] (n_gusts), turbulence filter states]. For each member the
-loop integrates steps k0..k1 with the chosen method, checks the stop conditions after every
-step, and records the signal vector every `record_every` steps. The Python driver (engine.py)
+distance flown through each gust [m] (n_gusts), turbulence filter states, autopilot states
+(from index cfg[CFG_AP_OFFSET], with an autopilot)]. For each member the loop integrates steps
+k0..k1 with the chosen method (the autopilot's discrete logic at the start of every step, see
+step_start), checks the stop conditions after every step, and records the signal vector every
+`record_every` steps. The Python driver (engine.py)
 calls it in chunks so that progress can be shown and Ctrl-C honoured between chunks.
 
 Arrays are passed grouped in tuples:
   model   (prm, table)                         the aircraft (equations_of_motion)
-  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin) of one member:
+  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin, ap_prm, ap_disc, nav_prm,
+          nav_noise, nav_dt, nav_count) of one member:
           trim state and inputs, pilot-input pieces and tables (pilot_inputs), wind
           components (wind.py), turbulence filter rows (turbulence.py), linear model
-          [xdot0 | A | B] (12 x 25)
+          [xdot0 | A | B] (12 x 25), the autopilot's parameters and discrete state
+          (fdc_cli.autopilot.encode; ap_disc is updated in place), the navigation aids'
+          parameter rows and noise table (fdc_cli.navigation.signals) that the autopilot reads
   cfg     int64 configuration, indices CFG_*
   stops   float64 (n, 4): [state index, kind (STOP_*), limit, reason code]
   status  int64 (N, 3): [stopped reason code or 0, step at the stop, history count]
@@ -23,8 +28,20 @@ import math
 
 import numpy as np
 
+from ..autopilot.kernels import N_SIGNALS as N_AUTOPILOT_SIGNALS
+from ..autopilot.kernels import (
+    autopilot_deflections,
+    autopilot_derivative,
+    autopilot_signals,
+    autopilot_update,
+)
+from ..autopilot.kernels import new_work as new_autopilot_work
+from ..autopilot.layout import CHANGED_DERIVATIVE, N_MEAS
+from ..autopilot.sensors import build_measurements
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
+from ..navigation.layout import N_OUT as N_NAV_OUT
+from ..navigation.signals import all_navaid_signals
 from .pilot_inputs import pilot_inputs
 from .turbulence import turbulence
 from .wind import body_wind, earth_wind, gust_rates
@@ -34,8 +51,9 @@ STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
 NOT_FINITE = 1  # reason code of a non-finite state
 MODEL_NONLINEAR, MODEL_LINEAR = 0, 1
 
-CFG_MODEL, CFG_METHOD, CFG_EVERY, CFG_WIND, CFG_GUSTS, CFG_TURBULENCE, CFG_NOISE_EVERY = range(7)
-CFG_SIZE = 7
+(CFG_MODEL, CFG_METHOD, CFG_EVERY, CFG_WIND, CFG_GUSTS, CFG_TURBULENCE, CFG_NOISE_EVERY,
+ CFG_AUTOPILOT, CFG_AP_OFFSET, CFG_NAVAIDS) = range(10)  # fmt: skip
+CFG_SIZE = 10
 GROUND = 12  # state index of the ground distance flown
 FIRST_GUST = 13  # gust distances follow; then the turbulence filter states
 
@@ -43,23 +61,34 @@ FIRST_GUST = 13  # gust distances follow; then the turbulence filter states
 SIG_STATES, SIG_INPUTS, SIG_WIND, SIG_DERIVATIVES, SIG_OUTPUTS = 0, 12, 18, 24, 36
 SIG_EARTH_WIND = SIG_OUTPUTS + N_OUTPUTS  # W north, east, down
 SIG_TURBULENCE = SIG_EARTH_WIND + 3  # ug, vg, wg, ugdot, vgdot, wgdot
-N_SIGNALS = SIG_TURBULENCE + 6
+SIG_AUTOPILOT = SIG_TURBULENCE + 6  # fdc_cli.autopilot.kernels.SIGNALS
+N_SIGNALS = SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS
 
 
 @inline_kernel
 def derivative(t, y, ydot, cfg, model, member, noise, work, out):
     """Combined state derivative ydot of one member at time t.
 
-    noise (3,): white-noise samples of this step; work = (u, w, E, G, S) scratch arrays that
+    noise (3,): white-noise samples of this step; work (new_work) holds scratch arrays that
     return the inputs (6), body-axis wind (6), Earth wind (12, see wind.earth_wind) and
     turbulence (6), and scratch space S (6); with `out` non-empty also the model outputs.
+    With the autopilot, work also returns its deflections uc (3), the measurements (N_MEAS)
+    and the navigation signals (n_aids, N_OUT) at (t, y), which autopilot_update and
+    autopilot_signals read.
     """
     prm, table = model
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = member
-    u, w, E, G, S = work
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = member[:8]
+    ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count = member[8:]
+    u, w, E, G, S, uc, meas, nav, ap_work = work
+    autopilot = cfg[CFG_AUTOPILOT] != 0
+    ap = cfg[CFG_AP_OFFSET]
     for j in range(6):
         u[j] = u0[j]
     pilot_inputs(t, pieces, table_t, table_v, u)
+    if autopilot:  # the deflections of the actuator states add to trim and pilot inputs
+        autopilot_deflections(y, ap, ap_prm, uc)
+        for j in range(3):
+            u[j] += uc[j]
     n_gusts = cfg[CFG_GUSTS]
     if cfg[CFG_WIND] != 0:
         earth_wind(t, y, y[FIRST_GUST : FIRST_GUST + n_gusts], wind, E)
@@ -87,12 +116,35 @@ def derivative(t, y, ydot, cfg, model, member, noise, work, out):
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
     if n_gusts:
         gust_rates(t, y, y[GROUND], wind, ydot[FIRST_GUST : FIRST_GUST + n_gusts])
+    if autopilot:
+        build_measurements(y, ydot, meas)
+        if cfg[CFG_NAVAIDS] > 0:
+            all_navaid_signals(t, y, nav_prm, nav_noise, nav_dt, nav_count, nav)
+        autopilot_derivative(t, y, ap, ap_prm, ap_disc, meas, nav, uc, ydot, ap_work)
 
 
 @kernel
-def new_work():
-    """Scratch arrays (u, w, E, G, S) of `derivative`; w, E and G start at zero."""
-    return np.empty(6), np.zeros(6), np.zeros(12), np.zeros(6), np.empty(6)
+def new_work(cfg):
+    """Scratch arrays (u, w, E, G, S, uc, meas, nav, ap_work) of `derivative`; w, E and G
+    start at zero. The autopilot's arrays are sized by cfg."""
+    return (
+        np.empty(6), np.zeros(6), np.zeros(12), np.zeros(6), np.empty(6),
+        np.zeros(3), np.zeros(N_MEAS), np.zeros((cfg[CFG_NAVAIDS], N_NAV_OUT)),
+        new_autopilot_work(),
+    )  # fmt: skip
+
+
+@inline_kernel
+def step_start(t, y, f1, cfg, model, member, noise, work, no_out):
+    """f1 = the derivative at the start of a step (t, y), after the autopilot's discrete
+    logic at t (events, captures, samples), which may change it."""
+    derivative(t, y, f1, cfg, model, member, noise, work, no_out)
+    if cfg[CFG_AUTOPILOT] != 0:
+        ap_prm, ap_disc = member[8], member[9]
+        _, _, _, _, _, _, meas, nav, ap_work = work
+        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], ap_prm, ap_disc, meas, nav, ap_work)
+        if changed & CHANGED_DERIVATIVE:
+            derivative(t, y, f1, cfg, model, member, noise, work, no_out)
 
 
 @kernel
@@ -100,9 +152,9 @@ def signal_vector(t, y, cfg, model, member, noise, sig):
     """Fill sig (N_SIGNALS,) with the recorded signals at time t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
-    work = new_work()
+    work = new_work(cfg)
     derivative(t, y, ydot, cfg, model, member, noise, work, out)
-    u, w, E, G, _ = work
+    u, w, E, G, _, _, meas, nav, ap_work = work
     for j in range(12):
         sig[SIG_STATES + j] = y[j]
         sig[SIG_DERIVATIVES + j] = ydot[j]
@@ -114,6 +166,12 @@ def signal_vector(t, y, cfg, model, member, noise, sig):
         sig[SIG_OUTPUTS + j] = out[j]
     for j in range(3):
         sig[SIG_EARTH_WIND + j] = E[j]
+    ap_sig = sig[SIG_AUTOPILOT : SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS]
+    if cfg[CFG_AUTOPILOT] != 0:
+        ap_prm, ap_disc = member[8], member[9]
+        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], ap_prm, ap_disc, meas, nav, ap_work, ap_sig)
+    else:
+        ap_sig[:] = np.nan
 
 
 @kernel
@@ -137,8 +195,10 @@ def _stopped(y, stops):
 
 @kernel
 def _member(members, i):
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = members
-    return (x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i])
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = members[:8]
+    ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count = members[8:]
+    return (x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i], ap_prm[i],
+            ap_disc[i], nav_prm[i], nav_noise[i], nav_dt[i], nav_count[i])  # fmt: skip
 
 
 @kernel
@@ -172,7 +232,7 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
         member = _member(members, i)
         sig = np.empty(N_SIGNALS)
         no_out = np.empty(0)
-        work = new_work()
+        work = new_work(cfg)
         y = Y[i]
         f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
         tmp = np.empty(ny)
@@ -180,9 +240,9 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
         for k in range(k0, k1):
             t = k * h
             n_k = _noise_row(noise, i, k, noise_every)
+            step_start(t, y, f1, cfg, model, member, n_k, work, no_out)
             if method == 1 or (method >= 2 and status[i, 2] < method - 1):
                 # RK4 (also starts the Adams-Bashforth methods)
-                derivative(t, y, f1, cfg, model, member, n_k, work, no_out)
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f1[j]
                 derivative(t + 0.5 * h, tmp, f2, cfg, model, member, n_k, work, no_out)
@@ -198,7 +258,6 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
                 for j in range(ny):
                     y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
             else:
-                derivative(t, y, f1, cfg, model, member, n_k, work, no_out)
                 if method == 0:
                     for j in range(ny):
                         y[j] += h * f1[j]
@@ -243,7 +302,7 @@ def record_initial(Y, cfg, model, members, noise, rec_cols, records):
 def derivative_one(t, y, cfg, model, member, noise):
     """Combined state derivative of one member (for scipy's adaptive integrators)."""
     ydot = np.empty(y.shape[0])
-    derivative(t, y, ydot, cfg, model, member, noise, new_work(), np.empty(0))
+    derivative(t, y, ydot, cfg, model, member, noise, new_work(cfg), np.empty(0))
     return ydot
 
 

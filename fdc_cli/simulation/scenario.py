@@ -12,6 +12,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from ..autopilot.schema import AutopilotSection, check_navaids
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
@@ -201,7 +202,7 @@ class StopSection(Strict):
         return self
 
 
-RECORD_GROUPS = ("states", "inputs", "wind", "turbulence", "derivatives", "outputs")
+RECORD_GROUPS = ("states", "inputs", "wind", "turbulence", "derivatives", "outputs", "autopilot")
 RECORDABLE = (*RECORD_GROUPS, "navigation")
 
 
@@ -269,13 +270,22 @@ class Scenario(Strict):
         "navigation/<name>",
     )
     stop: StopSection = Field(default_factory=StopSection)
+    autopilot: AutopilotSection | None = Field(
+        None,
+        description="the Beaver autopilot flying the aircraft closed loop (docs/autopilot.md): "
+        "modes, references, events and hardware options; its deflections add to the trim and "
+        "pilot inputs; fixed-step integrators only",
+    )
     record: list[
-        Literal["states", "inputs", "wind", "turbulence", "derivatives", "outputs", "navigation"]
+        Literal[
+            "states", "inputs", "wind", "turbulence", "derivatives", "outputs", "autopilot",
+            "navigation",
+        ]
     ] = Field(
         default_factory=lambda: list(RECORDABLE),
-        description="signal groups to record (turbulence and navigation only when the "
-        "scenario has them; navigation needs the states)",
-    )
+        description="signal groups to record (turbulence, autopilot and navigation only when "
+        "the scenario has them; navigation needs the states)",
+    )  # fmt: skip
     seed: Annotated[int, Field(strict=True, ge=0)] = Field(0, description="random seed")
     ensemble: EnsembleSection | None = Field(None, description="run N members at once")
     checks: list[Check] = Field(
@@ -292,4 +302,26 @@ class Scenario(Strict):
                 f"turbulence.noise_sample_time {sample:g} s must be a whole multiple of the "
                 f"step {self.time.step:g} s"
             )
+        if self.autopilot is not None:
+            self._check_autopilot()
         return self
+
+    def _check_autopilot(self) -> None:
+        section = self.autopilot
+        if self.integrator.method in ADAPTIVE:
+            raise ValueError(
+                f"autopilot: needs a fixed-step integrator ({', '.join(FIXED_STEP)}); the "
+                f"autopilot's discrete logic runs once per step (got {self.integrator.method})"
+            )
+        kinds = {name: aid.type for name, aid in self.navaids.root.items()}
+        try:
+            check_navaids(section, kinds)
+        except ValueError as exc:
+            raise ValueError(f"autopilot: {exc}") from None
+        if section.fcc.type == "discrete":
+            sample = 1.0 / section.fcc.sample_rate
+            if not _whole_multiple(sample, self.time.step):
+                raise ValueError(
+                    f"autopilot.fcc: the sample time 1/{section.fcc.sample_rate:g} Hz = "
+                    f"{sample:g} s must be a whole multiple of the step {self.time.step:g} s"
+                )

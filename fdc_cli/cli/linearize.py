@@ -63,6 +63,19 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
 
 @click.command("linearize")
 @click.argument("trimfile", type=click.Path(dir_okay=False), required=False)
+@click.option(
+    "--scenario",
+    "scenario_file",
+    type=click.Path(dir_okay=False),
+    help="closed loop: linearise this scenario (autopilot engaged) at --at TIME",
+)
+@click.option(
+    "--at",
+    "at_time",
+    type=float,
+    metavar="TIME",
+    help="with --scenario: the time [s] of the linearisation",
+)
 @condition_options
 @click.option(
     "-a",
@@ -110,6 +123,8 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     help="with --plot: add the step response to this input (1°, 100 rpm, 1 inch Hg; repeatable)",
 )
 def linearize(
+    scenario_file,
+    at_time,
     trimfile,
     aircraft,
     output,
@@ -129,6 +144,12 @@ def linearize(
 
     from ..formats.aircraft_file import load_aircraft
 
+    if scenario_file is not None or at_time is not None:
+        if scenario_file is None or at_time is None or trimfile is not None:
+            raise UsageError(
+                "closed-loop linearisation takes --scenario FILE and --at TIME (and no trim file)"
+            )
+        return _closed_loop(scenario_file, at_time, as_json)
     context = click.get_current_context()
     given = [
         n
@@ -255,3 +276,49 @@ def _analyse(
         click.echo(format_modes(analysis, title))
     for warning in warnings:
         click.echo(f"fdc: warning: {warning}", err=True)
+
+
+def _closed_loop(scenario_file, at_time, as_json) -> None:
+    """Print the closed-loop modes of a scenario at a time."""
+    import numpy as np
+
+    from ..analysis.modes import ModalAnalysis
+    from ..formats.scenario_file import read_scenario
+    from ..simulation.closed_loop import closed_loop_model, closed_loop_modes
+
+    loaded = read_scenario(scenario_file)
+    if not 0 < at_time <= loaded.scenario.time.duration:
+        raise UsageError(f"--at {at_time:g}: a time within the scenario's duration")
+    try:
+        model = closed_loop_model(loaded.scenario, at_time, base_dir=loaded.base_dir)
+    except ValueError as exc:
+        raise UsageError(f"{scenario_file}: {exc}") from None
+    modes = closed_loop_modes(model)
+    analysis = ModalAnalysis(
+        modes=modes,
+        eigenvalues=np.linalg.eigvals(model.A),
+        states=model.states,
+        controllability_rank=0,
+        observability_rank=0,
+    )
+    if as_json:
+        data = analysis.to_dict()
+        for key in ("controllability_rank", "observability_rank"):
+            data.pop(key, None)
+        click.echo(
+            json.dumps(
+                {
+                    "scenario": str(scenario_file),
+                    "time": at_time,
+                    "states": list(model.states),
+                    **data,
+                },
+                indent=1,
+            )
+        )
+        return
+    title = (
+        f"closed-loop modes of {scenario_file} at t = {at_time:g} s "
+        f"({len(model.states)} states; autopilot discrete state frozen)"
+    )
+    click.echo("\n".join(format_modes(analysis, title).splitlines()[:-2]))

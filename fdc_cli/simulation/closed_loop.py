@@ -1,0 +1,138 @@
+"""Closed-loop linearisation of a scenario at a chosen time (autopilot and all components).
+
+The scenario is simulated up to `time`; there the combined state derivative of the run (the
+aircraft, the autopilot's filters, actuators and Padé delays, turbulence filters, ...) is
+differentiated with respect to the combined state by central differences, with the
+autopilot's discrete state (modes, references, held samples) and the noise frozen. The
+eigenvalues of that Jacobian are the closed-loop modes that the control laws achieve.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..analysis.linearize import LinearModel
+from . import kernel
+from .engine import _Run, prepare_members
+from .scenario import Scenario
+
+#: States left out of the modal analysis: they feed nothing back (pure integrators of motion).
+_PASSIVE = ("xe", "ye", "ground")
+
+
+def closed_loop_point(
+    scenario: Scenario, time: float, *, base_dir: str | Path = ".", aircraft=None
+):
+    """Simulate to `time` [s]; return (t, y, f, names): the combined state there, its
+    derivative function f(y) with the autopilot's discrete state and the noise frozen, and
+    the state names."""
+    from ..formats.aircraft_file import load_aircraft, resolve_relative
+    from ..model.signals import STATE_NAMES
+
+    base_dir = Path(base_dir)
+    if aircraft is None:
+        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
+    dt = scenario.time.step
+    steps = max(1, round(time / dt))
+    data = scenario.model_dump(exclude_none=True, exclude={"ensemble"})
+    data["time"] = {"duration": steps * dt, "step": dt}
+    data["record"] = ["states"]
+    run_scenario = Scenario.model_validate(data)
+    members = prepare_members(run_scenario, aircraft, base_dir)
+    run = _Run(run_scenario, aircraft, members)
+    run.integrate_fixed(None)
+    if run.status[0, 0] != 0:
+        raise ValueError(f"the run stopped before t = {time:g} s")
+    member = kernel._member(run.members_arrays, 0)
+    noise = run.noise[0, min(steps // run.cfg[kernel.CFG_NOISE_EVERY], run.noise.shape[1] - 1)]
+    t = steps * dt
+
+    def f(state):
+        return kernel.derivative_one(t, np.asarray(state, dtype=float), run.cfg, run.model,
+                                     member, noise)  # fmt: skip
+
+    names = [*STATE_NAMES, "ground"]
+    names += [f"gust{k}" for k in range(members[0].gusts)]
+    names += [f"turbulence{k}" for k in range(int(members[0].turbulence[:, 0].sum()))]
+    if members[0].autopilot is not None:
+        names += [f"ap_{s}" for s in members[0].autopilot.state_names]
+    names += [f"state{k}" for k in range(len(names), run.Y.shape[1])]
+    return t, run.Y[0].copy(), f, tuple(names)
+
+
+def closed_loop_model(
+    scenario: Scenario,
+    time: float,
+    *,
+    base_dir: str | Path = ".",
+    aircraft=None,
+    step: float = 1e-6,
+) -> LinearModel:
+    """The closed-loop state matrix A at `time` [s] as a LinearModel (no inputs or outputs).
+
+    States: the aircraft's (without xe, ye), then every component state by name. The
+    Jacobian uses central differences with steps step * max(1, |y_j|).
+    """
+    t, y, f, names = closed_loop_point(scenario, time, base_dir=base_dir, aircraft=aircraft)
+    n = y.size
+    A = np.empty((n, n))
+    for j in range(n):
+        h = step * max(1.0, abs(y[j]))
+        plus, minus = y.copy(), y.copy()
+        plus[j] += h
+        minus[j] -= h
+        A[:, j] = (f(plus) - f(minus)) / (2.0 * h)
+    keep = [i for i, name in enumerate(names) if name not in _PASSIVE]
+    A = A[np.ix_(keep, keep)]
+    states = tuple(names[i] for i in keep)
+    empty = np.zeros((len(keep), 0))
+    return LinearModel(
+        A,
+        empty,
+        np.zeros((0, len(keep))),
+        np.zeros((0, 0)),
+        states,
+        (),
+        (),
+        info={"time": t, "scheme": "central", "closed_loop": True},
+    )
+
+
+def closed_loop_modes(model: LinearModel) -> list:
+    """The closed-loop modes, named from their participation factors.
+
+    Modes dominated by the aircraft's states keep the flight-mechanics names (short period,
+    phugoid, ...); modes dominated by a component's states are named after that state
+    (e.g. "autopilot: actuator_e0"). Returns fdc_cli.analysis.modes.Mode objects.
+    """
+    from dataclasses import replace
+
+    from ..analysis.modes import modes as named_modes
+    from ..model.signals import STATE_NAMES
+
+    A = model.A
+    values, right = np.linalg.eig(A)
+    left = np.linalg.inv(right).T
+    participation = np.abs(right * left)
+    aircraft = np.array([s in STATE_NAMES for s in model.states])
+    result = []
+    for mode in named_modes(A, model.states):
+        k = int(np.argmin(np.abs(values - mode.eigenvalue)))
+        share = participation[:, k] / max(participation[:, k].sum(), 1e-300)
+        if share[aircraft].sum() >= 0.5:
+            result.append(mode)
+            continue
+        dominant = model.states[int(np.argmax(np.where(aircraft, 0.0, share)))]
+        group, _, state = dominant.partition("_")
+        label = {"ap": "autopilot"}.get(group, group)
+        result.append(replace(mode, name=f"{label}: {state}" if state else dominant))
+    # number repeated names again, in order (the open-loop naming counted renamed modes too)
+    seen: dict[str, int] = {}
+    for i, mode in enumerate(result):
+        base = re.sub(r" \d+$", "", mode.name)
+        seen[base] = seen.get(base, 0) + 1
+        result[i] = replace(mode, name=base if seen[base] == 1 else f"{base} {seen[base]}")
+    return result

@@ -109,7 +109,33 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
         FigureSpec("turbulence", ("turbulence/*", "turbulence/*/*")),
     ),
     "navigation": (FigureSpec("navigation", ("navigation/*", "navigation/*/*")),),
-}
+    "autopilot": (
+        FigureSpec(
+            "autopilot modes and captures",
+            ("autopilot/sym_mode", "autopilot/sym_phase", "autopilot/asym_mode",
+             "autopilot/asym_phase", "autopilot/loc_captured", "autopilot/gs_captured",
+             "autopilot/nav_captured", "autopilot/alt_captured"),
+        ),
+        FigureSpec(
+            "autopilot references and response",
+            ("theta", "autopilot/theta_ref", "H", "autopilot/H_ref", "phi", "autopilot/phi_ref",
+             "psi", "autopilot/psi_ref"),
+        ),
+        FigureSpec(
+            "autopilot commands and actuators",
+            ("autopilot/cmd_e", "autopilot/act_in_e", "autopilot/ddeltae_ap",
+             "autopilot/cmd_a", "autopilot/act_in_a", "autopilot/ddeltaa_ap",
+             "autopilot/cmd_r", "autopilot/act_in_r", "autopilot/ddeltar_ap"),
+        ),
+    ),
+    "approach": (
+        FigureSpec(
+            "approach: beams, modes, flight path",
+            ("navigation/*/i_loc", "navigation/*/i_gs", "autopilot/sym_mode",
+             "autopilot/asym_mode", "H", "V", "phi", "deltae"),
+        ),
+    ),
+}  # fmt: skip
 
 
 @dataclass

@@ -122,3 +122,16 @@ def test_plot_campaign_summary_histogram_and_scatter(fdc, tmp_path):
     assert "<svg" in out2.read_text()
     bad = fdc("plot", summary, "nope")
     assert bad.code == 2 and "no column 'nope'" in bad.err
+
+
+@pytest.mark.parametrize("preset", ["autopilot", "approach"])
+def test_autopilot_presets_show_the_mode_history(fdc, tmp_path, preset):
+    from ..conftest import ROOT
+
+    results = tmp_path / "ap.h5"
+    scenario = ROOT / "scenarios" / "apilot2-ils-approach.yaml"
+    assert fdc("sim", scenario, "-o", results, "-q", "--set", "time.duration=45").code == 0
+    out = tmp_path / f"{preset}.png"
+    result = fdc("plot", results, "--preset", preset, "-o", out)
+    assert result.code == 0, result.err
+    assert out.stat().st_size > 10_000

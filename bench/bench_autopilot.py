@@ -16,25 +16,14 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from bench_sim import jsbsim_steps_per_second  # noqa: E402
+from bench_sim import fdc_run, jsbsim_steps_per_second  # noqa: E402
 
 APPROACH = HERE.parent / "scenarios" / "apilot3-ils-approach.yaml"
 
 
 def approach(overrides: list[str], repeat: int):
     """Best integration time, whole simulate() time, and the results over `repeat` runs."""
-    from fdc_cli.formats.scenario_file import read_scenario
-    from fdc_cli.simulation.engine import simulate
-
-    loaded = read_scenario(APPROACH, overrides)
-    simulate(loaded.scenario, base_dir=loaded.base_dir)  # load the compiled kernels
-    integration, whole = [], []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        results = simulate(loaded.scenario, base_dir=loaded.base_dir)
-        whole.append(time.perf_counter() - start)
-        integration.append(results.metadata["integration_time"])
-    return min(integration), min(whole), results
+    return fdc_run(overrides, repeat, APPROACH)
 
 
 def main() -> None:

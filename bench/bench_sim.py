@@ -41,12 +41,12 @@ def jsbsim_steps_per_second(steps: int = 72_000) -> float | None:
     return best
 
 
-def fdc_run(overrides: list[str], repeat: int):
-    """Best integration time and whole simulate() time over `repeat` runs."""
+def fdc_run(overrides: list[str], repeat: int, scenario: Path = OLOOP1):
+    """Best integration time, whole simulate() time and the results over `repeat` runs."""
     from fdc_cli.formats.scenario_file import read_scenario
     from fdc_cli.simulation.engine import simulate
 
-    loaded = read_scenario(OLOOP1, overrides)
+    loaded = read_scenario(scenario, overrides)
     simulate(loaded.scenario, base_dir=loaded.base_dir)  # load the compiled kernels
     integration, whole = [], []
     for _ in range(repeat):

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model._jit import kernel
+from ..model._jit import inline_kernel, kernel
 from .actuators import ACT_WIDTH, actuator_derivative, actuator_output
 from .asymmetric import asymmetric_law
 from .delay import DELAY_WIDTH, pade_derivative, pade_output, queue_pop_due, queue_push
@@ -189,15 +189,17 @@ def _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, derivatives):
             lim[c] = saturate(disc[D_HELD_E + c], prm[P_LIMIT])
 
 
+@inline_kernel
+def _views(work):
+    """The parts of the work array: (z, g, w, scratch, fdot, cmd, lim)."""
+    return (work[WK_Z:WK_G], work[WK_G:WK_W], work[WK_W:WK_S], work[WK_S:WK_FDOT],
+            work[WK_FDOT:WK_CMD], work[WK_CMD:WK_LIM], work[WK_LIM:N_WORK])  # fmt: skip
+
+
 @kernel
 def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, work):
     """State derivatives of sensors, FCC filters, delays and actuators into ydot; u_command."""
-    z = work[WK_Z:WK_G]
-    g = work[WK_G:WK_W]
-    w = work[WK_W:WK_S]
-    scratch = work[WK_S:WK_FDOT]
-    cmd = work[WK_CMD:WK_LIM]
-    lim = work[WK_LIM:N_WORK]
+    z, g, w, scratch, _, cmd, lim = _views(work)
     sensor_derivative(y, offset, prm, meas, ydot)
     if prm[P_FCC] == 0.0:
         measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
@@ -221,12 +223,7 @@ def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, wo
 @kernel
 def autopilot_update(t, y, offset, prm, disc, meas, nav, work):
     """Per-step discrete logic at time t (start of a step); returns CHANGED_* bits."""
-    z = work[WK_Z:WK_G]
-    g = work[WK_G:WK_W]
-    w = work[WK_W:WK_S]
-    scratch = work[WK_S:WK_FDOT]
-    fdot = work[WK_FDOT:WK_CMD]
-    cmd = work[WK_CMD:WK_LIM]
+    z, g, w, scratch, fdot, cmd, _ = _views(work)
     changed = 0
     if altitude_update(t, y, offset, prm, disc, meas, scratch):
         changed |= CHANGED_DERIVATIVE
@@ -250,13 +247,7 @@ def autopilot_update(t, y, offset, prm, disc, meas, nav, work):
 @kernel
 def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
     """The recorded signals (SIGNALS order) at (t, y) into sig (N_SIGNALS,)."""
-    z = work[WK_Z:WK_G]
-    g = work[WK_G:WK_W]
-    w = work[WK_W:WK_S]
-    scratch = work[WK_S:WK_FDOT]
-    fdot = work[WK_FDOT:WK_CMD]
-    cmd = work[WK_CMD:WK_LIM]
-    lim = work[WK_LIM:N_WORK]
+    z, g, w, scratch, fdot, cmd, lim = _views(work)
     measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
     if prm[P_FCC] == 0.0:
         k = offset + int(prm[S_OFF_FILT])

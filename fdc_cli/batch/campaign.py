@@ -283,9 +283,9 @@ def plan_campaign(path: str | Path, outdir: str | Path | None = None,
     """Validate a campaign and plan its work items (nothing is simulated)."""
     from ..errors import FdcError, InputFileError
     from ..formats.scenario_file import read_scenario
-    from ..simulation.engine import member_seeds
     from ..simulation.overrides import set_path
     from ..simulation.scenario import Scenario
+    from ..simulation.seeds import member_seeds
 
     campaign, text, cpath = read_campaign(path)
     base = str((cpath.parent / campaign.scenario).resolve())

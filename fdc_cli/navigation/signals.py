@@ -20,6 +20,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..model._jit import kernel
+from ..simulation.seeds import member_seeds
 from .dme import dme_signals
 from .ils import category_errors, ils_signals, sensitivities
 from .layout import (
@@ -355,13 +356,6 @@ def all_navaid_signals(t, x, params, noise_values, noise_dt, noise_count, out):
 def _evaluate_track(time, X, params, noise_values, noise_dt, noise_count, out):
     for j in range(time.shape[0]):
         all_navaid_signals(time[j], X[j], params, noise_values, noise_dt, noise_count, out[:, j])
-
-
-def member_seeds(seed: int, n: int) -> list[int]:
-    """Per-member seeds as the simulation engine derives them (member 0 of a single run)."""
-    if n == 1:
-        return [int(seed)]
-    return [int(s.generate_state(1)[0]) for s in np.random.SeedSequence(seed).spawn(n)]
 
 
 def evaluate_track(

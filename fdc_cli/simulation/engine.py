@@ -28,6 +28,7 @@ from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
+from .seeds import member_seeds
 from .turbulence import stationary_initial_state, white_noise
 
 EARTH_WIND = (
@@ -219,13 +220,6 @@ def member_scenarios(scenario: Scenario) -> tuple[list[Scenario], dict[str, np.n
                 f"ensemble member {i}: the varied scenario is invalid: {exc}"
             ) from None
     return members, drawn
-
-
-def member_seeds(seed: int, n: int) -> list[int]:
-    """Independent per-member seeds derived from the scenario seed (member 0 of a single run)."""
-    if n == 1:
-        return [seed]
-    return [int(s.generate_state(1)[0]) for s in np.random.SeedSequence(seed).spawn(n)]
 
 
 def initial_condition(scenario: Scenario, aircraft, base_dir: Path) -> tuple:

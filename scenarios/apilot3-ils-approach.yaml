@@ -2,8 +2,8 @@
 # The ILS has the ICAO category II steady-state errors at 100 % (sensitivity and misalignment:
 # the indicated glide path lies 0.225° above the geometric one, the indicated localizer course
 # 7.5 m left of the centreline at the threshold) and the NASA CR-2022 receiver noise on both
-# deviation currents (the AGARD models' faster noise makes the localizer's 10 s capture
-# prediction fire far from the beam); the autopilot senses V, H and Ḣ through APILOT3's
+# deviation currents (the AGARD R-632 localizer noise, sigma = 15 µA, would alone come close to
+# the ±35 µA bound); the autopilot senses V, H and Ḣ through APILOT3's
 # transport delays (0.4 s, 0.4 s, 0.8 s; the altitude quantised to 4 ft and averaged); the wind
 # is FDC's boundary-layer profile from 270° (a headwind on runway 27, 2.9 m/s at 300 m falling
 # towards the ground) with Dryden turbulence (L = 150 m, sigma = 1 m/s). LOC and GS are captured

@@ -11,7 +11,7 @@ cables → Δδe, Δδa, Δδr added to the trim inputs.
         every autopilot state derivative into ydot[offset : offset + S_COUNT]; also fills
         u_command. meas: build_measurements(y, ydot, meas) after the aircraft model (Ḣ).
     autopilot_update(t, y, offset, prm, disc, meas, nav, work) -> int
-        the per-step discrete logic at the start of each step: events, captures, the held
+        the discrete logic at each step boundary t_k: events, captures, the held
         altitude sample, and (discrete FCC) the sampled control laws and their command queue.
         Returns CHANGED_* bits: CHANGED_DERIVATIVE means the derivative at (t, y) computed
         before the call is stale and must be re-evaluated. May reset FCC filter states in y at
@@ -53,9 +53,11 @@ from .layout import (
     D_T_ASYM,
     D_T_SYM,
     DL_E,
+    GA,
     M_P,
     M_Q,
     M_R,
+    M_THETA,
     M_V,
     N_FILTERS,
     N_REF,
@@ -64,12 +66,14 @@ from .layout import (
     P_B,
     P_CB,
     P_FCC,
+    P_GA_THETA,
     P_LIMIT,
     P_TDELAY,
     P_TS,
     P_Z0,
     Q_MAX,
     Q_WIDTH,
+    R_THETA,
     S_OFF_ACT,
     S_OFF_DELAY,
     S_OFF_FILT,
@@ -268,6 +272,8 @@ def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
     sig[9] = disc[D_T_ASYM]
     for c in range(N_REF):
         sig[10 + c] = reference(t, prm, disc, c)
+    if int(disc[D_SYM]) == GA:  # GA flies PAH at the go-around attitude, not θ_ref
+        sig[10 + R_THETA] = prm[P_Z0 + M_THETA] + prm[P_GA_THETA]
     sig[16] = w[W_DTHETA_R]
     sig[17] = w[W_DPHI_R]
     sig[18] = w[W_GVOR]

@@ -128,8 +128,8 @@ N_FILTERS = 8
 
 # --- measured deviations passed to the laws (sensors.py) ------------------------------------
 (Z_V, Z_DH, Z_DHDOT, Z_DTHETA, Z_DPHI, Z_DPSI, Z_P, Z_Q, Z_R, Z_THETA, Z_PHI, Z_H,
- Z_EPS_DEG, Z_GLOC, Z_GVOR, Z_QDR, Z_HF, Z_ILS_OK, Z_VOR_OK) = range(19)  # fmt: skip
-N_Z = 19
+ Z_EPS_DEG, Z_GLOC, Z_GVOR, Z_QDR, Z_HF, Z_ILS_OK, Z_VOR_OK, Z_LOC_LIVE) = range(20)  # fmt: skip
+N_Z = 20  # Z_LOC_LIVE: 1 while the localizer current is below full scale (off the stop)
 
 # --- law outputs (sig of the laws) -----------------------------------------------------------
 (W_DTHETA_R, W_DPHI_R, W_CMD_E, W_CMD_A, W_CMD_R, W_U_ALH, W_U_ALS, W_U_GS, W_U_HH, W_U_NAV,

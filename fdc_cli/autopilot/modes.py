@@ -14,12 +14,17 @@ engaged):
   two steps (the beam was crossed within one step — a documented equivalent that cannot be
   stepped over). Requires the ILS to be receivable (no coverage flag).
 - LOC (`locswtch`): the 10 s prediction Γ + 10·Γ̇ has crossed to the other side of the beam:
-  (Γ + 10Γ̇ > 1e-4 and Γ < 0) or (Γ + 10Γ̇ < −1e-4 and Γ > 0), with Γ̇ from the s/(s + 1) filter.
+  (Γ + 10Γ̇ > 1e-4 and Γ < 0) or (Γ + 10Γ̇ < −1e-4 and Γ > 0), with Γ̇ from the s/(s + 1) filter;
+  only while the localizer current is below full scale (150 µA: the needle off its stop). On
+  the stop the indicated deviation carries no beam-rate information, and receiver noise alone
+  could make the prediction cross (FDC's logic had no such condition; it makes no difference
+  without noise in the bundled approaches, which capture near 100 µA).
 - NAV (`navswtch`): |Γ_VOR| < 1e-4 rad, or a sign change of Γ_VOR between steps; VOR in
   range and outside the cone of silence.
-- ALS → ALH (07 §7.7, 09 row 19): |H_sel − H| < max(|Ḣ|·τ, band), τ = 5 s by default; then
-  ALH holds H_sel (the altitude reference). Without an altitude reference ALS is FDC's rate
-  hold and never captures.
+- ALS → ALH (07 §7.7, 09 row 19): within |Ḣ_ref|·τ of H_sel (τ = 5 s by default) ALS tapers
+  its climb rate to (H_sel − H)/τ, an exponential approach, so the capture band scales with the
+  climb rate; ALH engages when |H_sel − H| < band (2 m by default) and holds H_sel. Without
+  an altitude reference ALS is FDC's rate hold and never captures.
 
 Engaging a mode synchronises the bases of the reference channels it uses (references.py) and
 clears its capture flag; engaging ALS clears the ALS filter, an axis switched on from off
@@ -92,7 +97,6 @@ from .layout import (
     NAV,
     P_ALS_BAND,
     P_ALS_TARGET,
-    P_ALS_TAU,
     P_FCC,
     P_GA_LATERAL,
     P_GS_THRESHOLD,
@@ -124,6 +128,7 @@ from .layout import (
     Z_GLOC,
     Z_H,
     Z_ILS_OK,
+    Z_LOC_LIVE,
     Z_QDR,
     Z_VOR_OK,
 )
@@ -154,9 +159,9 @@ def nav_switch(gamma, previous, threshold):
 
 
 @kernel
-def als_capture(to_go, climb_rate, tau, band):
-    """True when ALS captures its altitude: |to_go| < max(|Ḣ|·tau, band)."""
-    return abs(to_go) < max(abs(climb_rate) * tau, band)
+def als_capture(to_go, band):
+    """True when ALS captures its altitude: |H_sel − H| < band [m]."""
+    return abs(to_go) < band
 
 
 @kernel
@@ -361,16 +366,18 @@ def captures(t, y, offset, prm, disc, z):
             disc[D_T_GS] = t
             changed += 1
         disc[D_PREV_EPS] = eps
-    elif s == ALS and disc[D_SYM_PHASE] == 0.0 and prm[P_ALS_TARGET] != 0.0:
-        to_go = reference(t, prm, disc, R_H) - z[Z_H]
-        rate = prm[P_Z0 + M_HDOT] + z[Z_DHDOT]
-        if als_capture(to_go, rate, prm[P_ALS_TAU], prm[P_ALS_BAND]):
-            disc[D_SYM_PHASE] = 1.0
-            disc[D_ALT_CAPT] = 1.0
-            disc[D_T_ALT] = t
-            changed += 1
+    elif (
+        s == ALS
+        and disc[D_SYM_PHASE] == 0.0
+        and prm[P_ALS_TARGET] != 0.0
+        and als_capture(reference(t, prm, disc, R_H) - z[Z_H], prm[P_ALS_BAND])
+    ):
+        disc[D_SYM_PHASE] = 1.0
+        disc[D_ALT_CAPT] = 1.0
+        disc[D_T_ALT] = t
+        changed += 1
     a = int(disc[D_ASYM])
-    if a == LOC and disc[D_ASYM_PHASE] == 0.0 and z[Z_ILS_OK] != 0.0:
+    if a == LOC and disc[D_ASYM_PHASE] == 0.0 and z[Z_ILS_OK] != 0.0 and z[Z_LOC_LIVE] != 0.0:
         gamma = z[Z_GLOC]
         rate = gamma - filter_state(y, offset, prm, disc, F_LOC_DIFF)
         if loc_switch(gamma, rate, prm[P_LOC_HORIZON], prm[P_LOC_THRESHOLD]):

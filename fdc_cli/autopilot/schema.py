@@ -288,10 +288,12 @@ class AutopilotSection(Strict):
         "wings_level", description="GA lateral part: wings level, or hold the heading at GA"
     )
     als_capture_time: Annotated[float, Field(strict=True, gt=0, le=60)] = Field(
-        5.0, description="ALS captures when |H_sel − H| < |Ḣ|·this time [s]"
+        5.0,
+        description="ALS altitude capture: within |Ḣ_ref|·this time of the selected altitude "
+        "the climb rate tapers to (H_sel − H)/this time [s]",
     )
-    als_capture_band: Annotated[float, Field(strict=True, ge=0, le=100)] = Field(
-        2.0, description="minimum ALS capture band [m]"
+    als_capture_band: Annotated[float, Field(strict=True, gt=0, le=100)] = Field(
+        2.0, description="ALS engages ALH when |H_sel − H| < this band [m]"
     )
     limit_volts: Annotated[float, Field(strict=True, gt=0, le=90)] = Field(
         10.0, description="command limiters ±V (1 V = 1 deg)"

@@ -33,6 +33,7 @@ from ..navigation.layout import (
     O_HF,
     O_LOC_DEV,
     O_LOC_FLAG,
+    O_LOC_SAT,
     O_QDR,
     O_VOR_RANGE,
 )
@@ -78,6 +79,7 @@ from .layout import (
     Z_H,
     Z_HF,
     Z_ILS_OK,
+    Z_LOC_LIVE,
     Z_P,
     Z_PHI,
     Z_Q,
@@ -91,7 +93,9 @@ from .layout import (
 RAD2DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
 #: the used navigation output columns, exported for the loop's documentation
-NAV_COLUMNS = (O_GLOC, O_GS_DEV, O_GS_FLAG, O_HF, O_LOC_DEV, O_LOC_FLAG, O_QDR, O_CONE)
+NAV_COLUMNS = (
+    O_GLOC, O_GS_DEV, O_GS_FLAG, O_HF, O_LOC_DEV, O_LOC_FLAG, O_LOC_SAT, O_QDR, O_CONE, O_VOR_RANGE,
+)  # fmt: skip
 
 
 @kernel
@@ -207,11 +211,13 @@ def measured_deviations(y, offset, prm, disc, meas, nav, z, scratch):
         z[Z_GLOC] = nav[ils, O_LOC_DEV]
         z[Z_HF] = nav[ils, O_HF]
         z[Z_ILS_OK] = 1.0 if nav[ils, O_GS_FLAG] < 0.5 and nav[ils, O_LOC_FLAG] < 0.5 else 0.0
+        z[Z_LOC_LIVE] = 1.0 if nav[ils, O_LOC_SAT] < 0.5 else 0.0
     else:
         z[Z_EPS_DEG] = 0.0
         z[Z_GLOC] = 0.0
         z[Z_HF] = 0.0
         z[Z_ILS_OK] = 0.0
+        z[Z_LOC_LIVE] = 0.0
     vor = int(prm[P_VOR_ROW])
     if vor >= 0:
         z[Z_QDR] = nav[vor, O_QDR]

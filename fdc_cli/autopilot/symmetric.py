@@ -23,10 +23,13 @@ Pitch-attitude-hold core:
     δe_cmd = [u1 + I − Kq(V)·(q − q_tc)]·(symmetric AP on)
 
 Mode-specific references: ALH holds H_ref; ALS (07 §7.7) climbs at |Ḣ_ref| toward the
-altitude reference (or holds Ḣ_ref, FDC's rate hold, when the scenario sets no altitude) and is
-captured into ALH by the mode logic (modes.py); GS armed is ALH; GA is PAH at the go-around
-pitch attitude. The ALS filter is driven only while ALS is active, the PI integrator only
-while the symmetric autopilot is on; the washout and the GS differentiating filter always run.
+altitude reference, tapers the climb rate to (H_sel − H)/τ near it, and is captured into ALH by
+the mode logic (modes.py) once within the capture band; without an altitude reference it holds
+Ḣ_ref, FDC's rate hold. F(s) has no integrator, but with the outer loops on, the washout makes
+the PAH integrator integrate Δθ_r, so the climb-rate error still goes to zero (the climb power
+is the pilot's: there is no autothrottle). GS armed is ALH; GA is PAH at the go-around pitch
+attitude. The ALS filter is driven only while ALS is active, the PI integrator only while the
+symmetric autopilot is on; the washout and the GS differentiating filter always run.
 """
 
 from __future__ import annotations
@@ -49,6 +52,7 @@ from .layout import (
     M_HDOT,
     M_THETA,
     P_ALS_TARGET,
+    P_ALS_TAU,
     P_GA_THETA,
     P_HRW,
     P_SIN_GS,
@@ -106,11 +110,13 @@ def turn_compensation(r, phi, Kt, offset):
 
 @kernel
 def climb_rate_reference(t, prm, disc, z):
-    """ΔḢ_ref of ALS: toward the altitude reference at |Ḣ_ref|, or Ḣ_ref (rate hold)."""
+    """ΔḢ_ref of ALS: toward the altitude reference at |Ḣ_ref|, tapering to (H_sel − H)/τ
+    within |Ḣ_ref|·τ of it (an exponential approach, τ = als_capture_time); or Ḣ_ref, FDC's
+    rate hold, without an altitude reference."""
     rate = reference(t, prm, disc, R_HDOT)
     if prm[P_ALS_TARGET] != 0.0:
         to_go = reference(t, prm, disc, R_H) - z[Z_H]
-        rate = math.copysign(abs(rate), to_go)
+        rate = math.copysign(min(abs(rate), abs(to_go) / prm[P_ALS_TAU]), to_go)
     return rate - prm[P_Z0 + M_HDOT]
 
 

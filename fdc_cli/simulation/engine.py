@@ -162,7 +162,7 @@ def preload_kernels(aircraft) -> None:
     )
     run = _Run(scenario, aircraft, prepare_members(scenario, aircraft, Path(".")))
     common = (run.cfg, run.model, run.members_arrays, run.noise)
-    kernel.record_initial.compile(
+    kernel.start_members.compile(
         tuple(numba.typeof(a) for a in (run.Y, *common, run.rec_cols, run.records))
     )
 
@@ -562,7 +562,7 @@ class _Run:
 
     def integrate_fixed(self, progress) -> None:
         common = (self.cfg, self.model, self.members_arrays, self.noise)
-        kernel.record_initial(self.Y, *common, self.rec_cols, self.records)
+        kernel.start_members(self.Y, *common, self.rec_cols, self.records)
         chunk = max(1, min(self.n_steps, 200_000 // max(1, len(self.members))))
         k = 0
         while k < self.n_steps:

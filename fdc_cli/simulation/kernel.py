@@ -3,9 +3,9 @@
 The combined state of a member is y = [aircraft state (12), ground distance flown [m],
 distance flown through each gust [m] (n_gusts), turbulence filter states, autopilot states
 (from index cfg[CFG_AP_OFFSET], with an autopilot)]. For each member the loop integrates steps
-k0..k1 with the chosen method (the autopilot's discrete logic at the start of every step, see
-step_start), checks the stop conditions after every step, and records the signal vector every
-`record_every` steps. The Python driver (engine.py)
+k0..k1 with the chosen method, checks the stop conditions after every step, runs the
+autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in start_members)
+and then records the signal vector every `record_every` steps. The Python driver (engine.py)
 calls it in chunks so that progress can be shown and Ctrl-C honoured between chunks.
 
 Arrays are passed grouped in tuples:
@@ -36,7 +36,7 @@ from ..autopilot.kernels import (
     autopilot_update,
 )
 from ..autopilot.kernels import new_work as new_autopilot_work
-from ..autopilot.layout import CHANGED_DERIVATIVE, N_MEAS
+from ..autopilot.layout import CHANGED_DERIVATIVE, CHANGED_MODE, N_MEAS
 from ..autopilot.sensors import build_measurements
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
@@ -135,16 +135,19 @@ def new_work(cfg):
 
 
 @inline_kernel
-def step_start(t, y, f1, cfg, model, member, noise, work, no_out):
-    """f1 = the derivative at the start of a step (t, y), after the autopilot's discrete
-    logic at t (events, captures, samples), which may change it."""
+def step_boundary(t, y, f1, cfg, model, member, noise, work, no_out):
+    """The autopilot's discrete logic at the step boundary t (events, captures, samples),
+    then f1 = the derivative at (t, y) for the step that starts there. Returns the
+    autopilot's CHANGED_* bits (0 without an autopilot)."""
     derivative(t, y, f1, cfg, model, member, noise, work, no_out)
+    changed = 0
     if cfg[CFG_AUTOPILOT] != 0:
         ap_prm, ap_disc = member[8], member[9]
         _, _, _, _, _, _, meas, nav, ap_work = work
         changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], ap_prm, ap_disc, meas, nav, ap_work)
         if changed & CHANGED_DERIVATIVE:
             derivative(t, y, f1, cfg, model, member, noise, work, no_out)
+    return changed
 
 
 @kernel
@@ -237,10 +240,12 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
         f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
         tmp = np.empty(ny)
         hist = history[i]
+        # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
+        derivative(k0 * h, y, f1, cfg, model, member, _noise_row(noise, i, k0, noise_every),
+                   work, no_out)  # fmt: skip
         for k in range(k0, k1):
             t = k * h
             n_k = _noise_row(noise, i, k, noise_every)
-            step_start(t, y, f1, cfg, model, member, n_k, work, no_out)
             if method == 1 or (method >= 2 and status[i, 2] < method - 1):
                 # RK4 (also starts the Adams-Bashforth methods)
                 for j in range(ny):
@@ -275,9 +280,17 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
                                 / 12.0
                             )
             reason = _stopped(y, stops)
-            if reason == 0 and (k + 1) % every == 0:
-                # with the noise sample of the step that starts here
-                n_next = _noise_row(noise, i, k + 1, noise_every)
+            # with the noise sample of the step that starts here
+            n_next = _noise_row(noise, i, k + 1, noise_every)
+            if reason == 0:
+                # the discrete logic at t_k+1 before the sample is recorded, so that a sample
+                # shows the modes in force from that instant on; f1 of the next step
+                changed = step_boundary((k + 1) * h, y, f1, cfg, model, member, n_next, work,
+                                        no_out)  # fmt: skip
+                if changed & CHANGED_MODE and method >= 2:
+                    status[i, 2] = 0  # states were reset: restart the multistep history
+            if reason != NOT_FINITE and (k + 1) % every == 0:
+                # also the sample where a stop condition was met
                 signal_vector((k + 1) * h, y, cfg, model, member, n_next, sig)
                 row = (k + 1) // every
                 for c in range(rec_cols.shape[0]):
@@ -289,11 +302,16 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
 
 
 @kernel
-def record_initial(Y, cfg, model, members, noise, rec_cols, records):
-    """Record sample 0 (t = 0) of every member."""
+def start_members(Y, cfg, model, members, noise, rec_cols, records):
+    """Run the discrete logic at t = 0 (modes engaged at the start, events at t = 0) and
+    record sample 0 of every member."""
     sig = np.empty(N_SIGNALS)
+    f = np.empty(Y.shape[1])
+    work = new_work(cfg)
     for i in range(Y.shape[0]):
-        signal_vector(0.0, Y[i], cfg, model, _member(members, i), noise[i, 0], sig)
+        member = _member(members, i)
+        step_boundary(0.0, Y[i], f, cfg, model, member, noise[i, 0], work, np.empty(0))
+        signal_vector(0.0, Y[i], cfg, model, member, noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
 

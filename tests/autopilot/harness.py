@@ -51,14 +51,16 @@ class LinearLoop:
         self.meas = np.zeros(N_MEAS)
         self.uc = np.zeros(3)
         self.t = 0.0
-        self.dpz = dpz  # manifold-pressure change [inHg] (no autothrottle: the pilot adds power)
+        # manifold-pressure change [inHg], or a function of t (no autothrottle: the pilot
+        # sets the power)
+        self.dpz = dpz
 
     def derivative(self, t, y):
         ydot = np.zeros_like(y)
         autopilot_deflections(y, 12, self.prm, self.uc)
         du = np.zeros(6)
         du[:3] = self.uc
-        du[5] = self.dpz
+        du[5] = self.dpz(t) if callable(self.dpz) else self.dpz
         ydot[:12] = self.xdot0 + self.A @ (y[:12] - self.x0) + self.B @ du
         build_measurements(y, ydot, self.meas)
         autopilot_derivative(t, y, 12, self.prm, self.disc, self.meas, self.nav, self.uc, ydot,

@@ -110,18 +110,21 @@ def test_als_climbs_at_the_rate_and_captures_the_altitude():
             "references": {"altitude": {"value": 609.6 + 80.0}, "climb_rate": {"value": 2.0}},
         },
         step=0.02,
-        dpz=2.0,  # the pilot adds 2 inHg (no autothrottle)
+        # the pilot sets climb power (the 2 m/s trim needs +6.8 inHg) and takes it off 10 m
+        # below the selected altitude
+        dpz=lambda t: 6.8 if t < 40.0 else 0.0,
     )
     r = loop.run(100.0)
     dH = r["H"] - 609.6
-    climbing = (r["alt_captured"] == 0) & (r["t"] > 15)
+    climbing = (r["alt_captured"] == 0) & (r["t"] > 15) & (dH < 80.0 - 10.0)
     assert climbing.any()
-    # FDC's ALS law is a lag 1/(s + 0.15), not an integrator: about 1.7 m/s of the 2 selected
-    assert np.all((r["Hdot"][climbing] > 1.4) & (r["Hdot"][climbing] < 2.1))
+    # FDC's lag 1/(s + 0.15) is not an integrator, but with the outer loops on the washout
+    # makes the PAH integrator integrate it: the climb settles at the selected rate
+    print(r["Hdot"][climbing].min(), r["Hdot"][climbing].max(), dH.max())
+    assert np.all(np.abs(r["Hdot"][climbing] - 2.0) < 0.1)
     assert r["alt_captured"][-1] == 1 and r["sym_phase"][-1] == 1
-    # captured into ALH; the overshoot is about 6 m with FDC's ALH gains (target: < 5 m)
-    assert dH.max() < 80.0 + 8.0
-    assert abs(dH[-1] - 80.0) < 1.5
+    assert dH.max() < 80.0 + 5.0  # observed 2.7 m
+    assert abs(dH[-1] - 80.0) < 1.0
 
 
 def test_rah_10deg_with_small_sideslip():

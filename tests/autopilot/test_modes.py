@@ -29,12 +29,15 @@ from fdc_cli.autopilot.layout import (
     LOC,
     LOG_WIDTH,
     N_MEAS,
+    N_Z,
     PAH,
     RAH,
     S_OFF_FILT,
+    Z_H,
 )
 from fdc_cli.autopilot.modes import als_capture, gs_switch, loc_switch, nav_switch
-from fdc_cli.navigation.layout import N_OUT, O_GS_DEV, O_LOC_DEV
+from fdc_cli.autopilot.symmetric import climb_rate_reference
+from fdc_cli.navigation.layout import N_OUT, O_GS_DEV, O_LOC_DEV, O_LOC_SAT
 from fdc_cli.navigation.navaids import NavaidsSection
 from fdc_cli.navigation.signals import encode_navaids
 
@@ -53,8 +56,7 @@ def test_switch_functions():
     assert not loc_switch(-0.02, -0.001, 10.0, 1e-4)  # moving away
     assert nav_switch(5e-5, 0.01, 1e-4) and nav_switch(-0.001, 0.001, 1e-4)
     assert not nav_switch(0.001, 0.002, 1e-4)
-    assert als_capture(9.0, 2.0, 5.0, 2.0) and not als_capture(11.0, 2.0, 5.0, 2.0)
-    assert als_capture(1.5, 0.0, 5.0, 2.0)
+    assert als_capture(1.9, 2.0) and als_capture(-1.9, 2.0) and not als_capture(2.1, 2.0)
 
 
 class Bench:
@@ -80,6 +82,20 @@ class Bench:
         self.y[k] = gamma - gamma_rate  # the filter state giving Γ̇ = Γ − x
         return autopilot_update(t, self.y, 12, self.enc.params, self.disc, self.meas, self.nav,
                                 self.work)  # fmt: skip
+
+
+@pytest.mark.parametrize("target, sign", [(709.6, 1.0), (509.6, -1.0)])
+def test_als_climb_rate_tapers_near_the_selected_altitude(target, sign):
+    """|Ḣ_cmd| = min(|Ḣ_ref|, |H_sel − H|/τ) toward H_sel; τ = 5 s, Ḣ_ref = 2 m/s."""
+    b = Bench({"modes": ["ALS"], "references": {"altitude": {"value": target},
+                                                 "climb_rate": {"value": 2.0}}})  # fmt: skip
+    z = np.zeros(N_Z)
+    for to_go, expected in [(100.0, 2.0), (10.0, 2.0), (5.0, 1.0), (1.0, 0.2), (0.0, 0.0)]:
+        z[Z_H] = target - sign * to_go
+        rate = climb_rate_reference(0.0, b.enc.params, b.disc, z)  # Ḣ0 = 0 in level trim
+        assert rate == pytest.approx(sign * expected, abs=1e-12), to_go
+    z[Z_H] = target + sign * 3.0  # overshot: back toward H_sel
+    assert climb_rate_reference(0.0, b.enc.params, b.disc, z) == pytest.approx(-sign * 0.6)
 
 
 def test_gs_armed_then_coupled_from_below():
@@ -120,6 +136,17 @@ def test_loc_armed_then_coupled_at_the_predicted_intercept():
     assert b.disc[D_ASYM_PHASE] == 1 and b.disc[D_LOC_CAPT] == 1
     assert gamma > 0.01  # captured about 10 s before the beam, not at it
     np.testing.assert_array_equal(b.disc[D_YMOD_A : D_YMOD_A + 5], [1, 1, 0, 0, 1])
+
+
+def test_loc_does_not_capture_with_the_needle_on_its_stop():
+    """Full-scale current (|i| ≥ 150 µA): the deviation carries no rate, no capture."""
+    b = Bench({"modes": ["PAH", "LOC"]})
+    b.nav[0, O_LOC_SAT] = 1.0
+    b.update(0.0, gamma=0.05, gamma_rate=-0.02)  # the prediction is across the beam
+    assert b.disc[D_ASYM_PHASE] == 0
+    b.nav[0, O_LOC_SAT] = 0.0
+    b.update(0.01, gamma=0.05, gamma_rate=-0.02)
+    assert b.disc[D_ASYM_PHASE] == 1
 
 
 def test_events_time_condition_capture_and_log():

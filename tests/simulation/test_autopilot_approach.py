@@ -18,7 +18,6 @@ import pytest
 
 from fdc_cli.formats.scenario_file import read_scenario
 from fdc_cli.simulation.engine import simulate
-from fdc_cli.simulation.scenario import Scenario
 
 DEG = math.pi / 180
 SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
@@ -77,6 +76,12 @@ def check_captures(r):
     assert 0 < abs(nav["i_loc"][i]) < 150
     i = np.searchsorted(t, t_gs)
     assert abs(nav["i_gs"][i]) < 10
+    # GS captured from below: level in ALH (GS armed) under the indicated glide path, which
+    # says "fly up" all the way to the capture (the category's offset moves the indicated
+    # path above the geometric one, so compare with the indicated deviation)
+    armed = (t > t_arm + 5) & (t < t_gs - 5)
+    assert nav["d_gs"][armed][0] < -50
+    assert np.all(np.sign(nav["i_gs"][armed]) == np.sign(nav["i_gs"][armed][0]))
     return t_gs
 
 
@@ -170,25 +175,37 @@ def test_vor_nav_captures_and_tracks_the_radial():
     assert np.abs(nav["Gamma_vor"][t > t[-1] - 30]).max() < 0.05 * DEG
 
 
-def test_als_climbs_and_captures_the_selected_altitude():
-    s = Scenario.model_validate({
-        "initial": {"trim": {"speed": 45, "altitude": 609.6}},
-        "time": {"duration": 90, "step": 0.02},
-        "inputs": {"pz": [{"type": "rate_limited_step", "start": 1, "amplitude": 2, "rate": 2}]},
-        "autopilot": {"modes": ["ALS"], "references": {"altitude": {"value": 659.6},
-                                                       "climb_rate": {"value": 2.0}}},
-    })  # fmt: skip
-    r = simulate(s)
-    t, H = r.time, r["H"]
+def test_als_climbs_at_the_selected_rate_and_captures_the_selected_altitude():
+    r = run("apilot1-als.yaml")
+    t, H, V = r.time, r["H"], r["V"]
     log = mode_log(r)
-    assert log[0] == (0.0, "ALS climbing", "off") and log[1][1] == "ALS captured"
+    assert log[0] == (0.0, "ALS climbing", "RAH")
+    assert log[1][1] == "ALS captured"
     t_cap = log[1][0]
-    assert 25 < t_cap < 45
-    # the ALS law is a lag, not an integrator: at +2 inHg the Beaver climbs at about 1.4 m/s,
-    # 70 % of the selected 2 m/s (observed 1.42 m/s); it does NOT reach the selected rate
-    rate = np.gradient(H, t)[(t > 10) & (t < 20)].mean()
-    assert 1.2 < rate < 2.0, rate
-    overshoot = H.max() - 659.6
-    assert 0 < overshoot < 5.0, overshoot  # observed 3.1 m
-    assert abs(H[-1] - 659.6) < 2.5
+    assert 50 < t_cap < 62  # 100 m at 2 m/s after the power comes up
+    # the climb settles at the selected rate (the PAH integrator, fed through the washout,
+    # integrates the climb-rate error), with the airspeed nearly constant at climb power
+    climbing = (t > 20) & (t < 48)
+    rate = np.gradient(H, t)[climbing]
+    assert np.abs(rate - 2.0).max() < 0.06, rate.min()  # observed 1.97–1.99 m/s
+    assert np.abs(V[climbing] - 45.0).max() < 1.5
+    # the climb rate tapers near the selected altitude: no more than a few metres overshoot
+    overshoot = H.max() - 709.6
+    assert 0 < overshoot < 5.0, overshoot  # observed 3.3 m
+    assert abs(H[-1] - 709.6) < 0.5
+    assert np.abs(r["phi"]).max() < 1 * DEG  # RAH holds the wings level against the power
     assert r.groups["autopilot"]["alt_captured"][-1] == 1
+
+
+def test_localizer_noise_cannot_capture_with_the_needle_on_its_stop():
+    """AGARD R-632 localizer noise (σ = 15 µA, τ = 3.25 s): its rate makes the 10 s
+    prediction cross while the current is still at full scale; the capture waits until the
+    needle comes off the stop."""
+    r = run("apilot3-ils-approach.yaml", "navaids.RWY27.noise.localizer=agard",
+            "time.duration=40")  # fmt: skip
+    t_loc = first_time(r, asymmetric="LOC coupled")
+    nav, t = r.groups["navigation/RWY27"], r.time
+    on_stop = np.abs(nav["i_loc"]) >= 150.0
+    assert on_stop[t < 15].all()  # the approach starts at full scale
+    assert not on_stop[np.searchsorted(t, t_loc)]
+    assert t_loc >= t[~on_stop][0] - 0.1  # not before the needle first leaves the stop

@@ -108,13 +108,37 @@ def test_events_are_logged_and_recorded():
     assert [(e["time"], e["symmetric"], e["asymmetric"]) for e in log] == [
         (0.0, "PAH", "off"), (2.0, "ALH", "HH"), (4.0, "ALH", "off")]  # fmt: skip
     t = r.time
-    assert np.all(ap["sym_mode"][t < 2] == 1) and np.all(ap["sym_mode"][t > 2.05] == 2)
-    assert np.all(ap["asym_mode"][(t > 2.05) & (t < 4)] == 2) and ap["asym_mode"][-1] == 0
+    # the sample at the change already shows the new modes (the logic runs before recording)
+    assert np.all(ap["sym_mode"][t < 1.999] == 1) and np.all(ap["sym_mode"][t > 1.999] == 2)
+    assert np.all(ap["asym_mode"][(t > 1.999) & (t < 3.999)] == 2)
+    assert np.all(ap["asym_mode"][t > 3.999] == 0)
     # the plots mark the mode changes
     from fdc_cli.postprocessing.plots import events_of
 
     marked = {(round(e.time, 1), e.label.split()[0]) for e in events_of(r)}
-    assert {(2.1, "sym_mode"), (2.1, "asym_mode"), (4.1, "asym_mode")} <= marked
+    assert {(2.0, "sym_mode"), (2.0, "asym_mode"), (4.0, "asym_mode")} <= marked
+
+
+def test_multistep_integrators_restart_after_a_mode_change():
+    """A mode engagement resets filter states: AB2 and AB3 must not extrapolate across it.
+
+    With the history restarted the observed order stays 2 and 3; extrapolating the old
+    derivatives over the reset would make one step's error O(h) and the order 1. (Steps
+    small enough for the Padé delay poles near −100 ± 58j to lie in the AB stability regions.)
+    """
+    ap = {"modes": ["PAH"], "references": {"pitch_deg": {"steps": [{"at": 0.0, "size": 2}]}},
+          "events": [{"at": 1.0, "engage": ["ALH", "RAH"]}]}  # fmt: skip
+
+    def flown(method, h):
+        r = fly(ap, integrator={"method": method},
+                time={"duration": 2.0, "step": h, "output_interval": 0.1})  # fmt: skip
+        return np.stack([r[name] for name in ("q", "theta", "p")])[:, r.time > 0.999]
+
+    reference = flown("rk4", 0.0005)
+    for method, expected in (("ab2", 2.0), ("ab3", 3.0)):
+        errors = [np.abs(flown(method, h) - reference).max() for h in (0.004, 0.002)]
+        order = math.log2(errors[0] / errors[1])
+        assert order > expected - 0.4, (method, errors, order)
 
 
 def test_autopilot_in_an_ensemble_equals_single_runs():

@@ -153,6 +153,9 @@ def test_go_around_climbs_away_after_ga_engages():
     climb = np.gradient(r["H"], t)
     assert np.all(climb[t > t_ga + 10] > 0.5)
     assert np.abs(r["phi"][after]).max() < 5 * DEG  # wings level
+    # GA flies PAH at the go-around attitude (+4° in this scenario), recorded as theta_ref
+    ga = r.groups["autopilot"]["theta_ref"][after]
+    np.testing.assert_allclose(ga, r["theta"][0] + 4 * DEG, atol=1e-12)
     assert r["V"][after].min() > 35.0
     # GA holds the pitch attitude 4° (the scenario's go_around_pitch_deg) above the trim's
     steady = t > t_ga + 20

@@ -192,7 +192,18 @@ def test_user_stop_condition_ends_a_complete_run():
     )
     assert r.metadata["complete"]
     assert r.metadata["stop_reason"].startswith("stop condition: altitude H below 590 m at t =")
-    assert r.time[-1] < 60 and r["H"][-1] >= 590.0
+    assert r.time[-1] < 60 and np.all(r["H"][:-1] >= 590.0)
+
+
+def test_the_state_that_met_the_stop_condition_is_the_last_sample_on_the_output_grid():
+    r = run(
+        inputs={"deltae": [{"type": "step", "start": 0, "amplitude_deg": 2}]},
+        stop={"altitude_below": 590.0},
+        time={"duration": 60, "step": 0.01, "output_interval": 0.01},
+    )
+    t_stop = float(r.metadata["stop_reason"].split("at t =")[1].split()[0])
+    assert r.time[-1] == pytest.approx(t_stop)
+    assert np.isfinite(r["H"][-1]) and r["H"][-1] < 590.0 <= r["H"][-2]
 
 
 def test_validity_guard_stops_and_marks_incomplete():

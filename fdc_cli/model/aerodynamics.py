@@ -5,7 +5,11 @@ constant times a product of integer powers of the model variables below. An airc
 data file, not code: FDC's Beaver (LR-556) is one set of terms.
 
 A term is encoded for the kernel as one row of an integer table: the index of the coefficient
-it adds to, the number of factors, then (variable index, power) for each factor.
+it adds to (N_COEFFICIENTS for the implicit CY_betadot terms), then the variable index of each
+factor, a variable repeated for a power (alpha**2: alpha, alpha), padded with the index ONE of
+a constant 1.0. The rows are sorted by coefficient, so the kernel sums each coefficient in a
+register: a fixed-width product per term, no branches on the factor count, and no
+read-modify-write of C per term (which made every term wait for the previous one).
 """
 
 from __future__ import annotations
@@ -38,55 +42,63 @@ N_COEFFICIENTS = len(COEFFICIENT_NAMES)
 CY = COEFFICIENT_NAMES.index("CY")
 #: Distinct variables a single term may multiply.
 MAX_FACTORS = 6
-TABLE_WIDTH = 2 + 2 * MAX_FACTORS
+ONE = N_VARIABLES  # the variable slot after the model variables holds 1.0 (padding)
+IMPLICIT = N_COEFFICIENTS  # coefficient slot of the implicit CY_betadot terms
 
 
 def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.ndarray, np.ndarray]:
     """Turn (coefficient name, value, {variable: power}) triples into kernel arrays.
 
-    Returns (values (n,), table (n, TABLE_WIDTH) of int64).
+    Returns (values (n,), table (n, 1 + degree) of int64), in the kernel's order: sorted by
+    coefficient, the implicit CY_betadot terms last. Powers are non-negative integers.
     """
-    values = np.zeros(len(terms))
-    table = np.zeros((len(terms), TABLE_WIDTH), dtype=np.int64)
-    for k, (target, value, powers) in enumerate(terms):
-        factors = [(VARIABLE_NAMES.index(name), p) for name, p in powers.items() if p]
-        if powers.get("betadot_b2V", 0) and (target != "CY" or powers["betadot_b2V"] != 1):
+    rows = []
+    for target, value, powers in terms:
+        factors = {name: p for name, p in powers.items() if p}
+        if factors.get("betadot_b2V", 0) and (target != "CY" or factors["betadot_b2V"] != 1):
             raise ValueError("betadot_b2V may appear only in CY terms, to the first power")
         if len(factors) > MAX_FACTORS:
             raise ValueError(f"a term may multiply at most {MAX_FACTORS} variables")
-        values[k] = value
-        table[k, 0] = COEFFICIENT_NAMES.index(target)
-        table[k, 1] = len(factors)
-        for f, (index, power) in enumerate(factors):
-            table[k, 2 + 2 * f] = index
-            table[k, 3 + 2 * f] = power
+        if any(p < 0 for p in factors.values()):
+            raise ValueError("powers must be non-negative integers")
+        slot = IMPLICIT if "betadot_b2V" in factors else COEFFICIENT_NAMES.index(target)
+        indices = [VARIABLE_NAMES.index(name) for name, p in factors.items()
+                   if name != "betadot_b2V" for _ in range(p)]  # fmt: skip
+        rows.append((slot, value, indices))
+    rows.sort(key=lambda row: row[0])  # stable: the file's order within a coefficient
+    degree = max([1] + [len(indices) for _, _, indices in rows])
+    values = np.array([value for _, value, _ in rows], dtype=float)
+    table = np.full((len(rows), 1 + degree), ONE, dtype=np.int64)
+    for k, (slot, _, indices) in enumerate(rows):
+        table[k, 0] = slot
+        table[k, 1 : 1 + len(indices)] = indices
     return values, table
 
 
 @kernel
 def coefficients(variables, values, table, C):
-    """Sum the terms into C (N_COEFFICIENTS,); return CY_betadot.
+    """Sum the terms into C (N_COEFFICIENTS + 1,); return CY_betadot (also in C[IMPLICIT]).
 
-    variables: (N_VARIABLES,) in VARIABLE_NAMES order. Terms containing betadot_b2V are not
-    added to C: their sum without the betadot_b2V factor is returned, so that the equations of
-    motion can solve the implicit sideslip-rate equation (spec 02 §2.4).
+    variables: (N_VARIABLES + 1,) in VARIABLE_NAMES order, then 1.0 (slot ONE); the
+    betadot_b2V slot is not read. Terms containing betadot_b2V are not added to CY: their sum
+    without the betadot_b2V factor is returned, so that the equations of motion can solve the
+    implicit sideslip-rate equation (spec 02 §2.4).
     """
-    for i in range(N_COEFFICIENTS):
+    for i in range(N_COEFFICIENTS + 1):
         C[i] = 0.0
-    cy_betadot = 0.0
-    for k in range(table.shape[0]):
+    n, width = table.shape
+    if n == 0:
+        return 0.0
+    current = table[0, 0]
+    acc = 0.0
+    for k in range(n):
         term = values[k]
-        implicit = False
-        for f in range(table[k, 1]):
-            j = table[k, 2 + 2 * f]
-            if j == BETADOT:
-                implicit = True
-                continue
-            power = table[k, 3 + 2 * f]
-            x = variables[j]
-            term *= x if power == 1 else x**power
-        if implicit:
-            cy_betadot += term
-        else:
-            C[table[k, 0]] += term
-    return cy_betadot
+        for f in range(1, width):
+            term *= variables[table[k, f]]
+        if table[k, 0] != current:
+            C[current] = acc
+            current = table[k, 0]
+            acc = 0.0
+        acc += term
+    C[current] = acc
+    return C[IMPLICIT]

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import kernel
-from .aerodynamics import N_COEFFICIENTS, N_VARIABLES, coefficients
+from .aerodynamics import N_COEFFICIENTS, N_VARIABLES, ONE, coefficients
 from .airdata import air_data
 from .atmosphere import atmosphere
 from .constants import G0
@@ -46,12 +46,12 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     # Force and moment coefficients from the generic term model.
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
-    work = np.empty(N_VARIABLES + N_COEFFICIENTS)
-    variables, C = work[:N_VARIABLES], work[N_VARIABLES:]
+    work = np.empty(N_VARIABLES + 1 + N_COEFFICIENTS + 1)
+    variables, C = work[: N_VARIABLES + 1], work[N_VARIABLES + 1 :]
     variables[0], variables[1] = alpha, beta
     variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
-    variables[9], variables[10] = dpt, 0.0
+    variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
     CYbetadot = coefficients(variables, prm[P_TERMS:], table, C)
 
     # Forces [N] and moments [N m], body axes.

@@ -226,7 +226,7 @@ def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, wo
 
 @kernel
 def autopilot_update(t, y, offset, prm, disc, meas, nav, work):
-    """Per-step discrete logic at time t (start of a step); returns CHANGED_* bits."""
+    """The discrete logic at the step boundary t; returns CHANGED_* bits."""
     z, g, w, scratch, fdot, cmd, _ = _views(work)
     changed = 0
     if altitude_update(t, y, offset, prm, disc, meas, scratch):

@@ -15,10 +15,12 @@ engaged):
   stepped over). Requires the ILS to be receivable (no coverage flag).
 - LOC (`locswtch`): the 10 s prediction Γ + 10·Γ̇ has crossed to the other side of the beam:
   (Γ + 10Γ̇ > 1e-4 and Γ < 0) or (Γ + 10Γ̇ < −1e-4 and Γ > 0), with Γ̇ from the s/(s + 1) filter;
-  only while the localizer current is below full scale (150 µA: the needle off its stop). On
-  the stop the indicated deviation carries no beam-rate information, and receiver noise alone
-  could make the prediction cross (FDC's logic had no such condition; it makes no difference
-  without noise in the bundled approaches, which capture near 100 µA).
+  only while the localizer current is below full scale (150 µA: the needle off its stop),
+  i.e. inside the beam's proportional sector, as an autopilot arms on a "beam sensed" flag.
+  FDC's logic had no such condition; fdc's deviation comes from the unsaturated current, so
+  without it receiver noise alone (AGARD's, σ = 15 µA) makes Γ + 10Γ̇ cross far outside the
+  sector. The condition bounds how early noise can trigger the capture; it does not filter the
+  noise. Without noise it changes nothing in the bundled approaches (captures near 100 µA).
 - NAV (`navswtch`): |Γ_VOR| < 1e-4 rad, or a sign change of Γ_VOR between steps; VOR in
   range and outside the cone of silence.
 - ALS → ALH (07 §7.7, 09 row 19): within |Ḣ_ref|·τ of H_sel (τ = 5 s by default) ALS tapers

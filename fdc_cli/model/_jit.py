@@ -10,10 +10,13 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
+import tempfile
+import time
 from pathlib import Path
 
 JIT_ENABLED = os.environ.get("FDC_DISABLE_JIT", "0").lower() in ("", "0", "false", "no")
 KEEP_CACHES = 3  # compiled-kernel caches of other source versions kept on disk
+USED = "last-used"  # stamp file touched whenever a cache directory is used
 
 
 def source_digest() -> str:
@@ -22,48 +25,85 @@ def source_digest() -> str:
     numba invalidates a cached kernel only when its own file changes, not when a kernel it
     calls or a constant it reads in another module does; a stale kernel then runs silently
     (or crashes on a changed array layout). Keying the cache directory on all sources makes
-    any edit of the package recompile everything once.
+    any edit of the package recompile everything once. Hidden files (editor lock files) and
+    files that vanish while being listed are skipped.
     """
     package = Path(__file__).resolve().parents[1]
     digest = hashlib.sha1()
     for path in sorted(package.rglob("*.py")):
-        stat = path.stat()
+        if path.name.startswith("."):
+            continue
+        try:
+            stat = path.stat()
+        except OSError:
+            continue
         digest.update(f"{path.relative_to(package)}:{stat.st_size}:{stat.st_mtime_ns};".encode())
     return digest.hexdigest()[:16]
 
 
-def cache_directory() -> Path:
-    """Where the compiled kernels of this source version are cached.
+def cache_base() -> Path:
+    """``$FDC_CACHE_DIR``, else ``$XDG_CACHE_HOME/fdc``, else ``~/.cache/fdc`` (absolute)."""
+    if os.environ.get("FDC_CACHE_DIR"):
+        return Path(os.environ["FDC_CACHE_DIR"]).absolute()
+    if os.environ.get("XDG_CACHE_HOME"):
+        return Path(os.environ["XDG_CACHE_HOME"]).absolute() / "fdc"
+    try:
+        return Path.home() / ".cache" / "fdc"
+    except RuntimeError:  # no home directory
+        return Path(tempfile.gettempdir()) / "fdc-cache"
 
-    ``$FDC_CACHE_DIR`` (default ``$XDG_CACHE_HOME/fdc`` or ``~/.cache/fdc``) / numba / digest.
-    """
-    base = os.environ.get("FDC_CACHE_DIR") or Path(
-        os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache", "fdc"
-    )
-    return Path(base, "numba", source_digest())
 
-
-def _prepare_cache(directory: Path) -> None:
-    """Create the cache directory; drop all but the newest KEEP_CACHES of the others."""
-    if directory.is_dir():
-        return
+def _writable_directory(directory: Path) -> bool:
     try:
         directory.mkdir(parents=True, exist_ok=True)
+        (directory / USED).touch()  # also marks the directory as recently used
+        return True
+    except OSError:
+        return False
+
+
+def _prune(numba_dir: Path, current: Path) -> None:
+    """Drop all but the KEEP_CACHES most recently used other caches (never `current`)."""
+
+    def last_used(d: Path) -> float:
+        try:
+            return (d / USED).stat().st_mtime
+        except OSError:
+            return d.stat().st_mtime
+
+    try:
         others = sorted(
-            (d for d in directory.parent.iterdir() if d.is_dir() and d != directory),
-            key=lambda d: d.stat().st_mtime,
+            (d for d in numba_dir.iterdir() if d.is_dir() and d != current), key=last_used
         )
+        week = 7 * 86400.0
         for old in others[: max(0, len(others) - KEEP_CACHES)]:
-            shutil.rmtree(old, ignore_errors=True)
-    except OSError:  # an unwritable cache: numba compiles in memory and warns
+            if time.time() - last_used(old) > week:  # not in use by another checkout
+                shutil.rmtree(old, ignore_errors=True)
+    except OSError:
         pass
+
+
+def cache_directory() -> Path:
+    """The directory of the compiled kernels of this source version, created and writable:
+    cache_base()/numba/digest, or the same under the temporary directory when that is not
+    writable (numba would otherwise fall back to the package's __pycache__, which is not
+    keyed on the sources)."""
+    digest = source_digest()
+    directory = cache_base() / "numba" / digest
+    if not directory.is_dir() and _writable_directory(directory):
+        _prune(directory.parent, directory)
+        return directory
+    if _writable_directory(directory):
+        return directory
+    fallback = Path(tempfile.gettempdir()) / "fdc-cache" / "numba" / digest
+    _writable_directory(fallback)
+    return fallback
 
 
 if JIT_ENABLED:
     import numba
 
     _cache = cache_directory()
-    _prepare_cache(_cache)
     numba.config.CACHE_DIR = str(_cache)
 
     def kernel(function):

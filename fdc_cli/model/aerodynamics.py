@@ -59,7 +59,7 @@ def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.nda
             raise ValueError("betadot_b2V may appear only in CY terms, to the first power")
         if len(factors) > MAX_FACTORS:
             raise ValueError(f"a term may multiply at most {MAX_FACTORS} variables")
-        if any(p < 0 for p in factors.values()):
+        if any(not isinstance(p, (int, np.integer)) or p < 0 for p in factors.values()):
             raise ValueError("powers must be non-negative integers")
         slot = IMPLICIT if "betadot_b2V" in factors else COEFFICIENT_NAMES.index(target)
         indices = [VARIABLE_NAMES.index(name) for name, p in factors.items()
@@ -96,9 +96,9 @@ def coefficients(variables, values, table, C):
         for f in range(1, width):
             term *= variables[table[k, f]]
         if table[k, 0] != current:
-            C[current] = acc
+            C[current] += acc
             current = table[k, 0]
             acc = 0.0
         acc += term
-    C[current] = acc
+    C[current] += acc
     return C[IMPLICIT]

@@ -52,7 +52,7 @@ def closed_loop_point(
 
     def f(state):
         return kernel.derivative_one(t, np.asarray(state, dtype=float), run.cfg, run.model,
-                                     member, noise)  # fmt: skip
+                                     member, run.autopilot_arrays, 0, noise)  # fmt: skip
 
     names = [*STATE_NAMES, "ground"]
     names += [f"gust{k}" for k in range(members[0].gusts)]

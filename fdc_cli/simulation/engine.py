@@ -161,7 +161,7 @@ def preload_kernels(aircraft) -> None:
         {"initial": {"state": {"V": 45.0}}, "time": {"duration": 0.01, "step": 0.01}}
     )
     run = _Run(scenario, aircraft, prepare_members(scenario, aircraft, Path(".")))
-    common = (run.cfg, run.model, run.members_arrays, run.noise)
+    common = (run.cfg, run.model, run.members_arrays, run.autopilot_arrays, run.noise)
     kernel.start_members.compile(
         tuple(numba.typeof(a) for a in (run.Y, *common, run.rec_cols, run.records))
     )
@@ -429,8 +429,8 @@ class _Run:
             self.X0, self.U0, np.ascontiguousarray(np.array([m.pieces for m in members])),
             members[0].table_time, members[0].table_value, wind, turbulence_rows,
             self._linear_models() if self.linear else np.zeros((n, 12, 25)),
-            *self._autopilot_arrays(),
         )  # fmt: skip
+        self.autopilot_arrays = self._autopilot_arrays() if self.autopilot else None
         self.model = (aircraft._prm, aircraft._table)
         # combined state: aircraft, ground distance, gust distances, turbulence filters
         filters = [
@@ -461,7 +461,7 @@ class _Run:
         self.cfg[kernel.CFG_AUTOPILOT] = int(self.autopilot)
         n_ap = len(self._autopilot_y0(members[0]))
         self.cfg[kernel.CFG_AP_OFFSET] = self.Y.shape[1] - n_ap
-        self.cfg[kernel.CFG_NAVAIDS] = self.members_arrays[10].shape[1]
+        self.cfg[kernel.CFG_NAVAIDS] = self.autopilot_arrays[2].shape[1] if self.autopilot else 0
         self.stops = stop_conditions(scenario, aircraft)
         self.stop_table = np.array(
             [[s.state, s.kind, s.limit, i + 2] for i, s in enumerate(self.stops)], dtype=float
@@ -479,16 +479,11 @@ class _Run:
         """(ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count) stacked per member: the
         autopilot's parameters (padded to the longest) and discrete state (updated in place by
         the loop), and the navaids it reads with their noise, identical to the noise of the
-        recorded navigation signals (same seed and sample time). Placeholders without an
-        autopilot."""
+        recorded navigation signals (same seed and sample time)."""
         from ..navigation.layout import N_PARAMS
         from ..navigation.signals import noise_sequences
 
         n = len(self.members)
-        if not self.autopilot:
-            no_aids = np.zeros((n, 0, N_PARAMS))
-            no_noise = (np.zeros((n, 0, 1)), np.ones((n, 0)), np.zeros((n, 0), dtype=np.int64))
-            return np.zeros((n, 1)), np.zeros((n, 1)), no_aids, *no_noise
         encoded = [m.autopilot for m in self.members]
         width = max(len(e.params) for e in encoded)
         ap_prm = np.zeros((n, width))
@@ -513,7 +508,7 @@ class _Run:
         """The autopilot's mode-change log of every member (from its discrete state)."""
         from ..autopilot.layout import ASYM_NAMES, D_LOG, D_LOG_COUNT, LOG_WIDTH, SYM_NAMES
 
-        disc = self.members_arrays[9]
+        disc = self.autopilot_arrays[1]
         logs = []
         for i in range(len(self.members)):
             rows = disc[i, D_LOG : D_LOG + int(disc[i, D_LOG_COUNT]) * LOG_WIDTH]
@@ -561,7 +556,7 @@ class _Run:
         return lin
 
     def integrate_fixed(self, progress) -> None:
-        common = (self.cfg, self.model, self.members_arrays, self.noise)
+        common = (self.cfg, self.model, self.members_arrays, self.autopilot_arrays, self.noise)
         kernel.start_members(self.Y, *common, self.rec_cols, self.records)
         chunk = max(1, min(self.n_steps, 200_000 // max(1, len(self.members))))
         k = 0
@@ -590,7 +585,7 @@ class _Run:
                 return noise[min(int(t / noise_dt + 1e-9), len(noise) - 1)]
 
             def rhs(t, y, member=member, at=at):
-                return kernel.derivative_one(t, y, self.cfg, self.model, member, at(t))
+                return kernel.derivative_one(t, y, self.cfg, self.model, member, None, 0, at(t))
 
             solution = solve_ivp(
                 rhs, (0.0, times[-1]), self.Y[i].copy(), t_eval=times,
@@ -601,7 +596,9 @@ class _Run:
                 max_step=noise_dt if self.scenario.turbulence else np.inf,
             )  # fmt: skip
             for row, t in enumerate(solution.t):
-                sig = kernel.signals_one(t, solution.y[:, row], self.cfg, self.model, member, at(t))
+                sig = kernel.signals_one(
+                    t, solution.y[:, row], self.cfg, self.model, member, None, 0, at(t)
+                )
                 self.records[i, row] = sig[self.rec_cols]
             self.Y[i] = solution.y[:, -1]
             stopped = [j for j, ev in enumerate(solution.t_events) if len(ev)]

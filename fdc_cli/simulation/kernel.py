@@ -10,13 +10,16 @@ calls it in chunks so that progress can be shown and Ctrl-C honoured between chu
 
 Arrays are passed grouped in tuples:
   model   (prm, table)                         the aircraft (equations_of_motion)
-  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin, ap_prm, ap_disc, nav_prm,
-          nav_noise, nav_dt, nav_count) of one member:
+  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin) of one member:
           trim state and inputs, pilot-input pieces and tables (pilot_inputs), wind
           components (wind.py), turbulence filter rows (turbulence.py), linear model
-          [xdot0 | A | B] (12 x 25), the autopilot's parameters and discrete state
-          (fdc_cli.autopilot.encode; ap_disc is updated in place), the navigation aids'
-          parameter rows and noise table (fdc_cli.navigation.signals) that the autopilot reads
+          [xdot0 | A | B] (12 x 25)
+  autopilot  None without an autopilot, else (ap_prm, ap_disc, nav_prm, nav_noise, nav_dt,
+          nav_count) stacked along the members (index i): the autopilot's parameters and
+          discrete state (fdc_cli.autopilot.encode; ap_disc is updated in place), the
+          navigation aids' parameter rows and noise table (fdc_cli.navigation.signals) that
+          the autopilot reads. numba compiles the kernels separately for None, without the
+          autopilot's code (`is None` on an argument is resolved at compile time).
   cfg     int64 configuration, indices CFG_*
   stops   float64 (n, 4): [state index, kind (STOP_*), limit, reason code]
   status  int64 (N, 3): [stopped reason code or 0, step at the stop, history count]
@@ -66,27 +69,24 @@ N_SIGNALS = SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS
 
 
 @inline_kernel
-def derivative(t, y, ydot, cfg, model, member, noise, work, out):
+def derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out):
     """Combined state derivative ydot of one member at time t.
 
     noise (3,): white-noise samples of this step; work (new_work) holds scratch arrays that
     return the inputs (6), body-axis wind (6), Earth wind (12, see wind.earth_wind) and
     turbulence (6), and scratch space S (6); with `out` non-empty also the model outputs.
-    With the autopilot, work also returns its deflections uc (3), the measurements (N_MEAS)
-    and the navigation signals (n_aids, N_OUT) at (t, y), which autopilot_update and
-    autopilot_signals read.
+    With the autopilot (the stacked autopilot arrays, member index i), work also returns its
+    deflections uc (3), the measurements (N_MEAS) and the navigation signals (n_aids, N_OUT)
+    at (t, y), which autopilot_update and autopilot_signals read.
     """
     prm, table = model
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = member[:8]
-    ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count = member[8:]
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = member
     u, w, E, G, S, uc, meas, nav, ap_work = work
-    autopilot = cfg[CFG_AUTOPILOT] != 0
-    ap = cfg[CFG_AP_OFFSET]
     for j in range(6):
         u[j] = u0[j]
     pilot_inputs(t, pieces, table_t, table_v, u)
-    if autopilot:  # the deflections of the actuator states add to trim and pilot inputs
-        autopilot_deflections(y, ap, ap_prm, uc)
+    if autopilot is not None:  # the actuator deflections add to trim and pilot inputs
+        autopilot_deflections(y, cfg[CFG_AP_OFFSET], autopilot[0][i], uc)
         for j in range(3):
             u[j] += uc[j]
     n_gusts = cfg[CFG_GUSTS]
@@ -116,11 +116,13 @@ def derivative(t, y, ydot, cfg, model, member, noise, work, out):
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
     if n_gusts:
         gust_rates(t, y, y[GROUND], wind, ydot[FIRST_GUST : FIRST_GUST + n_gusts])
-    if autopilot:
+    if autopilot is not None:
         build_measurements(y, ydot, meas)
         if cfg[CFG_NAVAIDS] > 0:
-            all_navaid_signals(t, y, nav_prm, nav_noise, nav_dt, nav_count, nav)
-        autopilot_derivative(t, y, ap, ap_prm, ap_disc, meas, nav, uc, ydot, ap_work)
+            all_navaid_signals(t, y, autopilot[2][i], autopilot[3][i], autopilot[4][i],
+                               autopilot[5][i], nav)  # fmt: skip
+        autopilot_derivative(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas,
+                             nav, uc, ydot, ap_work)  # fmt: skip
 
 
 @kernel
@@ -135,28 +137,28 @@ def new_work(cfg):
 
 
 @inline_kernel
-def step_boundary(t, y, f1, cfg, model, member, noise, work, no_out):
+def step_boundary(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out):
     """The autopilot's discrete logic at the step boundary t (events, captures, samples),
     then f1 = the derivative at (t, y) for the step that starts there. Returns the
     autopilot's CHANGED_* bits (0 without an autopilot)."""
-    derivative(t, y, f1, cfg, model, member, noise, work, no_out)
+    derivative(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out)
     changed = 0
-    if cfg[CFG_AUTOPILOT] != 0:
-        ap_prm, ap_disc = member[8], member[9]
+    if autopilot is not None:
         _, _, _, _, _, _, meas, nav, ap_work = work
-        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], ap_prm, ap_disc, meas, nav, ap_work)
+        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i],
+                                   meas, nav, ap_work)  # fmt: skip
         if changed & CHANGED_DERIVATIVE:
-            derivative(t, y, f1, cfg, model, member, noise, work, no_out)
+            derivative(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out)
     return changed
 
 
 @kernel
-def signal_vector(t, y, cfg, model, member, noise, sig):
+def signal_vector(t, y, cfg, model, member, autopilot, i, noise, sig):
     """Fill sig (N_SIGNALS,) with the recorded signals at time t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
     work = new_work(cfg)
-    derivative(t, y, ydot, cfg, model, member, noise, work, out)
+    derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out)
     u, w, E, G, _, _, meas, nav, ap_work = work
     for j in range(12):
         sig[SIG_STATES + j] = y[j]
@@ -170,9 +172,9 @@ def signal_vector(t, y, cfg, model, member, noise, sig):
     for j in range(3):
         sig[SIG_EARTH_WIND + j] = E[j]
     ap_sig = sig[SIG_AUTOPILOT : SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS]
-    if cfg[CFG_AUTOPILOT] != 0:
-        ap_prm, ap_disc = member[8], member[9]
-        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], ap_prm, ap_disc, meas, nav, ap_work, ap_sig)
+    if autopilot is not None:
+        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas, nav,
+                          ap_work, ap_sig)  # fmt: skip
     else:
         ap_sig[:] = np.nan
 
@@ -198,10 +200,8 @@ def _stopped(y, stops):
 
 @kernel
 def _member(members, i):
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = members[:8]
-    ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count = members[8:]
-    return (x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i], ap_prm[i],
-            ap_disc[i], nav_prm[i], nav_noise[i], nav_dt[i], nav_count[i])  # fmt: skip
+    x0, u0, pieces, table_t, table_v, wind, turb, lin = members
+    return x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i]
 
 
 @kernel
@@ -220,7 +220,9 @@ def _push(hist, f):
 
 
 @parallel_kernel
-def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, rec_cols, records):
+def run_chunk(
+    k0, k1, h, Y, cfg, model, members, autopilot, noise, stops, status, history, rec_cols, records
+):
     """Advance every running member from step k0 to step k1 (time k h), recording as it goes.
 
     Y (N, ny) states, updated in place; members: the tuple of per-member arrays (stacked along
@@ -241,8 +243,8 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
         tmp = np.empty(ny)
         hist = history[i]
         # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
-        derivative(k0 * h, y, f1, cfg, model, member, _noise_row(noise, i, k0, noise_every),
-                   work, no_out)  # fmt: skip
+        derivative(k0 * h, y, f1, cfg, model, member, autopilot, i,
+                   _noise_row(noise, i, k0, noise_every), work, no_out)  # fmt: skip
         for k in range(k0, k1):
             t = k * h
             n_k = _noise_row(noise, i, k, noise_every)
@@ -250,13 +252,17 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
                 # RK4 (also starts the Adams-Bashforth methods)
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f1[j]
-                derivative(t + 0.5 * h, tmp, f2, cfg, model, member, n_k, work, no_out)
+                derivative(
+                    t + 0.5 * h, tmp, f2, cfg, model, member, autopilot, i, n_k, work, no_out
+                )
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f2[j]
-                derivative(t + 0.5 * h, tmp, f3, cfg, model, member, n_k, work, no_out)
+                derivative(
+                    t + 0.5 * h, tmp, f3, cfg, model, member, autopilot, i, n_k, work, no_out
+                )
                 for j in range(ny):
                     tmp[j] = y[j] + h * f3[j]
-                derivative(t + h, tmp, f4, cfg, model, member, n_k, work, no_out)
+                derivative(t + h, tmp, f4, cfg, model, member, autopilot, i, n_k, work, no_out)
                 if method >= 2:  # keep f(t_k) for the multistep methods
                     _push(hist, f1)
                     status[i, 2] += 1
@@ -285,13 +291,13 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
             if reason == 0:
                 # the discrete logic at t_k+1 before the sample is recorded, so that a sample
                 # shows the modes in force from that instant on; f1 of the next step
-                changed = step_boundary((k + 1) * h, y, f1, cfg, model, member, n_next, work,
-                                        no_out)  # fmt: skip
+                changed = step_boundary((k + 1) * h, y, f1, cfg, model, member, autopilot, i,
+                                        n_next, work, no_out)  # fmt: skip
                 if changed & CHANGED_MODE and method >= 2:
                     status[i, 2] = 0  # states were reset: restart the multistep history
             if reason != NOT_FINITE and (k + 1) % every == 0:
                 # also the sample where a stop condition was met
-                signal_vector((k + 1) * h, y, cfg, model, member, n_next, sig)
+                signal_vector((k + 1) * h, y, cfg, model, member, autopilot, i, n_next, sig)
                 row = (k + 1) // every
                 for c in range(rec_cols.shape[0]):
                     records[i, row, c] = sig[rec_cols[c]]
@@ -302,7 +308,7 @@ def run_chunk(k0, k1, h, Y, cfg, model, members, noise, stops, status, history, 
 
 
 @kernel
-def start_members(Y, cfg, model, members, noise, rec_cols, records):
+def start_members(Y, cfg, model, members, autopilot, noise, rec_cols, records):
     """Run the discrete logic at t = 0 (modes engaged at the start, events at t = 0) and
     record sample 0 of every member."""
     sig = np.empty(N_SIGNALS)
@@ -310,23 +316,24 @@ def start_members(Y, cfg, model, members, noise, rec_cols, records):
     work = new_work(cfg)
     for i in range(Y.shape[0]):
         member = _member(members, i)
-        step_boundary(0.0, Y[i], f, cfg, model, member, noise[i, 0], work, np.empty(0))
-        signal_vector(0.0, Y[i], cfg, model, member, noise[i, 0], sig)
+        step_boundary(0.0, Y[i], f, cfg, model, member, autopilot, i, noise[i, 0], work,
+                      np.empty(0))  # fmt: skip
+        signal_vector(0.0, Y[i], cfg, model, member, autopilot, i, noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
 
 
 @kernel
-def derivative_one(t, y, cfg, model, member, noise):
-    """Combined state derivative of one member (for scipy's adaptive integrators)."""
+def derivative_one(t, y, cfg, model, member, autopilot, i, noise):
+    """Combined state derivative of member i (scipy's adaptive integrators, linearisation)."""
     ydot = np.empty(y.shape[0])
-    derivative(t, y, ydot, cfg, model, member, noise, new_work(cfg), np.empty(0))
+    derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, new_work(cfg), np.empty(0))
     return ydot
 
 
 @kernel
-def signals_one(t, y, cfg, model, member, noise):
-    """The signal vector of one member (for scipy's adaptive integrators)."""
+def signals_one(t, y, cfg, model, member, autopilot, i, noise):
+    """The signal vector of member i (for scipy's adaptive integrators)."""
     sig = np.empty(N_SIGNALS)
-    signal_vector(t, y, cfg, model, member, noise, sig)
+    signal_vector(t, y, cfg, model, member, autopilot, i, noise, sig)
     return sig

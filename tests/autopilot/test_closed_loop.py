@@ -120,7 +120,6 @@ def test_als_climbs_at_the_rate_and_captures_the_altitude():
     assert climbing.any()
     # FDC's lag 1/(s + 0.15) is not an integrator, but with the outer loops on the washout
     # makes the PAH integrator integrate it: the climb settles at the selected rate
-    print(r["Hdot"][climbing].min(), r["Hdot"][climbing].max(), dH.max())
     assert np.all(np.abs(r["Hdot"][climbing] - 2.0) < 0.1)
     assert r["alt_captured"][-1] == 1 and r["sym_phase"][-1] == 1
     assert dH.max() < 80.0 + 5.0  # observed 2.7 m

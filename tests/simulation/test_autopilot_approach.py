@@ -66,7 +66,7 @@ def check_captures(r):
     assert 15 < t_loc <= t_arm < t_gs  # LOC first (never at the start), then GS armed, coupled
     ap, nav, t = r.groups["autopilot"], r.groups["navigation/RWY27"], r.time
     flown = np.isfinite(r["H"])  # a stopped run's samples after the stop are NaN
-    # recorded one step later than the logged change; latched to the end
+    # recorded from the logged change on; latched to the end
     assert np.all(ap["loc_captured"][flown & (t > t_loc + 0.05)] == 1)
     assert np.all(ap["loc_captured"][t < t_loc] == 0)
     assert np.all(ap["gs_captured"][flown & (t > t_gs + 0.05)] == 1)

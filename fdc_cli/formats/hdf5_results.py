@@ -80,6 +80,10 @@ def _write(f: h5py.File, results: Results, compression: str | None) -> None:
                 dataset.dims[0].attach_scale(member)
                 dataset.dims[1].attach_scale(time)
 
+    if "autopilot" in f and "autopilot_mode_changes" in results.metadata:
+        # the mode-change log next to the autopilot's signals (also in the root metadata)
+        f["autopilot"].attrs["mode_changes"] = results.metadata["autopilot_mode_changes"]
+
     trim = f.create_group("trim", track_order=True)
     trim.attrs["json"] = json.dumps(_plain(results.trim))
     for key, value in results.trim.items():

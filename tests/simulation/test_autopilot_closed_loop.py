@@ -95,7 +95,7 @@ def test_discrete_fcc_flies_like_the_continuous_one():
                                                           for j in range(3)]  # fmt: skip
 
 
-def test_events_are_logged_and_recorded():
+def test_events_are_logged_and_recorded(tmp_path):
     r = fly(
         {"modes": ["PAH"], "events": [{"at": 2.0, "engage": ["ALH", "HH"]},
                                       {"at": 4.0, "disengage": ["asymmetric"]}]},
@@ -112,6 +112,14 @@ def test_events_are_logged_and_recorded():
     assert np.all(ap["sym_mode"][t < 1.999] == 1) and np.all(ap["sym_mode"][t > 1.999] == 2)
     assert np.all(ap["asym_mode"][(t > 1.999) & (t < 3.999)] == 2)
     assert np.all(ap["asym_mode"][t > 3.999] == 0)
+    # the log is also an attribute of the file's /autopilot group
+    import h5py
+
+    from fdc_cli.formats.hdf5_results import write_results
+
+    write_results(r, tmp_path / "r.h5")
+    with h5py.File(tmp_path / "r.h5") as f:
+        assert json.loads(f["autopilot"].attrs["mode_changes"]) == log
     # the plots mark the mode changes
     from fdc_cli.postprocessing.plots import events_of
 

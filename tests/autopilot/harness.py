@@ -1,6 +1,6 @@
 """A small closed-loop driver for the autopilot kernels: the Beaver's linear model about a trim,
-integrated with RK4 exactly as the engine will call the kernels (update at the start of each
-step, derivative at the RK4 stages). Independent of fdc_cli.simulation."""
+integrated with RK4 calling the kernels as the engine does (the discrete update at each step
+boundary, the derivative at the RK4 stages). Independent of fdc_cli.simulation."""
 
 from __future__ import annotations
 

@@ -44,7 +44,7 @@ import numpy as np
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from ..errors import InputFileError, Problem
-from ..model._jit import kernel
+from ..model._jit import inline_kernel, kernel
 
 CHANNELS = ("deltae", "deltaa", "deltar", "deltaf", "n", "pz")
 SURFACE_CHANNELS = CHANNELS[:4]
@@ -692,9 +692,12 @@ def _chirp_phase(tau, d, f0, f1, logarithmic):
     return 2.0 * math.pi * f0 * d * (k ** (tau / d) - 1.0) / math.log(k)
 
 
-@kernel
+@inline_kernel
 def pilot_inputs(t, pieces, table_time, table_value, du):
-    """Add the value of every piece at time t [s] to du (6,), by channel (du zeroed by caller)."""
+    """Add the value of every piece at time t [s] to du (6,), by channel (du zeroed by caller).
+
+    Inlined into the derivative: a compiled call with array arguments costs about 50 ns, as
+    much as evaluating a piece."""
     for i in range(pieces.shape[0]):
         du[int(pieces[i, COL_CHANNEL])] += piece_value(t, pieces, i, table_time, table_value)
 

@@ -121,39 +121,29 @@ def write_summary(records: list[dict], path: str | Path, info: dict | None = Non
 def write_summary_h5(records: list[dict], path: str | Path, info: dict | None = None) -> None:
     """The summary as HDF5: /runs/<column> datasets (float64 or UTF-8 strings), one row per run;
     root attributes format, counts and the `info` (campaign name, seed, file text)."""
-    import os
-    import tempfile
-
     import h5py
     import numpy as np
 
+    from ..formats.files import replaced_atomically
+
     columns, rows = summary_rows(records)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        with h5py.File(tmp, "w") as f:
-            f.attrs["format"] = SUMMARY_FORMAT
-            for key, value in (info or {}).items():
-                f.attrs[key] = value if isinstance(value, (str, int, float)) else json.dumps(value)
-            f.attrs["columns"] = json.dumps(columns)
-            group = f.create_group("runs")
-            for column in columns:
-                values = [row.get(column) for row in rows]
-                if all(
-                    v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
-                    for v in values
-                ) and any(v is not None for v in values):
-                    data = np.array([np.nan if v is None else float(v) for v in values])
-                    group.create_dataset(column, data=data)
-                else:
-                    text = ["" if v is None else str(v) for v in values]
-                    group.create_dataset(column, data=text, dtype=h5py.string_dtype())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with replaced_atomically(path) as tmp, h5py.File(tmp, "w") as f:
+        f.attrs["format"] = SUMMARY_FORMAT
+        for key, value in (info or {}).items():
+            f.attrs[key] = value if isinstance(value, (str, int, float)) else json.dumps(value)
+        f.attrs["columns"] = json.dumps(columns)
+        group = f.create_group("runs")
+        for column in columns:
+            values = [row.get(column) for row in rows]
+            if all(
+                v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
+                for v in values
+            ) and any(v is not None for v in values):
+                data = np.array([np.nan if v is None else float(v) for v in values])
+                group.create_dataset(column, data=data)
+            else:
+                text = ["" if v is None else str(v) for v in values]
+                group.create_dataset(column, data=text, dtype=h5py.string_dtype())
 
 
 def read_summary_h5(path: str | Path) -> tuple[dict, dict]:

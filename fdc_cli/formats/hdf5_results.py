@@ -16,8 +16,6 @@ Files are written to a temporary file in the target folder and renamed into plac
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -26,6 +24,7 @@ import numpy as np
 
 from ..errors import InputFileError, Problem
 from ..simulation.results import Results, _plain
+from .files import replaced_atomically
 
 FORMAT = "fdc-results/1"
 _ROOT_ATTRIBUTES = ("format", "groups", "json_attributes")
@@ -36,17 +35,8 @@ def write_results(results: Results, path: str | Path, compression: str | None = 
     reserved = [key for key in results.metadata if key in _ROOT_ATTRIBUTES]
     if reserved:
         raise ValueError(f"metadata keys {reserved} are reserved by the file format")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        with h5py.File(tmp, "w", track_order=True) as f:
-            _write(f, results, compression)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with replaced_atomically(path) as tmp, h5py.File(tmp, "w", track_order=True) as f:
+        _write(f, results, compression)
 
 
 def _write(f: h5py.File, results: Results, compression: str | None) -> None:

@@ -28,6 +28,8 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..formats.files import replaced_atomically
+
 DEG = 180.0 / math.pi
 DEGREE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s^2": "deg/s^2", "1/rad": "1/deg"}
 MEMBER_MODES = ("band", "percentile", "all")
@@ -590,8 +592,6 @@ def save_figures(figures: Figure | Sequence[Figure], path: str | Path, dpi: int 
     Written to a temporary file in the target folder and renamed, so a failure never leaves
     a partial image under the final name.
     """
-    import os
-    import tempfile
 
     path = Path(path)
     suffix = path.suffix.lower()
@@ -601,10 +601,7 @@ def save_figures(figures: Figure | Sequence[Figure], path: str | Path, dpi: int 
         figures = [figures]
     if len(figures) > 1 and suffix != ".pdf":
         raise ValueError(f"{path}: several figures need a .pdf (or combine them with figure_grid)")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    with replaced_atomically(path) as tmp:
         if suffix == ".pdf":
             from matplotlib.backends.backend_pdf import PdfPages
 
@@ -613,13 +610,6 @@ def save_figures(figures: Figure | Sequence[Figure], path: str | Path, dpi: int 
                     pdf.savefig(fig)
         else:
             figures[0].savefig(tmp, format=suffix[1:], dpi=dpi)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 __all__ = [

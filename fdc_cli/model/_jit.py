@@ -90,10 +90,10 @@ def cache_directory() -> Path:
     keyed on the sources)."""
     digest = source_digest()
     directory = cache_base() / "numba" / digest
-    if not directory.is_dir() and _writable_directory(directory):
-        _prune(directory.parent, directory)
-        return directory
+    new = not directory.is_dir()
     if _writable_directory(directory):
+        if new:  # a new source version: the time to drop old ones
+            _prune(directory.parent, directory)
         return directory
     fallback = Path(tempfile.gettempdir()) / "fdc-cache" / "numba" / digest
     _writable_directory(fallback)

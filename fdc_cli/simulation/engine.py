@@ -458,7 +458,6 @@ class _Run:
         self.cfg[kernel.CFG_GUSTS] = gusts
         self.cfg[kernel.CFG_TURBULENCE] = int(turbulent)
         self.cfg[kernel.CFG_NOISE_EVERY] = self.noise_every if turbulent else self.n_steps + 1
-        self.cfg[kernel.CFG_AUTOPILOT] = int(self.autopilot)
         n_ap = len(self._autopilot_y0(members[0]))
         self.cfg[kernel.CFG_AP_OFFSET] = self.Y.shape[1] - n_ap
         self.cfg[kernel.CFG_NAVAIDS] = self.autopilot_arrays[2].shape[1] if self.autopilot else 0

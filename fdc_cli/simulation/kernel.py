@@ -54,9 +54,10 @@ STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
 NOT_FINITE = 1  # reason code of a non-finite state
 MODEL_NONLINEAR, MODEL_LINEAR = 0, 1
 
+# (whether there is an autopilot is not configuration: the autopilot argument is None or not)
 (CFG_MODEL, CFG_METHOD, CFG_EVERY, CFG_WIND, CFG_GUSTS, CFG_TURBULENCE, CFG_NOISE_EVERY,
- CFG_AUTOPILOT, CFG_AP_OFFSET, CFG_NAVAIDS) = range(10)  # fmt: skip
-CFG_SIZE = 10
+ CFG_AP_OFFSET, CFG_NAVAIDS) = range(9)  # fmt: skip
+CFG_SIZE = 9
 GROUND = 12  # state index of the ground distance flown
 FIRST_GUST = 13  # gust distances follow; then the turbulence filter states
 

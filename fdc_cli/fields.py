@@ -1,0 +1,32 @@
+"""The base types of every input schema (scenario, aircraft, trim, campaign files).
+
+Strict number fields refuse strings, booleans, NaN and infinity; `Strict` models refuse
+unknown fields, so a misspelt field is an error with its name, not silently ignored.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
+NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+
+
+class Strict(BaseModel):
+    """A schema section that forbids unknown fields."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+def one_of(model: BaseModel, names: tuple[str, ...], what: str, required: bool = False):
+    """The one field of `names` that is set (or None); ValueError when more, or none though
+    `required`."""
+    given = [n for n in names if getattr(model, n) is not None]
+    if len(given) > 1:
+        raise ValueError(f"give at most one of {', '.join(names)} for {what} (got {given})")
+    if required and not given:
+        raise ValueError(f"give one of {', '.join(names)} for {what}")
+    return given[0] if given else None

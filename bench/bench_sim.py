@@ -47,11 +47,11 @@ def fdc_run(overrides: list[str], repeat: int, scenario: Path = OLOOP1):
     from fdc_cli.simulation.engine import simulate
 
     loaded = read_scenario(scenario, overrides)
-    simulate(loaded.scenario, base_dir=loaded.base_dir)  # load the compiled kernels
+    simulate(loaded.scenario, loaded.resources)  # load the compiled kernels
     integration, whole = [], []
     for _ in range(repeat):
         start = time.perf_counter()
-        results = simulate(loaded.scenario, base_dir=loaded.base_dir)
+        results = simulate(loaded.scenario, loaded.resources)
         whole.append(time.perf_counter() - start)
         integration.append(results.metadata["integration_time"])
     return min(integration), min(whole), results

@@ -8,9 +8,9 @@ out = ac.outputs(x, u)                  # name -> value or (N,) array
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from .version import __version__
 
-__all__ = ["__version__", "load_aircraft"]
+__all__ = ["__version__", "load_aircraft", "simulate"]
 
 
 def load_aircraft(name_or_path="beaver"):
@@ -18,3 +18,33 @@ def load_aircraft(name_or_path="beaver"):
     from .formats.aircraft_file import load_aircraft as _load
 
     return _load(name_or_path)
+
+
+def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
+    """Simulate a scenario and return its Results (fdc_cli.simulation.results.Results).
+
+    scenario: a Scenario, a mapping of scenario fields, or a scenario file (YAML/TOML);
+    base_dir: the folder relative file names are relative to (for a file: its folder);
+    aircraft: a model to fly instead of the scenario's aircraft file.
+    """
+    from pathlib import Path
+
+    from .formats.resources import resolve_resources
+    from .simulation.engine import simulate as run
+    from .simulation.scenario import Scenario
+
+    text, source = "", ""
+    if isinstance(scenario, (str, Path)):
+        from .formats.scenario_file import read_scenario
+
+        loaded = read_scenario(scenario)
+        scenario, base_dir, text, source = (
+            loaded.scenario,
+            loaded.base_dir,
+            loaded.text,
+            str(loaded.path),
+        )
+    elif not isinstance(scenario, Scenario):
+        scenario = Scenario.model_validate(scenario)
+    resources = resolve_resources(scenario, base_dir, source, aircraft)
+    return run(scenario, resources, scenario_text=text, scenario_file=source, progress=progress)

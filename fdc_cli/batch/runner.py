@@ -151,7 +151,7 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
 
     try:
         results = simulate(
-            loaded.scenario, base_dir=loaded.base_dir, scenario_text=loaded.text,
+            loaded.scenario, loaded.resources, scenario_text=loaded.text,
             scenario_file=str(loaded.path),
         )  # fmt: skip
     except SimulationInterrupted:

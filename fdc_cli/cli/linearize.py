@@ -290,7 +290,7 @@ def _closed_loop(scenario_file, at_time, as_json) -> None:
     if not 0 < at_time <= loaded.scenario.time.duration:
         raise UsageError(f"--at {at_time:g}: a time within the scenario's duration")
     try:
-        model = closed_loop_model(loaded.scenario, at_time, base_dir=loaded.base_dir)
+        model = closed_loop_model(loaded.scenario, loaded.resources, at_time)
     except ValueError as exc:
         raise UsageError(f"{scenario_file}: {exc}") from None
     modes = closed_loop_modes(model)

@@ -83,7 +83,7 @@ def sim(scenario_file, output, overrides, quiet):
     try:
         results = simulate(
             loaded.scenario,
-            base_dir=loaded.base_dir,
+            loaded.resources,
             scenario_text=loaded.text,
             scenario_file=str(loaded.path),
             progress=progress,

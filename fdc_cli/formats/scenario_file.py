@@ -15,18 +15,21 @@ from ..errors import InputFileError, Problem
 from ..simulation.checks import CHECK_TYPES
 from ..simulation.overrides import set_path
 from ..simulation.pilot_inputs import PIECE_TYPES
+from ..simulation.resources import Resources
 from ..simulation.scenario import Scenario
 from .aircraft_file import BUNDLED_DIR, _is_bundled_name
 from .documents import Document, problems_from_pydantic, read_document
+from .resources import resolve_resources
 
 
 @dataclass
 class ScenarioFile:
-    """A validated scenario with where it came from."""
+    """A validated scenario with where it came from and the files it names, read."""
 
     scenario: Scenario
     path: Path
     text: str  # the file's text, plus the --set overrides as comment lines
+    resources: Resources  # the aircraft model, trim points and input tables
 
     @property
     def base_dir(self) -> Path:
@@ -46,7 +49,8 @@ def parse_override(item: str) -> tuple[str, object]:
 
 
 def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> ScenarioFile:
-    """Read, override and validate a scenario file; InputFileError lists every problem."""
+    """Read, override and validate a scenario file, and read the files it names;
+    InputFileError lists every problem."""
     document = read_document(path)
     if document.data is None or not isinstance(document.data, dict):
         raise InputFileError([document.problem((), "a scenario must be a mapping of fields")])
@@ -71,7 +75,8 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
     text = document.text
     if overrides:
         text += "".join(f"\n# --set {item}" for item in overrides) + "\n"
-    return ScenarioFile(scenario, document.path, text)
+    resources = resolve_resources(scenario, document.path.parent, str(document.path))
+    return ScenarioFile(scenario, document.path, text, resources)
 
 
 def _mark_override(problem: Problem, overridden: list[str]) -> Problem:

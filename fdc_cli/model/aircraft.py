@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -27,6 +28,13 @@ class Term:
     name: str
     value: float
     powers: Mapping[str, int] = field(default_factory=dict)
+
+
+class ModelArrays(NamedTuple):
+    """The aircraft as the compiled kernels take it (equations_of_motion.evaluate)."""
+
+    parameters: np.ndarray  # geometry, mass, inertia coefficients, engine, term values
+    terms: np.ndarray  # the term table of the coefficients (aerodynamics.encode_terms)
 
 
 @dataclass(frozen=True)
@@ -76,10 +84,12 @@ class Aircraft:
         self.envelope = envelope or Envelope()
         self.inertia_matrix = inertia_tensor(**{k: inertia[k] for k in _INERTIA_KEYS})
         self.gm2 = inertia_coefficients(self.inertia_matrix)
-        values, self._table = encode_terms([(t.coefficient, t.value, t.powers) for t in terms])
+        values, table = encode_terms([(t.coefficient, t.value, t.powers) for t in terms])
         head = np.array([cbar, span, area, mass])
         engine_vector = np.array([engine[k] for k in ENGINE_PARAMETERS], dtype=float)
-        self._prm = np.concatenate([head, self.gm2.ravel(), engine_vector, values])
+        parameters = np.concatenate([head, self.gm2.ravel(), engine_vector, values])
+        #: what the compiled kernels evaluate (simulation, trim, linearisation)
+        self.arrays = ModelArrays(parameters, table)
 
     # --- evaluation -------------------------------------------------------------------------
 
@@ -95,9 +105,9 @@ class Aircraft:
         if x.ndim == 1 and u.ndim == 1 and w.ndim == 1:
             if x.shape != (12,) or u.shape != (6,) or w.shape != (6,):
                 _shape_error(x, u, w)
-            return eom.derivatives_one(x, u, w, self._prm, self._table)
+            return eom.derivatives_one(x, u, w, *self.arrays)
         X, U, W = _ensemble(x, u, w)
-        return eom.derivatives_many(X, U, W, self._prm, self._table)
+        return eom.derivatives_many(X, U, W, *self.arrays)
 
     def evaluate(self, x, u, wind=None) -> tuple[np.ndarray, np.ndarray]:
         """State derivative and the additional outputs as arrays (N, 12), (N, n_outputs)."""
@@ -105,7 +115,7 @@ class Aircraft:
         u = np.asarray(u, dtype=np.float64)
         w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
         X, U, W = _ensemble(x, u, w)
-        return eom.outputs_many(X, U, W, self._prm, self._table)
+        return eom.outputs_many(X, U, W, *self.arrays)
 
     def outputs(self, x, u, wind=None) -> dict[str, np.ndarray | float]:
         """Every additional output of spec 03 §3.3 by name (value, or (N,) for an ensemble).

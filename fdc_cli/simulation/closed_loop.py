@@ -10,73 +10,50 @@ eigenvalues of that Jacobian are the closed-loop modes that the control laws ach
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 
 from ..analysis.linearize import LinearModel
-from . import kernel
-from .engine import _Run, prepare_members
+from . import integrators, kernel
+from .resources import Resources
+from .run import PreparedRun
 from .scenario import Scenario
 
 #: States left out of the modal analysis: they feed nothing back (pure integrators of motion).
 _PASSIVE = ("xe", "ye", "ground")
 
 
-def closed_loop_point(
-    scenario: Scenario, time: float, *, base_dir: str | Path = ".", aircraft=None
-):
+def closed_loop_point(scenario: Scenario, resources: Resources, time: float):
     """Simulate to `time` [s]; return (t, y, f, names): the combined state there, its
     derivative function f(y) with the autopilot's discrete state and the noise frozen, and
     the state names."""
-    from ..formats.aircraft_file import load_aircraft, resolve_relative
-    from ..model.signals import STATE_NAMES
-
-    base_dir = Path(base_dir)
-    if aircraft is None:
-        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
     dt = scenario.time.step
     steps = max(1, round(time / dt))
     data = scenario.model_dump(exclude_none=True, exclude={"ensemble"})
     data["time"] = {"duration": steps * dt, "step": dt}
     data["record"] = ["states"]
-    run_scenario = Scenario.model_validate(data)
-    members = prepare_members(run_scenario, aircraft, base_dir)
-    run = _Run(run_scenario, aircraft, members)
-    run.integrate_fixed(None)
-    if run.status[0, 0] != 0:
+    run = PreparedRun(Scenario.model_validate(data), resources)
+    integrators.integrate_fixed(run)
+    if run.status[0, kernel.ST_REASON] != 0:
         raise ValueError(f"the run stopped before t = {time:g} s")
-    member = kernel._member(run.members_arrays, 0)
-    noise = run.noise[0, min(steps // run.cfg[kernel.CFG_NOISE_EVERY], run.noise.shape[1] - 1)]
+    noise = run.noise[0, min(steps // run.config.noise_every, run.noise.shape[1] - 1)]
     t = steps * dt
 
     def f(state):
-        return kernel.derivative_one(t, np.asarray(state, dtype=float), run.cfg, run.model,
-                                     member, run.autopilot_arrays, 0, noise)  # fmt: skip
+        return run.derivative(0, t, state, noise)
 
-    names = [*STATE_NAMES, "ground"]
-    names += [f"gust{k}" for k in range(members[0].gusts)]
-    names += [f"turbulence{k}" for k in range(int(members[0].turbulence[:, 0].sum()))]
-    if members[0].autopilot is not None:
-        names += [f"ap_{s}" for s in members[0].autopilot.state_names]
-    names += [f"state{k}" for k in range(len(names), run.Y.shape[1])]
-    return t, run.Y[0].copy(), f, tuple(names)
+    return t, run.state[0].copy(), f, run.state_names
 
 
 def closed_loop_model(
-    scenario: Scenario,
-    time: float,
-    *,
-    base_dir: str | Path = ".",
-    aircraft=None,
-    step: float = 1e-6,
+    scenario: Scenario, resources: Resources, time: float, *, step: float = 1e-6
 ) -> LinearModel:
     """The closed-loop state matrix A at `time` [s] as a LinearModel (no inputs or outputs).
 
     States: the aircraft's (without xe, ye), then every component state by name. The
     Jacobian uses central differences with steps step * max(1, |y_j|).
     """
-    t, y, f, names = closed_loop_point(scenario, time, base_dir=base_dir, aircraft=aircraft)
+    t, y, f, names = closed_loop_point(scenario, resources, time)
     n = y.size
     A = np.empty((n, n))
     for j in range(n):

@@ -1,37 +1,33 @@
 """The compiled simulation loop: fixed-step integration of an ensemble, with recording.
 
-The combined state of a member is y = [aircraft state (12), ground distance flown [m],
-distance flown through each gust [m] (n_gusts), turbulence filter states, autopilot states
-(from index cfg[CFG_AP_OFFSET], with an autopilot)]. For each member the loop integrates steps
-k0..k1 with the chosen method, checks the stop conditions after every step, runs the
-autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in start_members)
-and then records the signal vector every `record_every` steps. The Python driver (engine.py)
-calls it in chunks so that progress can be shown and Ctrl-C honoured between chunks.
+The state vector of a member is laid out by simulation/layout.py (aircraft states, ground
+distance, gust distances, turbulence filters, autopilot states). For each member the loop
+integrates steps k0..k1 with the chosen method, checks the stop conditions after every step,
+runs the autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in
+start_members) and then records the signal vector (layout.SIGNALS) every `record_every`
+steps. The Python driver (integrators.py) calls it in chunks so that progress can be shown
+and Ctrl-C honoured between chunks.
 
-Arrays are passed grouped in tuples:
-  model   (prm, table)                         the aircraft (equations_of_motion)
-  member  (x0, u0, pieces, table_t, table_v, wind, turb, lin) of one member:
-          trim state and inputs, pilot-input pieces and tables (pilot_inputs), wind
-          components (wind.py), turbulence filter rows (turbulence.py), linear model
-          [xdot0 | A | B] (12 x 25)
-  autopilot  None without an autopilot, else (ap_prm, ap_disc, nav_prm, nav_noise, nav_dt,
-          nav_count) stacked along the members (index i): the autopilot's parameters and
-          discrete state (fdc_cli.autopilot.encode; ap_disc is updated in place), the
-          navigation aids' parameter rows and noise table (fdc_cli.navigation.signals) that
-          the autopilot reads. numba compiles the kernels separately for None, without the
-          autopilot's code (`is None` on an argument is resolved at compile time).
-  cfg     int64 configuration, indices CFG_*
-  stops   float64 (n, 4): [state index, kind (STOP_*), limit, reason code]
-  status  int64 (N, 3): [stopped reason code or 0, step at the stop, history count]
+Arguments are named tuples (numba compiles attribute access to plain loads):
+  config     LoopConfig: the run's switches and offsets
+  model      fdc_cli.model.aircraft.ModelArrays: the aircraft (equations_of_motion)
+  ensemble   EnsembleArrays: per-member arrays stacked along a first axis (tables shared);
+             member_arrays(ensemble, i) is member i's MemberArrays
+  autopilot  None without an autopilot, else fdc_cli.autopilot's arrays stacked along the
+             members (index i); numba compiles the kernels separately for None, without the
+             autopilot's code (`is None` on an argument is resolved at compile time)
+  stops      float64 (n, STOP_WIDTH) rows: state index, kind (STOP_*), limit, reason code
+  status     int64 (N, STATUS_WIDTH): reason code of the stop (0: running), step of the stop,
+             derivatives in the Adams-Bashforth history
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
-from ..autopilot.kernels import N_SIGNALS as N_AUTOPILOT_SIGNALS
 from ..autopilot.kernels import (
     autopilot_deflections,
     autopilot_derivative,
@@ -41,172 +37,294 @@ from ..autopilot.kernels import (
 from ..autopilot.kernels import new_work as new_autopilot_work
 from ..autopilot.layout import CHANGED_DERIVATIVE, CHANGED_MODE, N_MEAS
 from ..autopilot.sensors import build_measurements
+from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
+from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import all_navaid_signals
+from .layout import (
+    FIRST_GUST,
+    GROUND,
+    N_AIRCRAFT,
+    N_SIGNALS,
+    SIG_AUTOPILOT,
+    SIG_DERIVATIVES,
+    SIG_EARTH_WIND,
+    SIG_INPUTS,
+    SIG_OUTPUTS,
+    SIG_STATES,
+    SIG_TURBULENCE,
+    SIG_WIND,
+    SIGNALS,
+)
 from .pilot_inputs import pilot_inputs
 from .turbulence import turbulence
 from .wind import body_wind, earth_wind, gust_rates
 
-METHODS = {"euler": 0, "rk4": 1, "ab2": 2, "ab3": 3}
-STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
-NOT_FINITE = 1  # reason code of a non-finite state
+EULER, RK4, AB2, AB3 = range(4)
+METHODS = {"euler": EULER, "rk4": RK4, "ab2": AB2, "ab3": AB3}
 MODEL_NONLINEAR, MODEL_LINEAR = 0, 1
+STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
+NOT_FINITE = 1  # reason code of a non-finite state; stop table rows have codes from 2
 
-# (whether there is an autopilot is not configuration: the autopilot argument is None or not)
-(CFG_MODEL, CFG_METHOD, CFG_EVERY, CFG_WIND, CFG_GUSTS, CFG_TURBULENCE, CFG_NOISE_EVERY,
- CFG_AP_OFFSET, CFG_NAVAIDS) = range(9)  # fmt: skip
-CFG_SIZE = 9
-GROUND = 12  # state index of the ground distance flown
-FIRST_GUST = 13  # gust distances follow; then the turbulence filter states
+STOP_ROW = Layout("state", "kind", "limit", "code")
+STOP_STATE, STOP_KIND, STOP_LIMIT, STOP_CODE = (b.offset for b in STOP_ROW)
+STATUS = Layout("reason", "step", "history")
+ST_REASON, ST_STEP, ST_HISTORY = (b.offset for b in STATUS)
+N_INPUTS = len(INPUT_NAMES)
+N_AP_DEFLECTIONS = 3  # the autopilot moves deltae, deltaa, deltar
+#: the linear model about (x0, u0): one row per aircraft state, [xdot0 | A | B_u | B_wind]
+LINEAR_ROW = Layout("xdot0", ("A", N_AIRCRAFT), ("B_inputs", N_INPUTS), ("B_wind", 6))
+LIN_A, LIN_B, LIN_W = (
+    LINEAR_ROW.offset("A"),
+    LINEAR_ROW.offset("B_inputs"),
+    LINEAR_ROW.offset("B_wind"),
+)
+assert len(STATE_NAMES) == N_AIRCRAFT and SIGNALS.size == N_SIGNALS
 
-#: The full signal vector, in this order (engine.py names the groups).
-SIG_STATES, SIG_INPUTS, SIG_WIND, SIG_DERIVATIVES, SIG_OUTPUTS = 0, 12, 18, 24, 36
-SIG_EARTH_WIND = SIG_OUTPUTS + N_OUTPUTS  # W north, east, down
-SIG_TURBULENCE = SIG_EARTH_WIND + 3  # ug, vg, wg, ugdot, vgdot, wgdot
-SIG_AUTOPILOT = SIG_TURBULENCE + 6  # fdc_cli.autopilot.kernels.SIGNALS
-N_SIGNALS = SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS
+
+class LoopConfig(NamedTuple):
+    """The run's switches and state offsets (fixed for the whole run)."""
+
+    model: int  # MODEL_NONLINEAR or MODEL_LINEAR
+    method: int  # EULER, RK4, AB2, AB3
+    record_every: int  # steps between recorded samples
+    wind: int  # 1: deterministic wind components
+    gusts: int  # number of gusts (distance states from FIRST_GUST)
+    turbulence: int  # 1: turbulence filters
+    turbulence_offset: int  # state index of the first turbulence filter state
+    noise_every: int  # steps per white-noise sample
+    autopilot_offset: int  # state index of the first autopilot state
+    navaids: int  # navigation aids the autopilot reads
 
 
-@inline_kernel
-def derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out):
-    """Combined state derivative ydot of one member at time t.
+class EnsembleArrays(NamedTuple):
+    """Per-member arrays stacked along a first axis N (the input tables are shared)."""
 
-    noise (3,): white-noise samples of this step; work (new_work) holds scratch arrays that
-    return the inputs (6), body-axis wind (6), Earth wind (12, see wind.earth_wind) and
-    turbulence (6), and scratch space S (6); with `out` non-empty also the model outputs.
-    With the autopilot (the stacked autopilot arrays, member index i), work also returns its
-    deflections uc (3), the measurements (N_MEAS) and the navigation signals (n_aids, N_OUT)
-    at (t, y), which autopilot_update and autopilot_signals read.
-    """
-    prm, table = model
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = member
-    u, w, E, G, S, uc, meas, nav, ap_work = work
-    for j in range(6):
-        u[j] = u0[j]
-    pilot_inputs(t, pieces, table_t, table_v, u)
-    if autopilot is not None:  # the actuator deflections add to trim and pilot inputs
-        autopilot_deflections(y, cfg[CFG_AP_OFFSET], autopilot[0][i], uc)
-        for j in range(3):
-            u[j] += uc[j]
-    n_gusts = cfg[CFG_GUSTS]
-    if cfg[CFG_WIND] != 0:
-        earth_wind(t, y, y[FIRST_GUST : FIRST_GUST + n_gusts], wind, E)
-        body_wind(y, E, w)
-    elif cfg[CFG_TURBULENCE] != 0:
-        for j in range(6):
-            w[j] = 0.0
-    if cfg[CFG_TURBULENCE] != 0:
-        turbulence(y, FIRST_GUST + n_gusts, turb, noise, ydot, G, S)
-        for j in range(6):
-            w[j] += G[j]
-    if cfg[CFG_MODEL] == MODEL_NONLINEAR:
-        evaluate(y, u, w, prm, table, ydot, out)
-    else:
-        # linear model about (x0, u0): xdot = xdot0 + A dx + B [du, w]
-        for r in range(12):
-            acc = lin[r, 0]
-            for c in range(12):
-                acc += lin[r, 1 + c] * (y[c] - x0[c])
-            for c in range(6):
-                acc += lin[r, 13 + c] * (u[c] - u0[c])
-            for c in range(6):
-                acc += lin[r, 19 + c] * w[c]
-            ydot[r] = acc
-    ydot[GROUND] = math.hypot(ydot[9], ydot[10])
-    if n_gusts:
-        gust_rates(t, y, y[GROUND], wind, ydot[FIRST_GUST : FIRST_GUST + n_gusts])
-    if autopilot is not None:
-        build_measurements(y, ydot, meas)
-        if cfg[CFG_NAVAIDS] > 0:
-            all_navaid_signals(t, y, autopilot[2][i], autopilot[3][i], autopilot[4][i],
-                               autopilot[5][i], nav)  # fmt: skip
-        autopilot_derivative(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas,
-                             nav, uc, ydot, ap_work)  # fmt: skip
+    x0: np.ndarray  # (N, 12) trim state
+    u0: np.ndarray  # (N, 6) trim inputs
+    pieces: np.ndarray  # (N, n_pieces, width) pilot-input pieces (pilot_inputs)
+    table_time: np.ndarray  # pilot-input table times, all tables end to end
+    table_value: np.ndarray  # pilot-input table values
+    wind: np.ndarray  # (N, n_components, width) wind components (wind.py)
+    turbulence: np.ndarray  # (N, 3, width) turbulence filter rows (turbulence.py)
+    linear: np.ndarray  # (N, 12, LINEAR_ROW.size) linear model (linear runs)
+
+
+class MemberArrays(NamedTuple):
+    """The arrays of one member (the fields of EnsembleArrays without the first axis)."""
+
+    x0: np.ndarray
+    u0: np.ndarray
+    pieces: np.ndarray
+    table_time: np.ndarray
+    table_value: np.ndarray
+    wind: np.ndarray
+    turbulence: np.ndarray
+    linear: np.ndarray
+
+
+class Work(NamedTuple):
+    """Scratch arrays of `derivative`, which also return what it computed on the way."""
+
+    u: np.ndarray  # inputs (6)
+    w: np.ndarray  # body-axis wind (6)
+    earth: np.ndarray  # Earth wind (12, see wind.earth_wind)
+    gust: np.ndarray  # turbulence velocities and rates (6)
+    scratch: np.ndarray  # turbulence scratch (6)
+    deflections: np.ndarray  # autopilot actuator deflections (3)
+    meas: np.ndarray  # autopilot measurements (N_MEAS)
+    nav: np.ndarray  # navigation signals (n_aids, N_NAV_OUT)
+    autopilot: np.ndarray  # the autopilot's own scratch
 
 
 @kernel
-def new_work(cfg):
-    """Scratch arrays (u, w, E, G, S, uc, meas, nav, ap_work) of `derivative`; w, E and G
-    start at zero. The autopilot's arrays are sized by cfg."""
-    return (
-        np.empty(6), np.zeros(6), np.zeros(12), np.zeros(6), np.empty(6),
-        np.zeros(3), np.zeros(N_MEAS), np.zeros((cfg[CFG_NAVAIDS], N_NAV_OUT)),
+def member_arrays(ensemble, i):
+    """Member i's MemberArrays."""
+    e = ensemble
+    return MemberArrays(
+        e.x0[i],
+        e.u0[i],
+        e.pieces[i],
+        e.table_time,
+        e.table_value,
+        e.wind[i],
+        e.turbulence[i],
+        e.linear[i],
+    )
+
+
+@kernel
+def new_work(config):
+    """Scratch arrays of `derivative`; w, earth and gust start at zero. The autopilot's arrays
+    are sized by config."""
+    return Work(
+        np.empty(N_INPUTS),
+        np.zeros(6),
+        np.zeros(12),
+        np.zeros(6),
+        np.empty(6),
+        np.zeros(N_AP_DEFLECTIONS),
+        np.zeros(N_MEAS),
+        np.zeros((config.navaids, N_NAV_OUT)),
         new_autopilot_work(),
-    )  # fmt: skip
+    )
 
 
 @inline_kernel
-def step_boundary(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out):
+def _linear_derivative(y, u, w, member, ydot):
+    """The linear model about (x0, u0): xdot = xdot0 + A dx + B [du, w]."""
+    lin, x0, u0 = member.linear, member.x0, member.u0
+    for r in range(N_AIRCRAFT):
+        acc = lin[r, 0]
+        for c in range(N_AIRCRAFT):
+            acc += lin[r, LIN_A + c] * (y[c] - x0[c])
+        for c in range(N_INPUTS):
+            acc += lin[r, LIN_B + c] * (u[c] - u0[c])
+        for c in range(6):
+            acc += lin[r, LIN_W + c] * w[c]
+        ydot[r] = acc
+
+
+@inline_kernel
+def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out):
+    """State derivative ydot of one member at time t.
+
+    noise (3,): white-noise samples of this step; work (Work) returns the inputs, the wind
+    and turbulence on the way; with `out` non-empty also the model outputs. With the
+    autopilot (member index i), work also returns its deflections, the measurements and the
+    navigation signals at (t, y), which autopilot_update and autopilot_signals read.
+    """
+    u, w = work.u, work.w
+    for j in range(N_INPUTS):
+        u[j] = member.u0[j]
+    pilot_inputs(t, member.pieces, member.table_time, member.table_value, u)
+    if autopilot is not None:  # the actuator deflections add to trim and pilot inputs
+        autopilot_deflections(y, config.autopilot_offset, autopilot[0][i], work.deflections)
+        for j in range(N_AP_DEFLECTIONS):
+            u[j] += work.deflections[j]
+    n_gusts = config.gusts
+    gusts = y[FIRST_GUST : FIRST_GUST + n_gusts]
+    if config.wind != 0:
+        earth_wind(t, y, gusts, member.wind, work.earth)
+        body_wind(y, work.earth, w)
+    elif config.turbulence != 0:
+        for j in range(6):
+            w[j] = 0.0
+    if config.turbulence != 0:
+        turbulence(
+            y, config.turbulence_offset, member.turbulence, noise, ydot, work.gust, work.scratch
+        )
+        for j in range(6):
+            w[j] += work.gust[j]
+    if config.model == MODEL_NONLINEAR:
+        evaluate(y, u, w, model.parameters, model.terms, ydot, out)
+    else:
+        _linear_derivative(y, u, w, member, ydot)
+    ydot[GROUND] = math.hypot(ydot[9], ydot[10])
+    if n_gusts:
+        gust_rates(t, y, y[GROUND], member.wind, ydot[FIRST_GUST : FIRST_GUST + n_gusts])
+    if autopilot is not None:
+        build_measurements(y, ydot, work.meas)
+        if config.navaids > 0:
+            all_navaid_signals(
+                t, y, autopilot[2][i], autopilot[3][i], autopilot[4][i], autopilot[5][i], work.nav
+            )
+        autopilot_derivative(
+            t,
+            y,
+            config.autopilot_offset,
+            autopilot[0][i],
+            autopilot[1][i],
+            work.meas,
+            work.nav,
+            work.deflections,
+            ydot,
+            work.autopilot,
+        )
+
+
+@inline_kernel
+def step_boundary(t, y, f1, config, model, member, autopilot, i, noise, work, no_out):
     """The autopilot's discrete logic at the step boundary t (events, captures, samples),
     then f1 = the derivative at (t, y) for the step that starts there. Returns the
     autopilot's CHANGED_* bits (0 without an autopilot)."""
-    derivative(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out)
+    derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
     changed = 0
     if autopilot is not None:
-        _, _, _, _, _, _, meas, nav, ap_work = work
-        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i],
-                                   meas, nav, ap_work)  # fmt: skip
+        changed = autopilot_update(
+            t,
+            y,
+            config.autopilot_offset,
+            autopilot[0][i],
+            autopilot[1][i],
+            work.meas,
+            work.nav,
+            work.autopilot,
+        )
         if changed & CHANGED_DERIVATIVE:
-            derivative(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out)
+            derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
     return changed
 
 
 @kernel
-def signal_vector(t, y, cfg, model, member, autopilot, i, noise, sig):
-    """Fill sig (N_SIGNALS,) with the recorded signals at time t."""
+def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
+    """Fill sig (layout.SIGNALS) with the recorded signals at time t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
-    work = new_work(cfg)
-    derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out)
-    u, w, E, G, _, _, meas, nav, ap_work = work
-    for j in range(12):
+    work = new_work(config)
+    derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out)
+    for j in range(N_AIRCRAFT):
         sig[SIG_STATES + j] = y[j]
         sig[SIG_DERIVATIVES + j] = ydot[j]
+    for j in range(N_INPUTS):
+        sig[SIG_INPUTS + j] = work.u[j]
     for j in range(6):
-        sig[SIG_INPUTS + j] = u[j]
-        sig[SIG_WIND + j] = w[j]
-        sig[SIG_TURBULENCE + j] = G[j]
+        sig[SIG_WIND + j] = work.w[j]
+        sig[SIG_TURBULENCE + j] = work.gust[j]
     for j in range(N_OUTPUTS):
         sig[SIG_OUTPUTS + j] = out[j]
     for j in range(3):
-        sig[SIG_EARTH_WIND + j] = E[j]
-    ap_sig = sig[SIG_AUTOPILOT : SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS]
+        sig[SIG_EARTH_WIND + j] = work.earth[j]
+    ap_sig = sig[SIG_AUTOPILOT:N_SIGNALS]
     if autopilot is not None:
-        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas, nav,
-                          ap_work, ap_sig)  # fmt: skip
+        autopilot_signals(
+            t,
+            y,
+            config.autopilot_offset,
+            autopilot[0][i],
+            autopilot[1][i],
+            work.meas,
+            work.nav,
+            work.autopilot,
+            ap_sig,
+        )
     else:
         ap_sig[:] = np.nan
 
 
 @kernel
-def _stopped(y, stops):
+def stop_reason(y, stops):
     """Reason code of the first stop condition met by state y, or 0."""
     for j in range(y.shape[0]):
         if not np.isfinite(y[j]):
             return NOT_FINITE
     for s in range(stops.shape[0]):
-        value = y[int(stops[s, 0])]
-        kind = int(stops[s, 1])
-        limit = stops[s, 2]
+        value = y[int(stops[s, STOP_STATE])]
+        kind = int(stops[s, STOP_KIND])
+        limit = stops[s, STOP_LIMIT]
         if (
             (kind == STOP_BELOW and value < limit)
             or (kind == STOP_ABOVE and value > limit)
             or (kind == STOP_ABS_ABOVE and abs(value) > limit)
         ):
-            return int(stops[s, 3])
+            return int(stops[s, STOP_CODE])
     return 0
 
 
 @kernel
-def _member(members, i):
-    x0, u0, pieces, table_t, table_v, wind, turb, lin = members
-    return x0[i], u0[i], pieces[i], table_t, table_v, wind[i], turb[i], lin[i]
-
-
-@kernel
-def _noise_row(noise, i, k, every):
+def noise_row(noise, i, k, every):
     """White-noise samples (3,) of member i held over step k."""
     return noise[i, k // every]
 
@@ -220,121 +338,151 @@ def _push(hist, f):
         hist[0, j] = f[j]
 
 
+@inline_kernel
+def _starting(method, history):
+    """Whether the step is an RK4 step: RK4 itself, or the start of an Adams-Bashforth method
+    that has fewer derivatives in its history than it needs (AB2: 1, AB3: 2)."""
+    return method == RK4 or (method == AB2 and history < 1) or (method == AB3 and history < 2)
+
+
 @parallel_kernel
 def run_chunk(
-    k0, k1, h, Y, cfg, model, members, autopilot, noise, stops, status, history, rec_cols, records
+    k0,
+    k1,
+    h,
+    Y,
+    config,
+    model,
+    ensemble,
+    autopilot,
+    noise,
+    stops,
+    status,
+    history,
+    rec_cols,
+    records,
 ):
     """Advance every running member from step k0 to step k1 (time k h), recording as it goes.
 
-    Y (N, ny) states, updated in place; members: the tuple of per-member arrays (stacked along
-    a first axis N, tables shared); noise (N, n_samples, 3); history (N, 3, ny) derivative
-    history of the Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
+    Y (N, ny) states, updated in place; noise (N, n_samples, 3); history (N, 3, ny)
+    derivative history of the Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
     """
     n_members, ny = Y.shape
-    method, every, noise_every = cfg[CFG_METHOD], cfg[CFG_EVERY], cfg[CFG_NOISE_EVERY]
+    method, every, noise_every = config.method, config.record_every, config.noise_every
     for i in prange(n_members):
-        if status[i, 0] != 0:
+        if status[i, ST_REASON] != 0:
             continue
-        member = _member(members, i)
+        member = member_arrays(ensemble, i)
         sig = np.empty(N_SIGNALS)
         no_out = np.empty(0)
-        work = new_work(cfg)
+        work = new_work(config)
         y = Y[i]
         f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
         tmp = np.empty(ny)
         hist = history[i]
         # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
-        derivative(k0 * h, y, f1, cfg, model, member, autopilot, i,
-                   _noise_row(noise, i, k0, noise_every), work, no_out)  # fmt: skip
+        derivative(
+            k0 * h,
+            y,
+            f1,
+            config,
+            model,
+            member,
+            autopilot,
+            i,
+            noise_row(noise, i, k0, noise_every),
+            work,
+            no_out,
+        )
         for k in range(k0, k1):
             t = k * h
-            n_k = _noise_row(noise, i, k, noise_every)
-            if method == 1 or (method >= 2 and status[i, 2] < method - 1):
-                # RK4 (also starts the Adams-Bashforth methods)
+            n_k = noise_row(noise, i, k, noise_every)
+            if _starting(method, status[i, ST_HISTORY]):
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f1[j]
                 derivative(
-                    t + 0.5 * h, tmp, f2, cfg, model, member, autopilot, i, n_k, work, no_out
+                    t + 0.5 * h, tmp, f2, config, model, member, autopilot, i, n_k, work, no_out
                 )
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f2[j]
                 derivative(
-                    t + 0.5 * h, tmp, f3, cfg, model, member, autopilot, i, n_k, work, no_out
+                    t + 0.5 * h, tmp, f3, config, model, member, autopilot, i, n_k, work, no_out
                 )
                 for j in range(ny):
                     tmp[j] = y[j] + h * f3[j]
-                derivative(t + h, tmp, f4, cfg, model, member, autopilot, i, n_k, work, no_out)
-                if method >= 2:  # keep f(t_k) for the multistep methods
+                derivative(t + h, tmp, f4, config, model, member, autopilot, i, n_k, work, no_out)
+                if method != RK4:  # keep f(t_k) for the multistep methods
                     _push(hist, f1)
-                    status[i, 2] += 1
+                    status[i, ST_HISTORY] += 1
                 for j in range(ny):
                     y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
+            elif method == EULER:
+                for j in range(ny):
+                    y[j] += h * f1[j]
             else:
-                if method == 0:
+                _push(hist, f1)
+                status[i, ST_HISTORY] += 1
+                if method == AB2:
                     for j in range(ny):
-                        y[j] += h * f1[j]
+                        y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
                 else:
-                    _push(hist, f1)
-                    status[i, 2] += 1
-                    if method == 2:
-                        for j in range(ny):
-                            y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
-                    else:
-                        for j in range(ny):
-                            y[j] += (
-                                h
-                                * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j])
-                                / 12.0
-                            )
-            reason = _stopped(y, stops)
+                    for j in range(ny):
+                        y[j] += (
+                            h * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j]) / 12.0
+                        )
+            reason = stop_reason(y, stops)
             # with the noise sample of the step that starts here
-            n_next = _noise_row(noise, i, k + 1, noise_every)
+            n_next = noise_row(noise, i, k + 1, noise_every)
             if reason == 0:
                 # the discrete logic at t_k+1 before the sample is recorded, so that a sample
                 # shows the modes in force from that instant on; f1 of the next step
-                changed = step_boundary((k + 1) * h, y, f1, cfg, model, member, autopilot, i,
-                                        n_next, work, no_out)  # fmt: skip
-                if changed & CHANGED_MODE and method >= 2:
-                    status[i, 2] = 0  # states were reset: restart the multistep history
+                changed = step_boundary(
+                    (k + 1) * h, y, f1, config, model, member, autopilot, i, n_next, work, no_out
+                )
+                if changed & CHANGED_MODE and method >= AB2:
+                    status[i, ST_HISTORY] = 0  # states were reset: restart the history
             if reason != NOT_FINITE and (k + 1) % every == 0:
                 # also the sample where a stop condition was met
-                signal_vector((k + 1) * h, y, cfg, model, member, autopilot, i, n_next, sig)
+                signal_vector((k + 1) * h, y, config, model, member, autopilot, i, n_next, sig)
                 row = (k + 1) // every
                 for c in range(rec_cols.shape[0]):
                     records[i, row, c] = sig[rec_cols[c]]
             if reason != 0:
-                status[i, 0] = reason
-                status[i, 1] = k + 1
+                status[i, ST_REASON] = reason
+                status[i, ST_STEP] = k + 1
                 break
 
 
 @kernel
-def start_members(Y, cfg, model, members, autopilot, noise, rec_cols, records):
+def start_members(Y, config, model, ensemble, autopilot, noise, rec_cols, records):
     """Run the discrete logic at t = 0 (modes engaged at the start, events at t = 0) and
     record sample 0 of every member."""
     sig = np.empty(N_SIGNALS)
     f = np.empty(Y.shape[1])
-    work = new_work(cfg)
+    work = new_work(config)
     for i in range(Y.shape[0]):
-        member = _member(members, i)
-        step_boundary(0.0, Y[i], f, cfg, model, member, autopilot, i, noise[i, 0], work,
-                      np.empty(0))  # fmt: skip
-        signal_vector(0.0, Y[i], cfg, model, member, autopilot, i, noise[i, 0], sig)
+        member = member_arrays(ensemble, i)
+        step_boundary(
+            0.0, Y[i], f, config, model, member, autopilot, i, noise[i, 0], work, np.empty(0)
+        )
+        signal_vector(0.0, Y[i], config, model, member, autopilot, i, noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
 
 
 @kernel
-def derivative_one(t, y, cfg, model, member, autopilot, i, noise):
-    """Combined state derivative of member i (scipy's adaptive integrators, linearisation)."""
+def derivative_one(t, y, config, model, member, autopilot, i, noise):
+    """State derivative of member i (scipy's adaptive integrators, linearisation)."""
     ydot = np.empty(y.shape[0])
-    derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, new_work(cfg), np.empty(0))
+    derivative(
+        t, y, ydot, config, model, member, autopilot, i, noise, new_work(config), np.empty(0)
+    )
     return ydot
 
 
 @kernel
-def signals_one(t, y, cfg, model, member, autopilot, i, noise):
+def signals_one(t, y, config, model, member, autopilot, i, noise):
     """The signal vector of member i (for scipy's adaptive integrators)."""
     sig = np.empty(N_SIGNALS)
-    signal_vector(t, y, cfg, model, member, autopilot, i, noise, sig)
+    signal_vector(t, y, config, model, member, autopilot, i, noise, sig)
     return sig

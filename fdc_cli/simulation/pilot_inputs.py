@@ -463,13 +463,12 @@ _FIELDS_OF = {
 }
 
 
-def encode_inputs(section: InputsSection, base_dir: str | Path, source: str = "") -> EncodedInputs:
+def encode_inputs(section: InputsSection, tables) -> EncodedInputs:
     """Compile the inputs; table files are read relative to `base_dir`.
 
     `source` (the scenario file) is named in the message when a table file is missing;
     problems inside a CSV file name the CSV file and line. Raises InputFileError.
     """
-    base_dir = Path(base_dir)
     rows: list[np.ndarray] = []
     labels: list[tuple[str, int]] = []
     kinds: list[str] = []
@@ -482,7 +481,7 @@ def encode_inputs(section: InputsSection, base_dir: str | Path, source: str = ""
             row[COL_CHANNEL] = channel_index
             row[COL_TYPE] = TYPE_CODES[piece.type]
             if isinstance(piece, TableInput):
-                t, v = _table_points(piece, base_dir, source, f"inputs.{channel}.{index}.file")
+                t, v = _table_points(piece, tables)
                 row[COL_START], row[COL_AMPLITUDE] = 0.0, 1.0
                 row[COL_P0], row[COL_P1] = offset, len(t)
                 row[COL_P2] = 1.0 if piece.interpolation == "hold" else 0.0
@@ -526,20 +525,13 @@ def _encode_parameters(piece, row: np.ndarray) -> None:
         row[COL_P2] = 1.0 if piece.sweep == "logarithmic" else 0.0
 
 
-def _table_points(piece: TableInput, base_dir: Path, source: str, field: str):
+def _table_points(piece: TableInput, tables):
     """Times [s] and SI values of a table, inline or from its CSV file."""
     if piece.file is None:
         if piece.value is not None:
             return np.array(piece.time, float), np.array(piece.value, float)
         return np.array(piece.time, float), np.radians(np.array(piece.value_deg, float))
-    path = Path(piece.file)
-    if not path.is_absolute():
-        path = base_dir / path
-    if not path.is_file():
-        raise InputFileError(
-            [Problem(source or str(path), field if source else "", f"table file not found: {path}")]
-        )
-    t, v = read_table_csv(path)
+    t, v = tables[piece.file]
     return t, (np.radians(v) if piece.file_value_deg else v)
 
 

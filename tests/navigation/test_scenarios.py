@@ -16,7 +16,7 @@ from ..conftest import ROOT
 
 
 def run(name: str):
-    from fdc_cli.simulation.engine import simulate
+    from fdc_cli import simulate
     from fdc_cli.simulation.scenario import Scenario
 
     data = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())

@@ -15,9 +15,7 @@ def simulate_file(scenario: str, path: Path, *overrides: str):
     from fdc_cli.simulation.engine import simulate
 
     sf = read_scenario(SCENARIOS / scenario, list(overrides))
-    results = simulate(
-        sf.scenario, base_dir=sf.base_dir, scenario_text=sf.text, scenario_file=str(sf.path)
-    )
+    results = simulate(sf.scenario, sf.resources, scenario_text=sf.text, scenario_file=str(sf.path))
     results.to_hdf5(path)
     return results
 

@@ -25,7 +25,7 @@ SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
 
 def run(name: str, *overrides: str):
     loaded = read_scenario(SCENARIOS / name, list(overrides))
-    r = simulate(loaded.scenario, base_dir=loaded.base_dir)
+    r = simulate(loaded.scenario, loaded.resources)
     assert r.metadata["complete"], r.metadata["stop_reason"]
     return r
 

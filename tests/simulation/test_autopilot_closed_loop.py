@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from fdc_cli import simulate
 from fdc_cli.autopilot.kernels import SIGNALS
-from fdc_cli.simulation.engine import simulate
 from fdc_cli.simulation.scenario import Scenario
 
 DEG = math.pi / 180

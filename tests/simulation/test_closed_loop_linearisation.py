@@ -21,14 +21,14 @@ PAH = ROOT / "scenarios" / "apilot1-pah.yaml"
 @pytest.fixture(scope="module")
 def pah():
     loaded = read_scenario(PAH)
-    return loaded, closed_loop_model(loaded.scenario, 20.0, base_dir=loaded.base_dir)
+    return loaded, closed_loop_model(loaded.scenario, loaded.resources, 20.0)
 
 
 def test_linear_closed_loop_predicts_the_nonlinear_closed_loop(pah):
     # perturb the closed loop at t = 20 s and fly the nonlinear closed loop (the derivative the
     # simulation integrates, discrete state frozen) against exp(A t) of the linearisation
     loaded, model = pah
-    _, y0, f, names = closed_loop_point(loaded.scenario, 20.0, base_dir=loaded.base_dir)
+    _, y0, f, names = closed_loop_point(loaded.scenario, loaded.resources, 20.0)
     keep = [names.index(s) for s in model.states]
     dy = np.zeros_like(y0)
     dy[names.index("q")] = 0.01  # 0.6 deg/s pitch-rate disturbance

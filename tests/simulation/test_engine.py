@@ -5,8 +5,9 @@ import math
 import numpy as np
 import pytest
 
+from fdc_cli import simulate
 from fdc_cli.errors import UsageError
-from fdc_cli.simulation.engine import SimulationInterrupted, simulate
+from fdc_cli.simulation.engine import SimulationInterrupted
 from fdc_cli.simulation.scenario import Scenario
 
 TRIM_45 = {"trim": {"speed": 45, "altitude": 609.6}}

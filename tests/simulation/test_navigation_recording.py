@@ -12,7 +12,7 @@ from ..conftest import ROOT
 
 def test_recorded_ils_signals_match_the_library():
     loaded = read_scenario(ROOT / "scenarios" / "ils-straight-in.yaml", ["time.duration=30"])
-    r = simulate(loaded.scenario, base_dir=loaded.base_dir)
+    r = simulate(loaded.scenario, loaded.resources)
     assert "navigation/RWY27" in r.groups and "navigation/RWY27-DME" in r.groups
     x0 = np.array(
         [

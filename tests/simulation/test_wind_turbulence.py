@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from scipy import signal
 
+from fdc_cli import simulate
 from fdc_cli.errors import InputFileError
 from fdc_cli.simulation import turbulence as turb
 from fdc_cli.simulation import wind as w
 from fdc_cli.simulation.disturbances import WindSection, encode_wind, mil_schedule
-from fdc_cli.simulation.engine import simulate
 from fdc_cli.simulation.scenario import Scenario
 
 TRIM = {"trim": {"speed": 45, "altitude": 609.6}}

@@ -1,0 +1,154 @@
+"""Assembling the Results of a run: recorded groups, stop reasons and metadata."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from datetime import datetime, timezone
+
+import numpy as np
+
+from ..version import __version__
+from . import kernel
+from .results import Results
+from .run import PreparedRun
+
+
+@dataclass(frozen=True)
+class RunInfo:
+    """What the caller knows of a run besides its arrays."""
+
+    scenario_text: str = ""  # the scenario file's text (default: the scenario as JSON)
+    scenario_file: str = ""
+    wall_time: float = 0.0  # [s] preparation and integration
+    integration_time: float = 0.0  # [s]
+    interrupted: bool = False
+
+
+def member_outcomes(run: PreparedRun, interrupted: bool) -> tuple[list[str], list[float], bool]:
+    """(stop reason, simulated time [s]) of every member, and whether a guard stopped one."""
+    reasons, times, guard_stop = [], [], False
+    for i in range(len(run.members)):
+        code, step = int(run.status[i, kernel.ST_REASON]), int(run.status[i, kernel.ST_STEP])
+        if code == 0:
+            reasons.append("interrupted" if interrupted else "completed")
+            times.append(run.steps_done * run.h)
+            continue
+        message, guard = run.stop_reason(code)
+        guard_stop |= guard
+        kind = "model validity" if guard else "stop condition"
+        reasons.append(f"{kind}: {message} at t = {step * run.h:.6g} s")
+        times.append(step * run.h)
+    return reasons, times, guard_stop
+
+
+def _recorded_span(run: PreparedRun) -> tuple[np.ndarray, np.ndarray]:
+    """The records and sample times kept: a single run ends at its last recorded sample."""
+    records = run.records
+    time = np.arange(run.n_records) * run.every * run.h
+    if len(run.members) == 1:
+        stopped = run.status[0, kernel.ST_REASON] != 0
+        last_step = run.status[0, kernel.ST_STEP] if stopped else run.steps_done
+        last = int(min(last_step, run.n_steps) // run.every)
+        records, time = records[:, : last + 1], time[: last + 1]
+    return records, time
+
+
+def assemble_results(run: PreparedRun, info: RunInfo) -> Results:
+    """The Results of a run (integrated, stopped or interrupted)."""
+    n = len(run.members)
+    reasons, times, guard_stop = member_outcomes(run, info.interrupted)
+    records, time = _recorded_span(run)
+    if n == 1:
+        stop_reason = reasons[0]
+    else:
+        stopped = [r for r in reasons if r not in ("completed", "interrupted")]
+        stop_reason = "interrupted" if info.interrupted else "completed"
+        if stopped:
+            stop_reason = f"{len(stopped)} of {n} members stopped early; first: {stopped[0]}"
+    groups, units, descriptions = {}, {}, {}
+    for k, column in enumerate(run.columns):
+        data = records[:, :, k]
+        name = column.signal.name
+        groups.setdefault(column.group, {})[name] = data[0].copy() if n == 1 else data.copy()
+        units.setdefault(column.group, {})[name] = column.signal.units
+        descriptions.setdefault(column.group, {})[name] = column.signal.description
+    metadata = _metadata(
+        run, info, times, stop_reason, complete=not (guard_stop or info.interrupted)
+    )
+    if n > 1:
+        metadata["member_stop_reason"] = reasons
+        metadata["member_stop_time"] = np.array(times)
+        metadata["member_seed"] = np.array([m.seed for m in run.members], dtype=np.int64)
+    return Results(
+        time=time,
+        members=None if n == 1 else n,
+        groups=groups,
+        units=units,
+        descriptions=descriptions,
+        trim=run.members[0].trim,
+        metadata=metadata,
+    )
+
+
+def _metadata(run: PreparedRun, info: RunInfo, times, stop_reason: str, complete: bool) -> dict:
+    scenario, aircraft = run.scenario, run.aircraft
+    text = info.scenario_text or scenario.model_dump_json(indent=2)
+    digest_text = info.scenario_text or scenario.model_dump_json()
+    metadata = {
+        "fdc_version": __version__,
+        "scenario_file": info.scenario_file,
+        "scenario_text": text,
+        "scenario_sha256": hashlib.sha256(digest_text.encode()).hexdigest(),
+        "aircraft": aircraft.name,
+        "aircraft_file": aircraft.file or "",
+        "aircraft_sha256": aircraft.file_sha256 or "",
+        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "seed": scenario.seed,
+        "model": scenario.model,
+        "integrator": scenario.integrator.method,
+        "step": run.h,
+        "output_interval": run.every * run.h,
+        "duration": scenario.time.duration,
+        "simulated_time": float(max(times)),
+        "steps": round(max(times) / run.h),
+        "member_steps": round(sum(times) / run.h),
+        "wall_time": info.wall_time,
+        "integration_time": info.integration_time,
+        "complete": complete,
+        "stop_reason": stop_reason,
+        "warnings": json.dumps(sorted({w for m in run.members for w in m.warnings})),
+    }
+    if run.has_autopilot:
+        logs = [_mode_changes(run.autopilot[1][i]) for i in range(len(run.members))]
+        metadata["autopilot_mode_changes"] = json.dumps(logs[0] if len(logs) == 1 else logs)
+        metadata["autopilot_actuators"] = run.members[0].autopilot.actuator_set
+        metadata["autopilot_states"] = json.dumps(list(run.members[0].autopilot.state_names))
+    return metadata
+
+
+def _mode_changes(disc) -> list[dict]:
+    """The autopilot's mode-change log of one member (from its discrete state)."""
+    from ..autopilot.layout import ASYM_NAMES, D_LOG, D_LOG_COUNT, LOG_WIDTH, SYM_NAMES
+
+    rows = disc[D_LOG : D_LOG + int(disc[D_LOG_COUNT]) * LOG_WIDTH]
+    return [
+        {
+            "time": float(r[0]),
+            "symmetric": _mode_label(SYM_NAMES[int(r[1])], r[2]),
+            "asymmetric": _mode_label(ASYM_NAMES[int(r[3])], r[4]),
+        }
+        for r in rows.reshape(-1, LOG_WIDTH)
+    ]
+
+
+def _mode_label(mode: str, phase: float) -> str:
+    """'GS armed', 'ALS captured', 'PAH': a mode with its phase where it has one."""
+    phases = {
+        "ALS": ("climbing", "captured"),
+        "GS": ("armed", "coupled"),
+        "NAV": ("armed", "coupled"),
+        "LOC": ("armed", "coupled"),
+    }
+    return f"{mode} {phases[mode][int(phase != 0)]}" if mode in phases else mode

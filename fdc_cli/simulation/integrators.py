@@ -1,0 +1,137 @@
+"""Integrating a prepared run: the compiled fixed-step loop in chunks, or scipy's adaptive
+methods member by member (reference accuracy).
+
+    start(run)              the discrete logic at t = 0 and the first recorded sample
+    advance(run, k_end)     fixed-step integration of all running members up to step k_end
+    integrate_fixed(run)    start, then advance in chunks to the end (progress, Ctrl-C)
+    integrate_adaptive(run)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from . import kernel
+from .run import PreparedRun
+from .stops import FIRST_CODE
+
+#: member-steps per compiled call: progress and Ctrl-C are honoured between chunks
+CHUNK_MEMBER_STEPS = 200_000
+
+
+def start(run: PreparedRun) -> None:
+    """Run the discrete logic at t = 0 and record sample 0 of every member."""
+    kernel.start_members(
+        run.state,
+        run.config,
+        run.model,
+        run.ensemble,
+        run.autopilot,
+        run.noise,
+        run.rec_cols,
+        run.records,
+    )
+
+
+def advance(run: PreparedRun, k_end: int) -> None:
+    """Integrate every running member from run.steps_done to step k_end (fixed step)."""
+    k_end = min(k_end, run.n_steps)
+    kernel.run_chunk(
+        run.steps_done,
+        k_end,
+        run.h,
+        run.state,
+        run.config,
+        run.model,
+        run.ensemble,
+        run.autopilot,
+        run.noise,
+        run.stop_table,
+        run.status,
+        run.history,
+        run.rec_cols,
+        run.records,
+    )
+    run.steps_done = k_end
+
+
+def all_stopped(run: PreparedRun) -> bool:
+    return bool(np.all(run.status[:, kernel.ST_REASON] != 0))
+
+
+def integrate_fixed(run: PreparedRun, progress: Callable[[float], None] | None = None) -> None:
+    """The whole run with the scenario's fixed-step method; `progress(fraction)` between
+    chunks. Stops early once every member has stopped."""
+    start(run)
+    chunk = max(1, min(run.n_steps, CHUNK_MEMBER_STEPS // max(1, len(run.members))))
+    while run.steps_done < run.n_steps:
+        advance(run, run.steps_done + chunk)
+        if progress is not None:
+            progress(run.steps_done / run.n_steps)
+        if all_stopped(run):
+            break
+
+
+def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | None = None) -> None:
+    """The whole run with scipy's adaptive method, member by member, recording on the
+    output grid; the stop table becomes terminal events."""
+    from scipy.integrate import solve_ivp
+
+    times = np.arange(run.n_records) * run.every * run.h
+    noise_dt = run.config.noise_every * run.h
+    section = run.scenario.integrator
+    for i in range(len(run.members)):
+        member = run.member_arrays(i)
+
+        def rhs(t, y, i=i, member=member):
+            return kernel.derivative_one(
+                t, y, run.config, run.model, member, None, 0, run.noise_at(i, t)
+            )
+
+        solution = solve_ivp(
+            rhs,
+            (0.0, times[-1]),
+            run.state[i].copy(),
+            t_eval=times,
+            method="LSODA" if section.method == "lsoda" else section.method.upper(),
+            rtol=section.rtol,
+            atol=section.atol,
+            events=[_event(run, s) for s in run.stops],
+            # held noise: the solver must not step over a sample
+            max_step=noise_dt if run.scenario.turbulence else np.inf,
+        )
+        for row, t in enumerate(solution.t):
+            sig = kernel.signals_one(
+                t, solution.y[:, row], run.config, run.model, member, None, 0, run.noise_at(i, t)
+            )
+            run.records[i, row] = sig[run.rec_cols]
+        run.state[i] = solution.y[:, -1]
+        _record_status(run, i, solution)
+        if progress is not None:
+            progress((i + 1) / len(run.members))
+    run.steps_done = run.n_steps
+
+
+def _record_status(run: PreparedRun, i: int, solution) -> None:
+    stopped = [j for j, ev in enumerate(solution.t_events) if len(ev)]
+    if stopped:
+        j = stopped[0]
+        run.status[i, kernel.ST_REASON] = j + FIRST_CODE
+        run.status[i, kernel.ST_STEP] = round(solution.t_events[j][0] / run.h)
+    elif solution.status != 0 or not np.all(np.isfinite(solution.y)):
+        run.status[i, kernel.ST_REASON] = kernel.NOT_FINITE
+        run.status[i, kernel.ST_STEP] = round(solution.t[-1] / run.h)
+
+
+def _event(run: PreparedRun, stop):
+    """A terminal solve_ivp event for a stop condition (zero crossing of the bound)."""
+    index = run.state_names.index(stop.state)
+
+    def crossing(t, y):
+        return stop.value_past_limit(y[index])
+
+    crossing.terminal = True
+    crossing.direction = -1
+    return crossing

@@ -1,0 +1,174 @@
+"""Preparing a run: the scenario of every ensemble member, its initial condition, and its
+pilot inputs, wind, turbulence and autopilot encoded as arrays (all SI)."""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import UsageError
+from ..model.signals import INPUT_NAMES, STATE_NAMES
+from .disturbances import encode_turbulence, encode_wind
+from .overrides import set_path
+from .pilot_inputs import encode_inputs
+from .resources import Resources
+from .scenario import Scenario
+from .seeds import member_seeds
+
+
+@dataclass
+class Member:
+    """One ensemble member, prepared: trim, inputs, wind (all SI)."""
+
+    scenario: Scenario
+    x0: np.ndarray
+    u0: np.ndarray
+    trim: dict
+    pieces: np.ndarray
+    table_time: np.ndarray
+    table_value: np.ndarray
+    wind: np.ndarray  # wind component table (wind.py)
+    gusts: int
+    turbulence: np.ndarray  # filter rows (turbulence.py)
+    seed: int
+    warnings: list[str] = field(default_factory=list)
+    autopilot: object | None = None  # fdc_cli.autopilot.EncodedAutopilot (prepare_autopilot)
+    navaids: object | None = None  # fdc_cli.navigation.signals.EncodedNavaids, with autopilot
+
+
+def member_scenarios(scenario: Scenario) -> tuple[list[Scenario], dict[str, np.ndarray]]:
+    """The scenario of every ensemble member, and the values drawn per varied path."""
+    ensemble = scenario.ensemble
+    if ensemble is None:
+        return [scenario], {}
+    rng = np.random.default_rng(scenario.seed)
+    drawn = {}
+    for item in ensemble.vary:
+        if item.values is not None:
+            drawn[item.path] = np.asarray(item.values, dtype=float)
+        elif item.normal is not None:
+            drawn[item.path] = rng.normal(item.normal[0], item.normal[1], ensemble.members)
+        else:
+            drawn[item.path] = rng.uniform(item.uniform[0], item.uniform[1], ensemble.members)
+    if not drawn:
+        return [scenario] * ensemble.members, drawn
+    base = scenario.model_dump(exclude_none=True, exclude={"ensemble"})
+    members = []
+    for i in range(ensemble.members):
+        data = copy.deepcopy(base)
+        for path, values in drawn.items():
+            try:
+                set_path(data, path, float(values[i]))
+            except ValueError as exc:
+                raise UsageError(f"ensemble.vary: {exc}") from None
+        try:
+            members.append(Scenario.model_validate(data))
+        except Exception as exc:
+            raise UsageError(
+                f"ensemble member {i}: the varied scenario is invalid: {exc}"
+            ) from None
+    return members, drawn
+
+
+def initial_condition(scenario: Scenario, resources: Resources) -> tuple:
+    """(x0, u0, trim dict, warnings) of a scenario's initial section."""
+    initial = scenario.initial
+    if initial.trim is not None:
+        from ..analysis.trim import trim
+
+        result = trim(resources.aircraft, initial.trim.condition())
+        return result.x.copy(), result.u.copy(), result.to_dict(), list(result.warnings)
+    if initial.trim_file is not None:
+        point = resources.trim_point(initial.trim_file)
+        return point.x.copy(), point.u.copy(), point.info, list(point.warnings)
+    x = np.zeros(len(STATE_NAMES))
+    x[0] = 45.0
+    u = np.array([0.0, 0.0, 0.0, 0.0, 1800.0, 20.0])
+    for name, value in (initial.state or {}).items():
+        x[STATE_NAMES.index(name)] = value
+    for name, value in (initial.inputs or {}).items():
+        u[INPUT_NAMES.index(name)] = value
+    info = {
+        "state": dict(zip(STATE_NAMES, x.tolist())),
+        "inputs": dict(zip(INPUT_NAMES, u.tolist())),
+        "condition": {"kind": "explicit state"},
+    }
+    return x, u, info, []
+
+
+def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
+    """Every ensemble member, prepared; members must share the structure of their arrays."""
+    scenarios, _ = member_scenarios(scenario)
+    seeds = member_seeds(scenario.seed, len(scenarios))
+    trims: dict[str, tuple] = {}
+    encoded: dict[str, object] = {}
+    members = []
+    for member_scenario, seed in zip(scenarios, seeds):
+        key = member_scenario.initial.model_dump_json()
+        if key not in trims:
+            trims[key] = initial_condition(member_scenario, resources)
+        x0, u0, trim_info, warnings = trims[key]
+        inputs_key = member_scenario.inputs.model_dump_json()
+        if inputs_key not in encoded:
+            encoded[inputs_key] = encode_inputs(member_scenario.inputs, resources.input_tables)
+        inputs = encoded[inputs_key]
+        wind, gusts = encode_wind(member_scenario.wind)
+        rows = encode_turbulence(member_scenario.turbulence, float(x0[11]))
+        member = Member(
+            member_scenario,
+            x0,
+            u0,
+            trim_info,
+            inputs.pieces,
+            inputs.table_time,
+            inputs.table_value,
+            wind,
+            gusts,
+            rows,
+            seed,
+            list(warnings),
+        )
+        if member_scenario.autopilot is not None:
+            prepare_autopilot(member, resources.aircraft)
+        members.append(member)
+    _check_shared_structure(members)
+    return members
+
+
+def _check_shared_structure(members: list[Member]) -> None:
+    if len({(m.wind.shape, m.gusts) for m in members}) > 1:
+        raise UsageError("ensemble members must share the structure of their wind components")
+    shapes = {m.pieces.shape for m in members}
+    tables = {(m.table_time.tobytes(), m.table_value.tobytes()) for m in members}
+    if len(shapes) > 1 or len(tables) > 1:
+        raise UsageError("ensemble members must share the structure of their inputs and tables")
+    if members[0].autopilot is not None:
+        layouts = {(m.autopilot.state_names, m.navaids.params.shape) for m in members}
+        if len(layouts) > 1:
+            raise UsageError(
+                "ensemble members must share the structure of their autopilot and navaids"
+            )
+
+
+def prepare_autopilot(member: Member, aircraft) -> None:
+    """Encode the member's autopilot section about its initial condition (and its navaids,
+    positioned from the same initial state, which the autopilot's radio modes read)."""
+    from ..autopilot import encode_autopilot
+    from ..navigation.signals import encode_navaids
+
+    scenario = member.scenario
+    member.navaids = encode_navaids(scenario.navaids, member.x0)
+    xdot0 = np.asarray(aircraft.derivatives(member.x0, member.u0), dtype=float)
+    try:
+        member.autopilot = encode_autopilot(
+            scenario.autopilot,
+            member.x0,
+            member.u0,
+            member.navaids,
+            aircraft=aircraft,
+            trim_xdot=xdot0,
+        )
+    except ValueError as exc:
+        raise UsageError(f"autopilot: {exc}") from None

@@ -1,0 +1,245 @@
+"""A prepared run: every array the compiled loop needs, laid out, built once.
+
+    run = PreparedRun(scenario, resources)     # trims, encodes, lays out the state vector
+    integrators.integrate_fixed(run)           # or advance(run, k_end) step by step
+    results = assembly.assemble_results(run, ...)
+
+The run owns its state (`state`, (N, ny)), the recording buffer and the per-member status;
+`derivative(i, t, y)` evaluates the compiled state derivative of member i (closed-loop
+linearisation, adaptive integrators).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..layout import Layout
+from . import kernel
+from .layout import RECORDED, group_columns, state_layout, state_names
+from .preparation import Member, prepare_members
+from .resources import Resources
+from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
+from .stops import FIRST_CODE, StopCondition, stop_conditions, stop_table
+from .turbulence import stationary_initial_state, white_noise
+
+
+@dataclass(frozen=True)
+class Column:
+    """One recorded signal: its group, the signal (name, units, description) and its column
+    in the kernel's signal vector."""
+
+    group: str
+    signal: object  # fdc_cli.model.signals.Signal
+    index: int
+
+
+class PreparedRun:
+    """The arrays, layouts and configuration of one run of a scenario (all members)."""
+
+    def __init__(
+        self, scenario: Scenario, resources: Resources, members: list[Member] | None = None
+    ):
+        self.scenario, self.aircraft = scenario, resources.aircraft
+        self.members = members if members is not None else prepare_members(scenario, resources)
+        t = scenario.time
+        self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
+        self.n_records = self.n_steps // self.every + 1
+        self.linear = scenario.model == "linear"
+        self.turbulent = scenario.turbulence is not None
+        self.has_autopilot = scenario.autopilot is not None
+        self.columns = self._columns()
+        self.rec_cols = np.array([c.index for c in self.columns], dtype=np.int64)
+        self.noise = self._noise() if self.turbulent else np.zeros((len(self.members), 1, 3))
+        self.ensemble = self._ensemble_arrays()
+        self.autopilot = self._autopilot_arrays() if self.has_autopilot else None
+        self.model = self.aircraft.arrays
+        self.layout = self._state_layout()
+        self.state = self._initial_state()
+        self.config = self._config()
+        self.stops: list[StopCondition] = stop_conditions(scenario.stop, self.aircraft.envelope)
+        self.stop_table = stop_table(self.stops)
+        n, ny = self.state.shape
+        self.status = np.zeros((n, kernel.STATUS.size), dtype=np.int64)
+        self.history = np.zeros((n, 3, ny))
+        self.records = np.full((n, self.n_records, len(self.rec_cols)), np.nan)
+        self.steps_done = 0
+
+    # --- layout ------------------------------------------------------------------------------
+
+    @property
+    def groups(self) -> list[str]:
+        """The recorded groups, in file order."""
+        return list(dict.fromkeys(c.group for c in self.columns))
+
+    def _columns(self) -> list[Column]:
+        excluded = {"outputs"} if self.linear else set()  # undefined for the linear model
+        if not self.turbulent:
+            excluded.add("turbulence")
+        if not self.has_autopilot:
+            excluded.add("autopilot")
+        groups = [g for g in RECORD_GROUPS if g in self.scenario.record and g not in excluded]
+        assert set(groups) <= set(RECORDED)
+        return [Column(g, s, c) for g in groups for s, c in group_columns(g)]
+
+    def _state_layout(self) -> Layout:
+        first = self.members[0]
+        filters = int(first.turbulence[:, 0].sum())
+        autopilot = 0 if first.autopilot is None else len(first.autopilot.y0)
+        return state_layout(first.gusts, filters, autopilot)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """A name for every element of a member's state vector."""
+        first = self.members[0]
+        autopilot = () if first.autopilot is None else tuple(first.autopilot.state_names)
+        return state_names(self.layout, autopilot)
+
+    def _config(self) -> kernel.LoopConfig:
+        method = self.scenario.integrator.method
+        return kernel.LoopConfig(
+            model=kernel.MODEL_LINEAR if self.linear else kernel.MODEL_NONLINEAR,
+            method=kernel.EULER if method in ADAPTIVE else kernel.METHODS[method],
+            record_every=self.every,
+            wind=int(self.ensemble.wind.size > 0),
+            gusts=self.layout["gusts"].size,
+            turbulence=int(self.turbulent),
+            turbulence_offset=self.layout.offset("turbulence"),
+            noise_every=self.noise_every if self.turbulent else self.n_steps + 1,
+            autopilot_offset=self.layout.offset("autopilot"),
+            navaids=self.autopilot[2].shape[1] if self.autopilot is not None else 0,
+        )
+
+    # --- arrays ------------------------------------------------------------------------------
+
+    def _ensemble_arrays(self) -> kernel.EnsembleArrays:
+        members, n = self.members, len(self.members)
+        wind = np.array([m.wind for m in members]).reshape(n, -1, members[0].wind.shape[1])
+        linear = (
+            self._linear_models()
+            if self.linear
+            else np.zeros((n, kernel.N_AIRCRAFT, kernel.LINEAR_ROW.size))
+        )
+        return kernel.EnsembleArrays(
+            x0=np.array([m.x0 for m in members]),
+            u0=np.array([m.u0 for m in members]),
+            pieces=np.ascontiguousarray(np.array([m.pieces for m in members])),
+            table_time=members[0].table_time,
+            table_value=members[0].table_value,
+            wind=wind,
+            turbulence=np.array([m.turbulence for m in members]),
+            linear=linear,
+        )
+
+    def _initial_state(self) -> np.ndarray:
+        """(N, ny): the trim state, zero distances, the turbulence filters (stationary or
+        zero), the autopilot's initial states."""
+        stationary = self.turbulent and self.scenario.turbulence.stationary_start
+        rows = []
+        for m, filters in zip(self.members, self.ensemble.turbulence):
+            if stationary:
+                rng = np.random.default_rng(m.seed)
+                f = stationary_initial_state(filters, m.x0[0], rng, self.noise_intensity)
+            else:
+                f = np.zeros(self.layout["turbulence"].size)
+            distances = np.zeros(self.layout["ground"].size + self.layout["gusts"].size)
+            autopilot = np.zeros(0) if m.autopilot is None else m.autopilot.y0
+            rows.append(np.concatenate([m.x0, distances, f, autopilot]))
+        state = np.array(rows)
+        assert state.shape[1] == self.layout.size
+        return state
+
+    def _autopilot_arrays(self) -> tuple:
+        """(ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count) stacked per member: the
+        autopilot's parameters (padded to the longest) and discrete state (updated in place by
+        the loop), and the navaids it reads with their noise, identical to the noise of the
+        recorded navigation signals (same seed and sample time)."""
+        from ..navigation.layout import N_PARAMS
+        from ..navigation.signals import noise_sequences
+
+        n = len(self.members)
+        encoded = [m.autopilot for m in self.members]
+        width = max(len(e.params) for e in encoded)
+        ap_prm = np.zeros((n, width))
+        for i, e in enumerate(encoded):
+            ap_prm[i, : len(e.params)] = e.params
+        ap_disc = np.array([e.discrete for e in encoded])
+        nav_prm = np.array([m.navaids.params for m in self.members]).reshape(n, -1, N_PARAMS)
+        duration = self.scenario.time.duration
+        tables = [
+            noise_sequences(m.navaids, m.seed, duration, sample_time=self.h) for m in self.members
+        ]
+        samples = max(t.values.shape[1] for t in tables)
+        channels = tables[0].values.shape[0]
+        nav_noise = np.zeros((n, channels, samples))
+        for i, t in enumerate(tables):
+            nav_noise[i, :, : t.values.shape[1]] = t.values
+        nav_dt = np.array([t.dt for t in tables]).reshape(n, channels)
+        nav_count = np.array([t.count for t in tables], dtype=np.int64).reshape(n, channels)
+        return ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count
+
+    def _noise(self) -> np.ndarray:
+        """White-noise samples (N, n_samples, 3) of every member, from its own seed."""
+        section = self.scenario.turbulence
+        if section.fdc_noise:
+            self.noise_every = 1  # FDC: a new sample every solver step
+        else:
+            sample = section.noise_sample_time or self.h
+            self.noise_every = round(sample / self.h)
+        samples = self.n_steps // self.noise_every + 2
+        dt = self.noise_every * self.h
+        # the intensity of the held noise: 1 (unit white noise), or dt for FDC's variance 1
+        self.noise_intensity = dt if section.fdc_noise else 1.0
+        return np.array([white_noise(m.seed, samples, dt, section.fdc_noise) for m in self.members])
+
+    def _linear_models(self) -> np.ndarray:
+        """(N, 12, LINEAR_ROW.size): [xdot0 | A | B] about each member's trim."""
+        from ..analysis.linearize import linearize
+
+        row = kernel.LINEAR_ROW
+        lin = np.zeros((len(self.members), kernel.N_AIRCRAFT, row.size))
+        cache: dict[bytes, np.ndarray] = {}
+        for i, m in enumerate(self.members):
+            key = m.x0.tobytes() + m.u0.tobytes()
+            if key not in cache:
+                model = linearize(self.aircraft, m.x0, m.u0)
+                block = np.zeros((kernel.N_AIRCRAFT, row.size))
+                block[:, row.offset("xdot0")] = self.aircraft.derivatives(m.x0, m.u0)
+                block[:, row.slice("A")] = model.A
+                block[:, row.offset("B_inputs") : row.stop] = model.B
+                cache[key] = block
+            lin[i] = cache[key]
+        return lin
+
+    # --- evaluation --------------------------------------------------------------------------
+
+    def member_arrays(self, i: int) -> kernel.MemberArrays:
+        return kernel.member_arrays(self.ensemble, i)
+
+    def noise_at(self, i: int, t: float) -> np.ndarray:
+        """Member i's white-noise sample (3,) held at time t [s]."""
+        dt = self.config.noise_every * self.h
+        return self.noise[i, min(int(t / dt + 1e-9), self.noise.shape[1] - 1)]
+
+    def derivative(self, i: int, t: float, y: np.ndarray, noise=None) -> np.ndarray:
+        """The compiled state derivative of member i at (t, y), the autopilot's discrete
+        state and the noise (default: the sample held at t) as they are."""
+        noise = self.noise_at(i, t) if noise is None else noise
+        return kernel.derivative_one(
+            t,
+            np.asarray(y, dtype=float),
+            self.config,
+            self.model,
+            self.member_arrays(i),
+            self.autopilot,
+            i,
+            noise,
+        )
+
+    def stop_reason(self, code: int) -> tuple[str, bool]:
+        """(message, guard) of a status reason code."""
+        if code == kernel.NOT_FINITE:
+            return "a state became infinite or NaN", True
+        stop = self.stops[code - FIRST_CODE]
+        return stop.message, stop.guard

@@ -25,6 +25,12 @@ ENGINE_PARAMETERS = {
     "d1": "power factor of the dpt relation (P in kW, as LR-556 writes it)",
 }
 N_ENGINE = len(ENGINE_PARAMETERS)
+#: the index of each parameter in the engine vector, in ENGINE_PARAMETERS order
+(E_UNIT, E_C0, E_C1, E_PZ_OFFSET, E_N_OFFSET, E_C2, E_C3, E_RHO_REF, E_D0, E_D1) = (
+    list(ENGINE_PARAMETERS).index(name)
+    for name in ("power_unit_kW", "c0", "c1", "pz_offset_inHg", "n_offset_rpm", "c2", "c3",
+                 "rho_ref", "d0", "d1")
+)  # fmt: skip
 
 #: The Beaver's values (FDC FMPROP / LR-556; spec 01 §1.3).
 BEAVER_ENGINE = {
@@ -47,6 +53,11 @@ def engine(n, pz, rho, V, e):
 
     rho [kg/m^3] air density, V [m/s] true airspeed, e the engine parameter vector.
     """
-    P = e[0] * (e[1] + e[2] * (pz + e[3]) * (n + e[4]) + (e[5] + e[6] * n) * (1.0 - rho / e[7]))
-    dpt = e[8] + e[9] * P / (0.5 * rho * V * V * V)
+    bracket = (
+        e[E_C0]
+        + e[E_C1] * (pz + e[E_PZ_OFFSET]) * (n + e[E_N_OFFSET])
+        + (e[E_C2] + e[E_C3] * n) * (1.0 - rho / e[E_RHO_REF])
+    )
+    P = e[E_UNIT] * bracket
+    dpt = e[E_D0] + e[E_D1] * P / (0.5 * rho * V * V * V)
     return P, dpt

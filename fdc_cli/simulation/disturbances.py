@@ -144,32 +144,39 @@ def encode_wind(section: WindSection) -> tuple[np.ndarray, int]:
     for c in section.all_components():
         row = np.zeros(w.COMPONENT_WIDTH)
         row[w.COL_ON], row[w.COL_RAMP] = c.switch_on, c.ramp
-        P = w.COL_P
         if isinstance(c, ConstantWind):
             row[w.COL_TYPE] = w.CONSTANT
-            row[P : P + 3] = w.constant_wind_vector(c.speed, c.from_deg, c.vertical_speed)
+            row[w.CONSTANT_ROW.slice("vector")] = w.constant_wind_vector(
+                c.speed, c.from_deg, c.vertical_speed
+            )
         elif isinstance(c, Gust):
-            axis = GUST_AXES[c.axis]
-            row[w.COL_TYPE] = w.GUST
-            row[P : P + 3] = axis[:3]
-            row[P + 3] = float(axis[3])
-            row[P + 4], row[P + 5] = c.amplitude, c.length
-            row[P + 6] = gusts
-            row[P + 7] = 1.0 if c.shape == "pulse" else 0.0
-            row[P + 8], row[P + 9] = c.start_time, c.start_distance
+            _encode_gust(c, gusts, row)
             gusts += 1
         else:
-            row[P], row[P + 1] = w.from_direction(c.from_deg)
+            row[w.P_NORTH], row[w.P_EAST] = w.from_direction(c.from_deg)
             if isinstance(c, BoundaryLayerWind):
-                row[w.COL_TYPE], row[P + 2] = w.BOUNDARY_LAYER, c.scale
+                row[w.COL_TYPE], row[w.BL_SCALE] = w.BOUNDARY_LAYER, c.scale
             elif isinstance(c, LogarithmicWind):
                 row[w.COL_TYPE] = w.LOGARITHMIC
-                row[P + 2], row[P + 3] = c.speed_20ft, c.roughness
+                row[w.LOG_W20], row[w.LOG_Z0] = c.speed_20ft, c.roughness
             else:
                 row[w.COL_TYPE] = w.POWER_LAW
-                row[P + 2], row[P + 3], row[P + 4] = c.speed_ref, c.height_ref, c.exponent
+                row[w.PL_WREF], row[w.PL_HREF] = c.speed_ref, c.height_ref
+                row[w.PL_EXPONENT] = c.exponent
         rows.append(row)
     return np.array(rows).reshape(-1, w.COMPONENT_WIDTH), gusts
+
+
+def _encode_gust(gust: Gust, index: int, row: np.ndarray) -> None:
+    """The parameters of gust number `index` into its component row (wind.GUST_ROW)."""
+    axis = GUST_AXES[gust.axis]
+    row[w.COL_TYPE] = w.GUST
+    row[w.GUST_ROW.slice("axis")] = axis[:3]
+    row[w.G_BODY] = float(axis[3])
+    row[w.G_AMPLITUDE], row[w.G_LENGTH] = gust.amplitude, gust.length
+    row[w.G_INDEX] = index
+    row[w.G_PULSE] = 1.0 if gust.shape == "pulse" else 0.0
+    row[w.G_START_TIME], row[w.G_START_DISTANCE] = gust.start_time, gust.start_distance
 
 
 Triple = Positive | tuple[Positive, Positive, Positive]

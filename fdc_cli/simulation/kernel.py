@@ -60,7 +60,7 @@ from .layout import (
 )
 from .pilot_inputs import pilot_inputs
 from .turbulence import turbulence
-from .wind import body_wind, earth_wind, gust_rates
+from .wind import E_WIND, EARTH_SIZE, body_wind, earth_wind, gust_rates
 
 EULER, RK4, AB2, AB3 = range(4)
 METHODS = {"euler": EULER, "rk4": RK4, "ab2": AB2, "ab3": AB3}
@@ -130,7 +130,7 @@ class Work(NamedTuple):
 
     u: np.ndarray  # inputs (6)
     w: np.ndarray  # body-axis wind (6)
-    earth: np.ndarray  # Earth wind (12, see wind.earth_wind)
+    earth: np.ndarray  # Earth wind and body-axis gusts (wind.EARTH)
     gust: np.ndarray  # turbulence velocities and rates (6)
     scratch: np.ndarray  # turbulence scratch (6)
     deflections: np.ndarray  # autopilot actuator deflections (3)
@@ -162,7 +162,7 @@ def new_work(config):
     return Work(
         np.empty(N_INPUTS),
         np.zeros(6),
-        np.zeros(12),
+        np.zeros(EARTH_SIZE),
         np.zeros(6),
         np.empty(6),
         np.zeros(N_AP_DEFLECTIONS),
@@ -286,7 +286,7 @@ def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
     for j in range(N_OUTPUTS):
         sig[SIG_OUTPUTS + j] = out[j]
     for j in range(3):
-        sig[SIG_EARTH_WIND + j] = work.earth[j]
+        sig[SIG_EARTH_WIND + j] = work.earth[E_WIND + j]
     ap_sig = sig[SIG_AUTOPILOT:N_SIGNALS]
     if autopilot is not None:
         autopilot_signals(

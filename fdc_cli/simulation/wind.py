@@ -22,12 +22,36 @@ import math
 
 import numpy as np
 
+from ..layout import Layout
 from ..model._jit import kernel
 
 CONSTANT, BOUNDARY_LAYER, LOGARITHMIC, POWER_LAW, GUST = 0, 1, 2, 3, 4
-#: row layout: type, parameters P0..P9, on time, ramp time
-COL_TYPE, COL_P, COL_ON, COL_RAMP = 0, 1, 11, 12
-COMPONENT_WIDTH = 13
+#: a component row: type, parameters (by type, below), switch-on time, ramp time
+ROW = Layout("type", ("params", 10), "on", "ramp")
+COL_TYPE, COL_P, COL_ON, COL_RAMP = (ROW.offset(name) for name in ROW.names)
+COMPONENT_WIDTH = ROW.size
+#: the parameters of each type (column numbers of the row)
+CONSTANT_ROW = Layout(("vector", 3), start=COL_P)  # Earth-axis wind [north, east, down]
+PROFILE_TOWARD = Layout(("toward", 2), start=COL_P)  # (north, east) unit vector blown toward
+BOUNDARY_LAYER_ROW = Layout("scale", start=PROFILE_TOWARD.stop)
+LOGARITHMIC_ROW = Layout("speed_20ft", "roughness", start=PROFILE_TOWARD.stop)
+POWER_LAW_ROW = Layout("speed_ref", "height_ref", "exponent", start=PROFILE_TOWARD.stop)
+GUST_ROW = Layout(("axis", 3), "body_axes", "amplitude", "length", "index", "pulse",
+                  "start_time", "start_distance", start=COL_P)  # fmt: skip
+C_VECTOR = CONSTANT_ROW.offset("vector")
+P_NORTH, P_EAST = PROFILE_TOWARD.offset("toward"), PROFILE_TOWARD.offset("toward") + 1
+BL_SCALE = BOUNDARY_LAYER_ROW.offset("scale")
+LOG_W20, LOG_Z0 = LOGARITHMIC_ROW.offset("speed_20ft"), LOGARITHMIC_ROW.offset("roughness")
+PL_WREF, PL_HREF, PL_EXPONENT = (POWER_LAW_ROW.offset(n) for n in POWER_LAW_ROW.names)
+(G_AXIS, G_BODY, G_AMPLITUDE, G_LENGTH, G_INDEX, G_PULSE, G_START_TIME,
+ G_START_DISTANCE) = (GUST_ROW.offset(n) for n in GUST_ROW.names)  # fmt: skip
+for _params in (CONSTANT_ROW, BOUNDARY_LAYER_ROW, LOGARITHMIC_ROW, POWER_LAW_ROW, GUST_ROW):
+    assert _params.stop <= ROW["params"].stop, "a component's parameters overflow the row"
+#: what earth_wind returns: the Earth-axis wind, its rate along the flight path, and the
+#: body-axis gusts (added to the body-axis wind directly) with their rates
+EARTH = Layout(("wind", 3), ("rate", 3), ("body_gust", 3), ("body_gust_rate", 3))
+E_WIND, E_RATE, E_BODY, E_BODY_RATE = (EARTH.offset(n) for n in EARTH.names)
+EARTH_SIZE = EARTH.size
 FT = 0.3048
 BL_TOP = 300.0  # FDC's boundary-layer profile is constant above 300 m
 
@@ -63,7 +87,7 @@ def profile(kind, row, H):
     """Horizontal wind speed [m/s] of a shear profile at height H [m] and dW/dH [1/s]."""
     if kind == BOUNDARY_LAYER:
         # FDC's BLwind: (H^0.2545 - 0.4097) / 1.3470 up to 300 m, clamped at zero near the ground
-        scale = row[COL_P + 2]
+        scale = row[BL_SCALE]
         h = min(max(H, 0.0), BL_TOP)
         speed = (h**0.2545 - 0.4097) / 1.3470
         if speed <= 0.0:
@@ -72,13 +96,13 @@ def profile(kind, row, H):
         return scale * speed, scale * slope
     if kind == LOGARITHMIC:
         # MIL-F-8785C: W(H) = W20 ln(H / z0) / ln(20 ft / z0), zero below z0
-        W20, z0 = row[COL_P + 2], row[COL_P + 3]
+        W20, z0 = row[LOG_W20], row[LOG_Z0]
         if H <= z0:
             return 0.0, 0.0
         denominator = math.log(20.0 * FT / z0)
         return W20 * math.log(H / z0) / denominator, W20 / (H * denominator)
     # POWER_LAW: W(H) = Wref (H / Href)^k, zero at and below the ground
-    Wref, Href, k = row[COL_P + 2], row[COL_P + 3], row[COL_P + 4]
+    Wref, Href, k = row[PL_WREF], row[PL_HREF], row[PL_EXPONENT]
     if H <= 0.0:
         return 0.0, 0.0
     speed = Wref * (H / Href) ** k
@@ -115,10 +139,10 @@ def air_climb_rate(x):
 def earth_wind(t, x, gusts, table, E):
     """Sum the wind components at time t [s] and state x.
 
-    Fills E (12,): [W north, east, down [m/s], dW/dt (3) [m/s^2], body-axis gust [u, v, w]
+    Fills E (EARTH): [W north, east, down [m/s], dW/dt (3) [m/s^2], body-axis gust [u, v, w]
     [m/s] and its rate (3)]. gusts: the distance [m] flown through each gust so far (states).
     """
-    for j in range(12):
+    for j in range(EARTH_SIZE):
         E[j] = 0.0
     H = x[11]
     # pass 1: the wind itself (the climb rate over the ground depends on it)
@@ -130,17 +154,17 @@ def earth_wind(t, x, gusts, table, E):
             continue
         if kind == CONSTANT:
             for j in range(3):
-                E[j] += f * row[COL_P + j]
+                E[E_WIND + j] += f * row[C_VECTOR + j]
         elif kind == GUST:
-            g, _ = gust_shape(gusts[int(row[COL_P + 6])], row[COL_P + 5], row[COL_P + 7])
-            base = 6 if row[COL_P + 3] != 0.0 else 0
+            g, _ = gust_shape(gusts[int(row[G_INDEX])], row[G_LENGTH], row[G_PULSE])
+            base = E_BODY if row[G_BODY] != 0.0 else E_WIND
             for j in range(3):
-                E[base + j] += f * row[COL_P + 4] * g * row[COL_P + j]
+                E[base + j] += f * row[G_AMPLITUDE] * g * row[G_AXIS + j]
         else:
             speed, _ = profile(kind, row, H)
-            E[0] += f * speed * row[COL_P]
-            E[1] += f * speed * row[COL_P + 1]
-    Hdot = air_climb_rate(x) - E[2]
+            E[E_WIND] += f * speed * row[P_NORTH]
+            E[E_WIND + 1] += f * speed * row[P_EAST]
+    Hdot = air_climb_rate(x) - E[E_WIND + 2]
     V = x[0]
     # pass 2: the derivatives along the flight path
     for i in range(table.shape[0]):
@@ -151,19 +175,19 @@ def earth_wind(t, x, gusts, table, E):
             continue
         if kind == CONSTANT:
             for j in range(3):
-                E[3 + j] += fdot * row[COL_P + j]
+                E[E_RATE + j] += fdot * row[C_VECTOR + j]
         elif kind == GUST:
-            s = gusts[int(row[COL_P + 6])]
-            g, dg = gust_shape(s, row[COL_P + 5], row[COL_P + 7])
+            s = gusts[int(row[G_INDEX])]
+            g, dg = gust_shape(s, row[G_LENGTH], row[G_PULSE])
             rate = dg * V if s > 0.0 else 0.0  # the gust is frozen in the air mass
-            base = 9 if row[COL_P + 3] != 0.0 else 3
+            base = E_BODY_RATE if row[G_BODY] != 0.0 else E_RATE
             for j in range(3):
-                E[base + j] += row[COL_P + 4] * row[COL_P + j] * (f * rate + fdot * g)
+                E[base + j] += row[G_AMPLITUDE] * row[G_AXIS + j] * (f * rate + fdot * g)
         else:
             speed, slope = profile(kind, row, H)
             rate = f * slope * Hdot + fdot * speed
-            E[3] += rate * row[COL_P]
-            E[4] += rate * row[COL_P + 1]
+            E[E_RATE] += rate * row[P_NORTH]
+            E[E_RATE + 1] += rate * row[P_EAST]
 
 
 @kernel
@@ -172,14 +196,15 @@ def gust_rates(t, x, ground_distance, table, rates):
     for i in range(table.shape[0]):
         row = table[i]
         if int(row[COL_TYPE]) == GUST:
-            started = t >= row[COL_P + 8] and ground_distance >= row[COL_P + 9]
-            rates[int(row[COL_P + 6])] = x[0] if started else 0.0
+            started = t >= row[G_START_TIME] and ground_distance >= row[G_START_DISTANCE]
+            rates[int(row[G_INDEX])] = x[0] if started else 0.0
 
 
 @kernel
 def body_wind(x, E, w):
     """Fill w (6,) with the body-axis wind and its derivative from E (see earth_wind)."""
-    W0, W1, W2, D0, D1, D2 = E[0], E[1], E[2], E[3], E[4], E[5]
+    W0, W1, W2 = E[E_WIND], E[E_WIND + 1], E[E_WIND + 2]
+    D0, D1, D2 = E[E_RATE], E[E_RATE + 1], E[E_RATE + 2]
     p, q, r = x[3], x[4], x[5]
     spsi, cpsi = np.sin(x[6]), np.cos(x[6])
     sth, cth = np.sin(x[7]), np.cos(x[7])
@@ -195,7 +220,8 @@ def body_wind(x, E, w):
     uw = t11 * W0 + t12 * W1 + t13 * W2
     vw = t21 * W0 + t22 * W1 + t23 * W2
     ww = t31 * W0 + t32 * W1 + t33 * W2
-    w[0], w[1], w[2] = uw + E[6], vw + E[7], ww + E[8]
-    w[3] = t11 * D0 + t12 * D1 + t13 * D2 - (q * ww - r * vw) + E[9]
-    w[4] = t21 * D0 + t22 * D1 + t23 * D2 - (r * uw - p * ww) + E[10]
-    w[5] = t31 * D0 + t32 * D1 + t33 * D2 - (p * vw - q * uw) + E[11]
+    G, R = E_BODY, E_BODY_RATE
+    w[0], w[1], w[2] = uw + E[G], vw + E[G + 1], ww + E[G + 2]
+    w[3] = t11 * D0 + t12 * D1 + t13 * D2 - (q * ww - r * vw) + E[R]
+    w[4] = t21 * D0 + t22 * D1 + t23 * D2 - (r * uw - p * ww) + E[R + 1]
+    w[5] = t31 * D0 + t32 * D1 + t33 * D2 - (p * vw - q * uw) + E[R + 2]

@@ -89,17 +89,7 @@ def preload_kernels(aircraft) -> None:
         {"initial": {"state": {"V": 45.0}}, "time": {"duration": 0.01, "step": 0.01}}
     )
     run = PreparedRun(scenario, Resources(aircraft))
-    arguments = (
-        run.state,
-        run.config,
-        run.model,
-        run.ensemble,
-        run.autopilot,
-        run.noise,
-        run.rec_cols,
-        run.records,
-    )
-    kernel.start_members.compile(tuple(numba.typeof(a) for a in arguments))
+    kernel.start_members.compile(tuple(numba.typeof(a) for a in run.start_arguments()))
 
 
 def record_navigation(results, members: list[Member], scenario: Scenario) -> None:

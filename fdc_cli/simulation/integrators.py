@@ -23,37 +23,14 @@ CHUNK_MEMBER_STEPS = 200_000
 
 def start(run: PreparedRun) -> None:
     """Run the discrete logic at t = 0 and record sample 0 of every member."""
-    kernel.start_members(
-        run.state,
-        run.config,
-        run.model,
-        run.ensemble,
-        run.autopilot,
-        run.noise,
-        run.rec_cols,
-        run.records,
-    )
+    kernel.start_members(*run.start_arguments())
 
 
 def advance(run: PreparedRun, k_end: int) -> None:
     """Integrate every running member from run.steps_done to step k_end (fixed step)."""
     k_end = min(k_end, run.n_steps)
-    kernel.run_chunk(
-        run.steps_done,
-        k_end,
-        run.h,
-        run.state,
-        run.config,
-        run.model,
-        run.ensemble,
-        run.autopilot,
-        run.noise,
-        run.stop_table,
-        run.status,
-        run.history,
-        run.rec_cols,
-        run.records,
-    )
+    kernel.run_chunk(run.steps_done, k_end, run.h, run.state, *run.loop_arrays, run.stop_table,
+                     run.status, run.history, run.rec_cols, run.records)  # fmt: skip
     run.steps_done = k_end
 
 

@@ -214,6 +214,15 @@ class PreparedRun:
 
     # --- evaluation --------------------------------------------------------------------------
 
+    @property
+    def loop_arrays(self) -> tuple:
+        """(config, model, ensemble, autopilot, noise): what every loop kernel reads."""
+        return self.config, self.model, self.ensemble, self.autopilot, self.noise
+
+    def start_arguments(self) -> tuple:
+        """The arguments of kernel.start_members."""
+        return (self.state, *self.loop_arrays, self.rec_cols, self.records)
+
     def member_arrays(self, i: int) -> kernel.MemberArrays:
         return kernel.member_arrays(self.ensemble, i)
 

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from ..model._jit import kernel
+from ..units import NM
 from .layout import (
     DME_BIAS,
     DME_H,
@@ -20,7 +21,6 @@ from .layout import (
     DME_SIGNALS,
     DME_X,
     DME_Y,
-    NM,
     O_DME,
     O_DME_GROUND,
     O_DME_NM,

@@ -24,6 +24,7 @@ import math
 import numpy as np
 
 from ..model._jit import kernel
+from ..units import DEG, NM
 from .layout import (
     DDM_GS_FULL,
     DDM_LOC_FULL,
@@ -44,7 +45,6 @@ from .layout import (
     ILS_XLOC,
     ILS_Y,
     ILS_YGS,
-    NM,
     O_DDM_GS,
     O_DDM_LOC,
     O_DGS,
@@ -69,7 +69,6 @@ from .layout import (
     named,
 )
 
-DEG = math.pi / 180.0
 LOC_WIDE, LOC_MID = 35.0 * DEG, 10.0 * DEG  # localizer coverage sector half-angles
 LOC_R_WIDE, LOC_R_MID, LOC_R_MAX = 10.0 * NM, 17.0 * NM, 25.0 * NM
 GS_SECTOR, GS_R_MAX = 8.0 * DEG, 10.0 * NM

@@ -63,7 +63,6 @@ DME_NOISE = 37  # noise channel of the range (-1: none)
 
 N_PARAMS = 40
 
-NM = 1852.0  # metres per nautical mile (exact)
 FULL_SCALE_UA = 150.0  # deviation indicator full scale [uA]
 DDM_LOC_FULL = 0.155  # localizer DDM at 150 uA
 DDM_GS_FULL = 0.175  # glideslope DDM at 150 uA

@@ -26,9 +26,7 @@ import re
 from typing import Annotated, Any, Literal
 
 from pydantic import (
-    BaseModel,
     BeforeValidator,
-    ConfigDict,
     Discriminator,
     Field,
     RootModel,
@@ -36,20 +34,14 @@ from pydantic import (
     model_validator,
 )
 
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+from ..fields import NonNegative, Number, Positive, Strict
+from ..units import FT
+
 Percent = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=-100, le=100)]
 Pair = tuple[Number, Number]
 
-FT = 0.3048
-NM = 1852.0
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9_-]+$")
 NAVAID_TYPES = ("ils", "vor", "dme", "vordme")
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
 
 
 def _given(model, names: tuple[str, ...]) -> list[str]:

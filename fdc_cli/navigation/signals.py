@@ -21,6 +21,7 @@ import numpy as np
 from ..errors import UsageError
 from ..model._jit import kernel
 from ..simulation.seeds import member_seeds
+from ..units import DEG, FT, NM
 from .dme import dme_signals
 from .ils import category_errors, ils_signals, sensitivities
 from .layout import (
@@ -52,7 +53,6 @@ from .layout import (
     ILS_YGS,
     N_OUT,
     N_PARAMS,
-    NM,
     P_TYPE,
     SIGNALS_OF,
     TYPE_CODES,
@@ -71,7 +71,7 @@ from .layout import (
     VORDME,
     NavSignal,
 )
-from .navaids import FT, DMEDefinition, ILSDefinition, NavaidsSection, StationPlacement
+from .navaids import DMEDefinition, ILSDefinition, NavaidsSection, StationPlacement
 from .noise import (
     COMPONENT_DME,
     COMPONENT_GS,
@@ -91,7 +91,6 @@ from .noise import (
 )
 from .vor import MODES, vor_signals
 
-DEG = math.pi / 180.0
 N_VOR = len(VOR_SIGNALS)
 
 

@@ -10,22 +10,15 @@ import math
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
+from ..fields import NonNegative, Number, Positive, Strict
+from ..units import FT, KT
 from . import turbulence as turb
 from . import wind as w
 
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
-FT, KT = 0.3048, 0.514444
 
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
-class _Scheduled(_Strict):
+class _Scheduled(Strict):
     switch_on: NonNegative = Field(0.0, description="time the component is switched on [s]")
     ramp: NonNegative = Field(0.0, description="time to ramp it in linearly after switch_on [s]")
 
@@ -126,7 +119,7 @@ WindComponent = Annotated[
 COMPONENT_TYPES = ("constant", "boundary_layer", "logarithmic", "power_law", "gust")
 
 
-class WindSection(_Strict):
+class WindSection(Strict):
     """Deterministic wind, in Earth axes; the components are summed."""
 
     constant: ConstantWind | None = Field(None, description="a constant, uniform wind")
@@ -175,7 +168,7 @@ def encode_wind(section: WindSection) -> tuple[np.ndarray, int]:
 Triple = Positive | tuple[Positive, Positive, Positive]
 
 
-class TurbulenceSection(_Strict):
+class TurbulenceSection(Strict):
     """Dryden or von Kármán turbulence on the linear velocities (spec 04 §4.2-4.3)."""
 
     model: Literal["dryden", "von_karman"] = Field("dryden", description="spectrum")

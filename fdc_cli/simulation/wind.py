@@ -23,12 +23,12 @@ import math
 import numpy as np
 
 from ..model._jit import kernel
+from ..units import FT
 
 CONSTANT, BOUNDARY_LAYER, LOGARITHMIC, POWER_LAW, GUST = 0, 1, 2, 3, 4
 #: row layout: type, parameters P0..P9, on time, ramp time
 COL_TYPE, COL_P, COL_ON, COL_RAMP = 0, 1, 11, 12
 COMPONENT_WIDTH = 13
-FT = 0.3048
 BL_TOP = 300.0  # FDC's boundary-layer profile is constant above 300 m
 
 

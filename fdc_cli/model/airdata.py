@@ -8,11 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import kernel
-
-_GAMMA_R = 401.8743  # gamma * R for air [m^2/(s^2 K)]
-_TWO_OVER_RHO0 = 1.63265  # 2 / rho0 [m^3/kg]
-_SEVEN_P0_OVER_RHO0 = 579000.0  # 7 p0 / rho0 [m^2/s^2]
-_P0 = 101325.0
+from .constants import AIRDATA_GAMMA_R, AIRDATA_SEVEN_P0_OVER_RHO0, AIRDATA_TWO_OVER_RHO0, P0
 
 
 @kernel
@@ -23,12 +19,12 @@ def air_data(V, rho, ps, T, mu, cbar):
     Ve equivalent and Vc calibrated airspeed [m/s], Tt total temperature [K], Re Reynolds
     number per metre [1/m], Rc Reynolds number based on the mean chord cbar [m].
     """
-    a = np.sqrt(_GAMMA_R * T)
+    a = np.sqrt(AIRDATA_GAMMA_R * T)
     M = V / a
     qdyn = 0.5 * rho * V * V
     qc = ps * ((1.0 + 0.2 * M * M) ** 3.5 - 1.0)
-    Ve = np.sqrt(_TWO_OVER_RHO0 * qdyn)
-    Vc = np.sqrt(_SEVEN_P0_OVER_RHO0 * ((1.0 + qc / _P0) ** (1.0 / 3.5) - 1.0))
+    Ve = np.sqrt(AIRDATA_TWO_OVER_RHO0 * qdyn)
+    Vc = np.sqrt(AIRDATA_SEVEN_P0_OVER_RHO0 * ((1.0 + qc / P0) ** (1.0 / 3.5) - 1.0))
     Tt = T * (1.0 + 0.2 * M * M)
     Re = rho * V / mu
     Rc = Re * cbar

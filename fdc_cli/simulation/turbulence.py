@@ -167,14 +167,6 @@ def turbulence(y, offset, rows, noise, ydot, gust, ac):
         k += n
 
 
-@kernel
-def state_count(rows):
-    total = 0
-    for axis in range(rows.shape[0]):
-        total += int(rows[axis, COL_ORDER])
-    return total
-
-
 def stationary_initial_state(
     rows: np.ndarray, V: float, rng: np.random.Generator, intensity: float = 1.0
 ) -> np.ndarray:

@@ -133,3 +133,7 @@ limits:                            # assumed, not from LR-556
   deltaf_deg: [0.0, 40.0]
   n_rpm: [1500.0, 2300.0]
   pz_inHg: [10.0, 36.5]
+
+nominal:                           # the operating point of trims and explicit initial states
+  airspeed: 45.0                   # true airspeed [m/s], mid-band of the valid 35-55 m/s
+  inputs: {n: 1800.0, pz: 20.0}    # by input name: n [rpm], pz [inch Hg]; others 0

@@ -10,29 +10,32 @@ import hashlib
 import math
 import re
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from ..errors import InputFileError, Problem
+from ..fields import Number, Positive, Strict
 from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
-from ..model.aircraft import Aircraft, Envelope, Term
+from ..model.aircraft import Aircraft, Envelope, Nominal, Term
 from ..model.constants import RHO0, TROPOPAUSE
 from ..model.inertia import inertia_tensor
 from ..model.propulsion import ENGINE_PARAMETERS
+from ..model.signals import INPUT_NAMES
+from ..units import DEG
 from .documents import Document, problems_from_pydantic, read_document
 
 BUNDLED_DIR = Path(__file__).resolve().parent.parent / "data" / "aircraft"
 FORMAT = "fdc-aircraft/1"
 
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
 Range = tuple[Number, Number]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+class _Strict(Strict):
+    """A section of the aircraft file: unknown fields refused, frozen once read."""
+
+    model_config = ConfigDict(frozen=True)
 
 
 _FACTOR = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(?:\^\s*(\d+))?\s*$")
@@ -244,9 +247,29 @@ class Limits(_Strict):
         for name in type(self).model_fields:
             low, high = getattr(self, name)
             signal, unit = name.rsplit("_", 1)
-            scale = math.pi / 180.0 if unit == "deg" else 1.0
+            scale = DEG if unit == "deg" else 1.0
             result[signal] = (low * scale, high * scale)
         return result
+
+
+class NominalSpec(_Strict):
+    """The nominal operating point: the airspeed and inputs a trim or an explicit initial state
+    takes where the user gives none."""
+
+    airspeed: Positive = Field(description="nominal true airspeed [m/s]")
+    inputs: dict[str, Number] = Field(
+        default_factory=dict,
+        description="nominal inputs by canonical name in the model's units (rad, rpm, inch "
+        "Hg); inputs not given are 0",
+    )
+
+    @field_validator("inputs")
+    @classmethod
+    def _known_inputs(cls, inputs: dict[str, float]) -> dict[str, float]:
+        unknown = sorted(set(inputs) - set(INPUT_NAMES))
+        if unknown:
+            raise ValueError(f"unknown input names {unknown} (allowed: {', '.join(INPUT_NAMES)})")
+        return inputs
 
 
 class AircraftFile(_Strict):
@@ -262,6 +285,11 @@ class AircraftFile(_Strict):
     propulsion: Propulsion
     envelope: EnvelopeSpec
     limits: Limits
+    nominal: NominalSpec | None = Field(
+        None,
+        description="nominal operating point (default: the centre of envelope.airspeed_valid; "
+        "each input at 0, or at the centre of its limits where those exclude 0)",
+    )
 
     @model_validator(mode="after")
     def _betadot_only_in_cy(self):
@@ -285,6 +313,35 @@ class AircraftFile(_Strict):
                 "(expect a small negative CY_betadot)"
             )
         return self
+
+    def nominal_problems(self) -> list[tuple[tuple[str, ...], str]]:
+        """(field location, message) for each nominal value outside the envelope or limits."""
+        if self.nominal is None:
+            return []
+        problems = []
+        low, high = self.envelope.airspeed_valid
+        if not low <= self.nominal.airspeed <= high:
+            problems.append(
+                (
+                    ("nominal", "airspeed"),
+                    f"{self.nominal.airspeed:g} m/s lies outside envelope.airspeed_valid "
+                    f"[{low:g}, {high:g}] m/s",
+                )
+            )
+        limits = self.limits.si()
+        for name in INPUT_NAMES:
+            value = self.nominal.inputs.get(name, 0.0)
+            lo, hi = limits[name]
+            if not lo <= value <= hi:
+                given = "" if name in self.nominal.inputs else " (not given: 0)"
+                problems.append(
+                    (
+                        ("nominal", "inputs", name),
+                        f"{value:g}{given} lies outside its limits [{lo:g}, {hi:g}] "
+                        "(rad, rpm, inch Hg)",
+                    )
+                )
+        return problems
 
     def iter_terms(self):
         groups = (self.aerodynamics, self.propulsion.coefficients)
@@ -313,6 +370,9 @@ class AircraftFile(_Strict):
                 altitude_max=env.altitude_max,
                 input_limits=self.limits.si(),
             ),
+            nominal=None
+            if self.nominal is None
+            else Nominal(airspeed=self.nominal.airspeed, inputs=self.nominal.inputs),
             source=self.provenance.source,
             **extra,
         )
@@ -323,9 +383,13 @@ def validate_document(document: Document) -> AircraftFile:
     if not isinstance(document.data, dict):
         raise InputFileError([document.problem((), "an aircraft file must be a mapping of fields")])
     try:
-        return AircraftFile.model_validate(document.data)
+        spec = AircraftFile.model_validate(document.data)
     except ValidationError as exc:
         raise InputFileError(problems_from_pydantic(document, exc)) from None
+    problems = spec.nominal_problems()
+    if problems:
+        raise InputFileError([document.problem(where, message) for where, message in problems])
+    return spec
 
 
 def resolve_aircraft_path(name_or_path: str | Path) -> Path:
@@ -372,6 +436,8 @@ def load_aircraft(name_or_path: str | Path = "beaver") -> Aircraft:
 def _dump_data(spec: AircraftFile, term_type=dict) -> dict:
     """Plain data of an aircraft file; constant terms as bare numbers."""
     data = spec.model_dump(mode="python")
+    if data["nominal"] is None:
+        del data["nominal"]
     for group in (data["aerodynamics"], data["propulsion"]["coefficients"]):
         for coefficient, terms in group.items():
             group[coefficient] = {

@@ -3,7 +3,8 @@
 FDC's aircraft.dat holds the Beaver model as matrices: AM (6x19, aerodynamic coefficients
 times the regressor below), EM (6x4, propulsive coefficients), GM1 (geometry, mass, inertia)
 and GM2 (inertia coefficients, recomputed by fdc from GM1). The engine power constants are not
-in the file (they are FDC's FMPROP code); the importer uses the Beaver's.
+in the file (they are FDC's FMPROP code); the importer uses the Beaver's, and the Beaver's
+control limits and nominal operating point.
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ BEAVER_LIMITS = {
     "deltae_deg": (-25.0, 20.0), "deltaa_deg": (-20.0, 20.0), "deltar_deg": (-25.0, 25.0),
     "deltaf_deg": (0.0, 40.0), "n_rpm": (1500.0, 2300.0), "pz_inHg": (10.0, 36.5),
 }  # fmt: skip
+#: The Beaver's nominal operating point (as in aircraft/beaver.yaml; not in FDC's file).
+BEAVER_NOMINAL = {"airspeed": 45.0, "inputs": {"n": 1800.0, "pz": 20.0}}
 
 #: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
 AM_REGRESSOR = (
@@ -97,8 +100,8 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             "description": "Imported from an FDC 1.3 aircraft.dat (matrices AM, EM, GM1).",
             "provenance": {
                 "source": f"FDC aircraft model file {Path(path).name}",
-                "notes": "Engine power constants are the Beaver's (FDC FMPROP); control limits "
-                "and envelope are fdc's Beaver defaults.",
+                "notes": "Engine power constants are the Beaver's (FDC FMPROP); control limits, "
+                "envelope and nominal operating point are fdc's Beaver defaults.",
             },
             "geometry": {"chord": cbar, "span": b, "wing_area": S},
             "mass_properties": {
@@ -114,6 +117,7 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
             "envelope": {},  # fdc's defaults: the Beaver's envelope
             "limits": BEAVER_LIMITS,
+            "nominal": BEAVER_NOMINAL,
         }
     )
 

@@ -41,12 +41,57 @@ class Envelope:
     input_limits: Mapping[str, tuple[float, float]] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class Nominal:
+    """The aircraft's nominal operating point: what a trim or an explicit initial state takes
+    where the user gives no airspeed, engine speed or inputs.
+
+    airspeed: true airspeed [m/s]; inputs: input name -> value in the model's units (rad, rpm,
+    inch Hg); inputs not named are 0.
+    """
+
+    airspeed: float
+    inputs: Mapping[str, float] = field(default_factory=dict)
+
+    def __post_init__(self):
+        unknown = sorted(set(self.inputs) - set(INPUT_NAMES))
+        if unknown:
+            raise ValueError(f"unknown input names {unknown} (allowed: {', '.join(INPUT_NAMES)})")
+        if not self.airspeed > 0.0:
+            raise ValueError(f"the nominal airspeed must be positive (got {self.airspeed})")
+        object.__setattr__(self, "inputs", {k: float(v) for k, v in self.inputs.items()})
+
+    def input(self, name: str) -> float:
+        """The nominal value of one input (rad, rpm or inch Hg)."""
+        if name not in INPUT_NAMES:
+            raise KeyError(f"unknown input {name!r} (allowed: {', '.join(INPUT_NAMES)})")
+        return self.inputs.get(name, 0.0)
+
+    def input_vector(self) -> np.ndarray:
+        """Every input in INPUT_NAMES order, (len(INPUT_NAMES),)."""
+        return np.array([self.input(name) for name in INPUT_NAMES])
+
+
+def default_nominal(envelope: Envelope) -> Nominal:
+    """The nominal point of an aircraft whose data give none: the centre of the model's valid
+    airspeed band; each input at 0, or at the centre of its limits where those exclude 0
+    (engine speed and manifold pressure)."""
+    low, high = envelope.airspeed_valid
+    inputs = {
+        name: 0.5 * (lo + hi)
+        for name, (lo, hi) in envelope.input_limits.items()
+        if not lo <= 0.0 <= hi
+    }
+    return Nominal(airspeed=0.5 * (low + high), inputs=inputs)
+
+
 class Aircraft:
     """A nonlinear six-degree-of-freedom aircraft model.
 
     Parameters: mean aerodynamic chord cbar [m], span b [m], wing area S [m^2], mass [kg],
     inertias [kg m^2] (products of inertia Jxy, Jxz, Jyz with the sign convention of
-    `inertia_tensor`), the coefficient terms, and the engine parameters (propulsion.py).
+    `inertia_tensor`), the coefficient terms, the engine parameters (propulsion.py), and the
+    nominal operating point (default: `default_nominal` of the envelope).
     """
 
     def __init__(
@@ -61,6 +106,7 @@ class Aircraft:
         terms: list[Term],
         engine: Mapping[str, float],
         envelope: Envelope | None = None,
+        nominal: Nominal | None = None,
         source: str = "",
         file: str | None = None,
         file_sha256: str | None = None,
@@ -74,6 +120,7 @@ class Aircraft:
         self.terms = list(terms)
         self.engine = dict(engine)
         self.envelope = envelope or Envelope()
+        self.nominal = nominal or default_nominal(self.envelope)
         self.inertia_matrix = inertia_tensor(**{k: inertia[k] for k in _INERTIA_KEYS})
         self.gm2 = inertia_coefficients(self.inertia_matrix)
         values, self._table = encode_terms([(t.coefficient, t.value, t.powers) for t in terms])

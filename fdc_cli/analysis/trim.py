@@ -14,7 +14,8 @@ attitude and body rates that the condition implies filled in by the constraints 
 
 Units: SI and radians throughout (rates in rad/s); pz in inch Hg and n in rpm as in the model.
 Frames: body axes for p, q, r; Euler angles ψ, θ, φ (3-2-1) of the body relative to the Earth.
-Wind is zero during trim.
+Wind is zero during trim. The condition is in trim_condition, the equations in trim_equations,
+the solvers in trim_solvers; this module runs them and judges the result.
 """
 
 from __future__ import annotations
@@ -25,21 +26,15 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from ..errors import TrimError, UsageError
-from ..model.atmosphere import atmosphere
 from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
+from .trim_condition import ROLL_AXES, SPEED_TYPES, TrimCondition, true_airspeed
+from .trim_equations import TrimEquations, climb_pitch, coordinated_bank
+from .trim_solvers import continuation, solve_fdc, solve_root
 
-SPEED_TYPES = ("true", "indicated", "calibrated", "equivalent")
-ROLL_AXES = ("stability", "body")
 METHODS = ("root", "fdc")
 TOLERANCE = 1e-10  # on the 2-norm of [V̇, α̇, β̇, ṗ, q̇, ṙ] (mixed units m/s^2, rad/s, rad/s^2)
 BETA_MAX = math.radians(30.0)  # sideslip beyond this is outside any sane trim
 NEAR_LIMIT = 0.05  # warn when a solved input is within this fraction of its range of a limit
-
-# Air-data constants of spec 03 §3.2 (FDC's AIRDATA), used to convert EAS/CAS to TAS.
-_GAMMA_R = 401.8743  # gamma * R [m^2/(s^2 K)]
-_RHO0 = 2.0 / 1.63265  # sea-level density implied by FDC's Ve formula [kg/m^3]
-_SEVEN_P0_OVER_RHO0 = 579000.0  # [m^2/s^2]
-_P0 = 101325.0  # [Pa]
 
 _LABELS = {
     "deltae": ("δe", "elevator", "rad"),
@@ -49,125 +44,6 @@ _LABELS = {
     "n": ("n", "engine-speed", "rpm"),
     "pz": ("pz", "engine", "inHg"),
 }
-
-
-def true_airspeed(speed: float, speed_type: str, altitude: float) -> float:
-    """True airspeed [m/s] from an indicated, calibrated, equivalent or true airspeed [m/s].
-
-    Inverts the air-data model of 03 §3.2 exactly: equivalent Ve = V·√(ρ/ρ0); calibrated Vc
-    from the impact pressure qc (compressible, subsonic). Indicated is taken as calibrated
-    (the model has no position or instrument error).
-    """
-    if speed_type not in SPEED_TYPES:
-        raise UsageError(f"airspeed type {speed_type!r}: expected one of {', '.join(SPEED_TYPES)}")
-    if speed_type == "true":
-        return float(speed)
-    _, T, ps, rho, _ = atmosphere(float(altitude))
-    if speed_type == "equivalent":
-        return float(speed) * math.sqrt(_RHO0 / rho)
-    qc = _P0 * ((1.0 + speed * speed / _SEVEN_P0_OVER_RHO0) ** 3.5 - 1.0)
-    mach = math.sqrt(5.0 * ((qc / ps + 1.0) ** (1.0 / 3.5) - 1.0))
-    return mach * math.sqrt(_GAMMA_R * T)
-
-
-@dataclass(frozen=True)
-class TrimCondition:
-    """A steady flight condition to trim for (SI, rad, rad/s; pz in inch Hg, rpm in rpm).
-
-    speed: airspeed of type `speed_type` (true, indicated, calibrated or equivalent) [m/s];
-    altitude H [m]; heading ψ [rad]; flaps δf [rad]; rpm engine speed n.
-    Vertical: at most one of gamma (flight-path angle [rad]), climb_rate (Ḣ [m/s]) or pz
-    (manifold pressure, then γ is solved). None of them: level flight, γ = 0, pz solved.
-    Turn: turn_rate ψ̇ [rad/s] or radius [m] (positive = right turn) for a coordinated turn;
-    bank alone [rad] for a coordinated turn at that bank (ψ̇ solved); bank together with
-    turn_rate or radius for an uncoordinated turn. Pull-up: pitch_rate θ̇ [rad/s].
-    Roll: roll_rate φ̇ [rad/s] about the `roll_axis` ("stability" or "body").
-    """
-
-    speed: float = 45.0
-    altitude: float = 0.0
-    speed_type: str = "true"
-    heading: float = 0.0
-    flaps: float = 0.0
-    rpm: float = 1800.0
-    gamma: float | None = None
-    climb_rate: float | None = None
-    pz: float | None = None
-    turn_rate: float | None = None
-    radius: float | None = None
-    bank: float | None = None
-    pitch_rate: float = 0.0
-    roll_rate: float = 0.0
-    roll_axis: str = "stability"
-
-    def __post_init__(self):
-        problems = []
-        given = [n for n in ("gamma", "climb_rate", "pz") if getattr(self, n) is not None]
-        if len(given) > 1:
-            problems.append(f"give at most one of gamma, climb rate and pz (got {given})")
-        if self.turn_rate is not None and self.radius is not None:
-            problems.append("give either a turn rate or a turn radius, not both")
-        if self.radius is not None and not self.radius:
-            problems.append("the turn radius must not be zero")
-        kinds = [self.turning, self.pitch_rate != 0.0, self.roll_rate != 0.0]
-        if sum(kinds) > 1:
-            problems.append("a trim is a turn, a pull-up or a roll; combine none of them")
-        if self.speed_type not in SPEED_TYPES:
-            problems.append(f"airspeed type must be one of {', '.join(SPEED_TYPES)}")
-        if self.roll_axis not in ROLL_AXES:
-            problems.append(f"roll axis must be one of {', '.join(ROLL_AXES)}")
-        if not self.speed > 0.0:
-            problems.append(f"the airspeed must be positive (got {self.speed})")
-        if self.bank is not None and abs(self.bank) >= math.radians(85.0):
-            problems.append("the bank angle must be within ±85°")
-        if problems:
-            raise UsageError("; ".join(problems))
-
-    @property
-    def turning(self) -> bool:
-        return bool(self.turn_rate) or self.radius is not None or bool(self.bank)
-
-    @property
-    def kind(self) -> str:
-        """'wings-level', 'coordinated turn', 'uncoordinated turn', 'pull-up' or 'roll'."""
-        if self.pitch_rate:
-            return "pull-up"
-        if self.roll_rate:
-            return "roll"
-        if self.bank and (self.turn_rate or self.radius is not None):
-            return "uncoordinated turn"
-        if self.turning:
-            return "coordinated turn"
-        return "wings-level"
-
-    def true_airspeed(self) -> float:
-        return true_airspeed(self.speed, self.speed_type, self.altitude)
-
-    def describe(self) -> str:
-        """Plain words, e.g. 'level flight at 60 m/s, 3000 m'."""
-        speed = f"{self.speed:g} m/s" + (
-            "" if self.speed_type == "true" else f" {self.speed_type} airspeed"
-        )
-        where = f"at {speed}, {self.altitude:g} m"
-        if self.pz is not None:
-            vertical = f"flight with pz = {self.pz:g} inch Hg"
-        elif self.climb_rate:
-            way = "climbing" if self.climb_rate > 0 else "descending"
-            vertical = f"flight {way} at {abs(self.climb_rate):g} m/s"
-        elif self.gamma:
-            way = "climbing" if self.gamma > 0 else "descending"
-            vertical = f"{way} flight (γ = {math.degrees(self.gamma):.3g}°)"
-        else:
-            vertical = "level flight"
-        extra = {
-            "wings-level": "",
-            "pull-up": f" in a {math.degrees(self.pitch_rate):.3g}°/s pull-up",
-            "roll": f" rolling at {math.degrees(self.roll_rate):.3g}°/s",
-        }.get(self.kind, f" in a {self.kind}")
-        return f"{vertical}{extra} {where}"
-
-    def to_dict(self) -> dict:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 @dataclass
@@ -225,221 +101,6 @@ class TrimResult:
         }
 
 
-# --- the constraint equations (06 §6.1), vectorised over candidates -------------------------
-
-
-def coordinated_bank(G, alpha, beta, gamma):
-    """Bank angle φ [rad] of a coordinated turn, G = ψ̇·V/g(H) (06 §6.1 constraint 1)."""
-    ta = np.tan(alpha)
-    a = 1.0 - G * ta * np.sin(beta)
-    b = np.sin(gamma) / np.cos(beta)
-    c = 1.0 + G**2 * np.cos(beta) ** 2
-    num = (
-        G
-        * np.cos(beta)
-        * ((a - b**2) + b * ta * np.sqrt(c * (1.0 - b**2) + G**2 * np.sin(beta) ** 2))
-    )
-    den = np.cos(alpha) * (a**2 - b**2 * (1.0 + c * ta**2))
-    return np.arctan(num / den)
-
-
-def climb_pitch(alpha, beta, phi, gamma):
-    """Pitch attitude θ [rad] that gives flight-path angle γ (06 §6.1 constraint 2)."""
-    a = np.cos(alpha) * np.cos(beta)
-    b = np.sin(phi) * np.sin(beta) + np.cos(phi) * np.sin(alpha) * np.cos(beta)
-    sg = np.sin(gamma)
-    # arctan2 keeps θ on the right branch when sin γ exceeds cos α cos β (steep paths)
-    return np.arctan2(a * b + sg * np.sqrt(a**2 - sg**2 + b**2), a**2 - sg**2)
-
-
-class _Problem:
-    """The trim equations F(z) = 0 for one resolved condition (internal)."""
-
-    def __init__(self, aircraft, condition: TrimCondition, speed: float):
-        self.ac = aircraft
-        self.c = condition
-        self.V = speed
-        self.H = condition.altitude
-        self.g = float(atmosphere(self.H)[0])
-        psidot = condition.turn_rate or 0.0
-        if condition.radius is not None:
-            psidot = speed / condition.radius
-        self.psidot = psidot
-        self.solve_psidot = bool(condition.bank) and not psidot  # bank given, ψ̇ solved
-        self.solve_gamma = condition.pz is not None
-        gamma = condition.gamma or 0.0
-        if condition.climb_rate is not None:
-            if abs(condition.climb_rate) >= speed:
-                raise UsageError(
-                    f"a climb rate of {condition.climb_rate:g} m/s is impossible at {speed:.4g} m/s"
-                )
-            gamma = math.asin(condition.climb_rate / speed)
-        self.gamma = gamma
-        self.size = 7 if self.solve_psidot else 6
-        self.evaluations = 0
-
-    def assemble(self, Z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """States (N, 12) and inputs (N, 6) for candidate unknowns Z (N, size)."""
-        c = self.c
-        n = Z.shape[0]
-        alpha, beta = Z[:, 0], Z[:, 1]
-        gamma = Z[:, 5] if self.solve_gamma else np.full(n, self.gamma)
-        pz = np.full(n, c.pz) if self.solve_gamma else Z[:, 5]
-        psidot = Z[:, 6] if self.solve_psidot else np.full(n, self.psidot)
-        if c.bank:
-            phi = np.full(n, c.bank)
-        elif self.psidot:
-            phi = coordinated_bank(psidot * self.V / self.g, alpha, beta, gamma)
-        else:
-            phi = np.zeros(n)
-        theta = climb_pitch(alpha, beta, phi, gamma)
-        thetadot, phidot = c.pitch_rate, c.roll_rate
-        if c.roll_axis == "body":
-            ca, sa = 1.0, 0.0
-        else:
-            ca, sa = np.cos(alpha), np.sin(alpha)
-        sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
-        X = np.zeros((n, 12))
-        X[:, 0] = self.V
-        X[:, 1], X[:, 2] = alpha, beta
-        X[:, 3] = phidot * ca - psidot * sth
-        X[:, 4] = thetadot * cphi + psidot * sphi * cth
-        X[:, 5] = -thetadot * sphi + psidot * cphi * cth + phidot * sa
-        X[:, 6], X[:, 7], X[:, 8] = c.heading, theta, phi
-        X[:, 11] = self.H
-        U = np.empty((n, 6))
-        U[:, 0:3] = Z[:, 2:5]
-        U[:, 3], U[:, 4], U[:, 5] = c.flaps, c.rpm, pz
-        return X, U
-
-    def residuals(self, Z: np.ndarray) -> np.ndarray:
-        """F (N, size): [V̇, α̇, β̇, ṗ, q̇, ṙ] (and the bank equation when ψ̇ is solved)."""
-        X, U = self.assemble(Z)
-        F = self.ac.derivatives(X, U)[:, :6]
-        if self.solve_psidot:
-            phi = coordinated_bank(Z[:, 6] * self.V / self.g, Z[:, 0], Z[:, 1], self._gammas(Z))
-            F = np.column_stack([F, phi - self.c.bank])
-        self.evaluations += Z.shape[0]
-        return F
-
-    def _gammas(self, Z):
-        return Z[:, 5] if self.solve_gamma else np.full(Z.shape[0], self.gamma)
-
-    def fun(self, z: np.ndarray) -> np.ndarray:
-        return self.residuals(z[None, :])[0]
-
-    def fun_and_jac(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """F(z) and its Jacobian by central differences, in one ensemble evaluation."""
-        k = self.size
-        h = 1e-6 * np.maximum(1.0, np.abs(z))
-        Z = np.tile(z, (2 * k + 1, 1))
-        Z[1 : k + 1] += np.diag(h)
-        Z[k + 1 :] -= np.diag(h)
-        F = self.residuals(Z)
-        J = (F[1 : k + 1] - F[k + 1 :]).T / (2.0 * h)
-        return F[0], J
-
-    def guess(self) -> np.ndarray:
-        """Initial unknowns: α from a scan for α̇ = 0, everything else neutral."""
-        alphas = np.linspace(-0.1, 0.5, 61)
-        Z = np.zeros((alphas.size, self.size))
-        Z[:, 0] = alphas
-        Z[:, 5] = 0.0 if self.solve_gamma else 25.0
-        if self.solve_psidot:
-            Z[:, 6] = self.g * math.tan(self.c.bank) / self.V
-        F = self.residuals(Z)
-        z = Z[int(np.argmin(np.abs(F[:, 1])))]
-        return z
-
-
-def _solve_root(problem: _Problem, z0: np.ndarray) -> np.ndarray:
-    """Root solve (MINPACK hybrd with our Jacobian), then Newton polish to round-off."""
-    from scipy.optimize import root
-
-    sol = root(problem.fun_and_jac, z0, jac=True, method="hybr", options={"xtol": 1e-13})
-    z = sol.x
-    return _newton(problem, z, iterations=4)
-
-
-def _newton(problem: _Problem, z: np.ndarray, iterations: int) -> np.ndarray:
-    """A few damped Newton steps; keeps the best point."""
-    best_z, best = z, np.linalg.norm(problem.fun(z))
-    for _ in range(iterations):
-        if not np.all(np.isfinite(z)) or best <= 1e-14:
-            break
-        f, J = problem.fun_and_jac(z)
-        try:
-            dz = np.linalg.solve(J, -f)
-        except np.linalg.LinAlgError:
-            break
-        step = 1.0
-        for _ in range(20):
-            trial = z + step * dz
-            norm = np.linalg.norm(problem.fun(trial))
-            if np.isfinite(norm) and norm < np.linalg.norm(f):
-                break
-            step *= 0.5
-        else:
-            break
-        z = trial
-        if norm < best:
-            best_z, best = z, norm
-    return best_z
-
-
-def _solve_fdc(problem: _Problem, z0: np.ndarray) -> np.ndarray:
-    """FDC's ACTRIM: Nelder–Mead on J = V̇² + 2(α̇² + β̇²) + 5(ṗ² + q̇² + ṙ²)."""
-    from scipy.optimize import minimize
-
-    weights = np.array([1.0, 2.0, 2.0, 5.0, 5.0, 5.0] + [1.0] * (problem.size - 6))
-
-    def cost(z):
-        f = problem.fun(z)
-        return float(np.dot(weights, f * f)) if np.all(np.isfinite(f)) else 1e30
-
-    sol = minimize(
-        cost,
-        z0,
-        method="Nelder-Mead",
-        options={"xatol": 1e-10, "fatol": 1e-10, "maxiter": 20000, "maxfev": 20000},
-    )
-    return sol.x
-
-
-def _continuation(problem_for, condition: TrimCondition, solve, stages: int = 8):
-    """Walk from 45 m/s straight flight to the requested condition (warm starts)."""
-    nominal = replace(
-        condition,
-        speed=45.0,
-        speed_type="true",
-        turn_rate=None,
-        radius=None,
-        bank=None,
-        pitch_rate=0.0,
-        roll_rate=0.0,
-    )
-    nominal_problem = problem_for(nominal)
-    z = solve(nominal_problem, nominal_problem.guess())
-    target = problem_for(condition)
-    V_target = target.V
-    for s in np.linspace(0.0, 1.0, stages + 1)[1:]:
-        stage = replace(
-            condition,
-            speed=45.0 + s * (V_target - 45.0),
-            speed_type="true",
-            turn_rate=None if condition.turn_rate is None else s * condition.turn_rate,
-            radius=None if condition.radius is None else condition.radius / s,
-            bank=None if condition.bank is None else s * condition.bank,
-            pitch_rate=s * condition.pitch_rate,
-            roll_rate=s * condition.roll_rate,
-        )
-        problem = problem_for(stage)
-        if problem.size > z.size:
-            z = np.append(z, problem.g * math.tan(stage.bank) / problem.V)
-        z = solve(problem, z)
-    return z
-
-
 def trim(
     aircraft,
     condition: TrimCondition | None = None,
@@ -448,25 +109,29 @@ def trim(
     guess: np.ndarray | None = None,
     tolerance: float = TOLERANCE,
 ) -> TrimResult:
-    """Trim `aircraft` at `condition` (default: level, wings-level flight at 45 m/s, H = 0).
+    """Trim `aircraft` at `condition` (default: level, wings-level flight at H = 0).
 
+    An unset speed or rpm (None) is the aircraft's nominal value (`aircraft.nominal`).
     Raises TrimError with a plain-words reason when no steady condition exists within the
     model's validity and the aircraft's limits, and UsageError for an impossible request.
     """
-    condition = condition or TrimCondition()
+    condition = (condition or TrimCondition()).resolved(aircraft.nominal)
     if method not in METHODS:
         raise UsageError(f"trim method {method!r}: expected one of {', '.join(METHODS)}")
     _check_given(aircraft, condition)
     speed = condition.true_airspeed()
-    problem = _Problem(aircraft, condition, speed)
-    solve = _solve_fdc if method == "fdc" else _solve_root
+    problem = TrimEquations(aircraft, condition, speed)
+    solve = solve_fdc if method == "fdc" else solve_root
     z0 = problem.guess() if guess is None or len(guess) != problem.size else np.asarray(guess)
     z = solve(problem, z0)
     evaluations = problem.evaluations
     if method == "root" and not _good(problem, z, tolerance, aircraft):
         try:
-            z_cont = _continuation(
-                lambda c: _Problem(aircraft, c, c.true_airspeed()), condition, solve
+            z_cont = continuation(
+                lambda c: TrimEquations(aircraft, c, c.true_airspeed()),
+                condition,
+                solve,
+                aircraft.nominal.airspeed,
             )
             if np.linalg.norm(problem.fun(z_cont)) < np.linalg.norm(problem.fun(z)) or not (
                 np.all(np.isfinite(problem.fun(z)))
@@ -514,7 +179,7 @@ def _describe_value(name: str, value: float) -> str:
     return f"{what} {symbol} = {_fmt(name, value)}"
 
 
-def _finish(aircraft, problem: _Problem, z, method, tolerance, evaluations) -> TrimResult:
+def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations) -> TrimResult:
     c = problem.c
     what = c.describe()
     X, U = problem.assemble(np.asarray(z, dtype=float)[None, :])
@@ -621,8 +286,10 @@ def sweep(
 
 
 __all__ = [
+    "ROLL_AXES",
     "SPEED_TYPES",
     "TrimCondition",
+    "TrimEquations",
     "TrimResult",
     "climb_pitch",
     "coordinated_bank",

@@ -8,23 +8,23 @@ import math
 import click
 
 from ..errors import TrimError, UsageError
+from ..units import RAD_TO_DEG
 
-# --sweep names -> (TrimCondition field, factor from the CLI unit to SI)
+# The condition options and --sweep names, each the field of a trim request
+# (fdc_cli.analysis.trim_request) it sets, in that field's unit.
+OPTION_FIELDS = {
+    "speed": "speed", "altitude": "altitude", "airspeed_type": "speed_type",
+    "gamma": "gamma_deg", "climb_rate": "climb_rate", "pz": "pz",
+    "turn_rate": "turn_rate_deg_s", "radius": "radius", "bank": "bank_deg",
+    "pitch_rate": "pitch_rate_deg_s", "roll_rate": "roll_rate_deg_s", "roll_axis": "roll_axis",
+    "flaps": "flaps_deg", "rpm": "rpm", "heading": "heading_deg",
+}  # fmt: skip
 SWEEPABLE = {
-    "speed": ("speed", 1.0),
-    "altitude": ("altitude", 1.0),
-    "flaps": ("flaps", math.pi / 180.0),
-    "rpm": ("rpm", 1.0),
-    "gamma": ("gamma", math.pi / 180.0),
-    "climb-rate": ("climb_rate", 1.0),
-    "pz": ("pz", 1.0),
-    "heading": ("heading", math.pi / 180.0),
-    "turn-rate": ("turn_rate", math.pi / 180.0),
-    "bank": ("bank", math.pi / 180.0),
-    "pull-up": ("pitch_rate", math.pi / 180.0),
-    "roll-rate": ("roll_rate", math.pi / 180.0),
-}
-_DEG = 180.0 / math.pi
+    "speed": "speed", "altitude": "altitude", "flaps": "flaps_deg", "rpm": "rpm",
+    "gamma": "gamma_deg", "climb-rate": "climb_rate", "pz": "pz", "heading": "heading_deg",
+    "turn-rate": "turn_rate_deg_s", "bank": "bank_deg", "pitch-rate": "pitch_rate_deg_s",
+    "pull-up": "pitch_rate_deg_s", "roll-rate": "roll_rate_deg_s",
+}  # fmt: skip
 _ANGLES = {
     "alpha",
     "beta",
@@ -39,10 +39,6 @@ _ANGLES = {
     "deltar",
     "deltaf",
 }
-
-
-def _radians(value):
-    return None if value is None else math.radians(value)
 
 
 def parse_sweep(text: str) -> tuple[str, str, list[float]]:
@@ -66,8 +62,10 @@ def parse_sweep(text: str) -> tuple[str, str, list[float]]:
     count = math.floor((stop - start) / step + 1e-9) + 1
     if count > 10000:
         raise UsageError(f"--sweep {text!r}: {count} points is too many (at most 10000)")
-    field, factor = SWEEPABLE[name]
-    return name, field, [(start + k * step) * factor for k in range(count)]
+    from ..analysis.trim_request import FIELDS, to_si
+
+    user = SWEEPABLE[name]
+    return name, FIELDS[user][0], [to_si(user, start + k * step) for k in range(count)]
 
 
 def _fmt_value(name: str, value: float) -> tuple[str, str]:
@@ -75,7 +73,7 @@ def _fmt_value(name: str, value: float) -> tuple[str, str]:
 
     if name in _ANGLES:
         unit = BY_NAME[name].units.replace("rad", "deg")
-        return f"{value * _DEG:12.6f}", unit
+        return f"{value * RAD_TO_DEG:12.6f}", unit
     return f"{value:12.6f}", BY_NAME[name].units
 
 
@@ -84,7 +82,7 @@ def format_result(result, aircraft) -> str:
     lines = [f"trim: {result.condition.describe()}  ({aircraft.name}, method {result.method})", ""]
     state = [(n, *_fmt_value(n, v)) for n, v in result.state.items()]
     inputs = [(n, *_fmt_value(n, v)) for n, v in result.inputs.items()]
-    inputs.append(("gamma", f"{result.gamma * _DEG:12.6f}", "deg"))
+    inputs.append(("gamma", f"{result.gamma * RAD_TO_DEG:12.6f}", "deg"))
     for k in range(max(len(state), len(inputs))):
         left = "{:<6} {} {:<7}".format(*state[k]) if k < len(state) else " " * 27
         right = "{:<7} {} {}".format(*inputs[k]) if k < len(inputs) else ""
@@ -101,17 +99,21 @@ _SWEEP_COLUMNS = ("V", "alpha", "beta", "theta", "phi", "deltae", "deltaa", "del
 
 
 def _sweep_rows(name, field, values, results):
+    from ..analysis.trim_request import to_user_unit
+
     rows = []
     for value, result in zip(values, results):
-        row = {name: value * (_DEG if SWEEPABLE[name][1] != 1.0 else 1.0)}
+        row = {name: to_user_unit(SWEEPABLE[name], value)}
         if isinstance(result, TrimError):
             row.update({"converged": False, "error": str(result)})
         else:
             signals = {**result.state, **result.inputs}
             for col in _SWEEP_COLUMNS:
                 v = signals[col]
-                row[f"{col}_deg" if col in _ANGLES else col] = v * _DEG if col in _ANGLES else v
-            row["gamma_deg"] = result.gamma * _DEG
+                row[f"{col}_deg" if col in _ANGLES else col] = (
+                    v * RAD_TO_DEG if col in _ANGLES else v
+                )
+            row["gamma_deg"] = result.gamma * RAD_TO_DEG
             row["residual_norm"] = result.residual_norm
             row["converged"] = bool(result.converged)
             row["warnings"] = "; ".join(result.warnings)
@@ -150,7 +152,9 @@ def _plot_sweep(path, name, rows) -> None:
 
 
 _CONDITION_OPTIONS = [
-    click.option("--speed", type=float, default=45.0, show_default=True, help="airspeed [m/s]"),
+    click.option(
+        "--speed", type=float, help="airspeed [m/s] (default: the aircraft's nominal airspeed)"
+    ),
     click.option("--altitude", type=float, default=0.0, show_default=True, help="altitude H [m]"),
     click.option(
         "--airspeed-type",
@@ -176,7 +180,14 @@ _CONDITION_OPTIONS = [
         help="bank angle [deg]: coordinated turn at "
         "this bank; with --turn-rate or --radius an uncoordinated turn",
     ),
-    click.option("--pull-up", type=float, metavar="DEG_S", help="pull-up pitch rate [deg/s]"),
+    click.option(
+        "--pitch-rate",
+        "--pull-up",
+        "pitch_rate",
+        type=float,
+        metavar="DEG_S",
+        help="pull-up pitch rate [deg/s]",
+    ),
     click.option("--roll-rate", type=float, metavar="DEG_S", help="steady roll rate [deg/s]"),
     click.option(
         "--roll-axis",
@@ -185,7 +196,9 @@ _CONDITION_OPTIONS = [
         show_default=True,
     ),
     click.option("--flaps", type=float, default=0.0, show_default=True, metavar="DEG"),
-    click.option("--rpm", type=float, default=1800.0, show_default=True, metavar="RPM"),
+    click.option(
+        "--rpm", type=float, metavar="RPM", help="engine speed (default: the aircraft's nominal)"
+    ),
     click.option("--heading", type=float, default=0.0, show_default=True, metavar="DEG"),
 ]
 
@@ -197,39 +210,14 @@ def condition_options(function):
     return function
 
 
-CONDITION_NAMES = (
-    "speed", "altitude", "airspeed_type", "gamma", "climb_rate", "pz", "turn_rate", "radius",
-    "bank", "pull_up", "roll_rate", "roll_axis", "flaps", "rpm", "heading",
-)  # fmt: skip
+CONDITION_NAMES = tuple(OPTION_FIELDS)
 
 
-def condition_from_options(
-    speed,
-    altitude,
-    airspeed_type,
-    gamma,
-    climb_rate,
-    pz,
-    turn_rate,
-    radius,
-    bank,
-    pull_up,
-    roll_rate,
-    roll_axis,
-    flaps,
-    rpm,
-    heading,
-):
-    """The TrimCondition of the command-line options (degrees converted once, here)."""
-    from ..analysis.trim import TrimCondition
+def condition_from_options(**options):
+    """The TrimCondition of the command-line options (converted as a trim request's fields)."""
+    from ..analysis.trim_request import condition_from_user
 
-    return TrimCondition(
-        speed=speed, altitude=altitude, speed_type=airspeed_type,
-        heading=math.radians(heading), flaps=math.radians(flaps), rpm=rpm,
-        gamma=_radians(gamma), climb_rate=climb_rate, pz=pz, turn_rate=_radians(turn_rate),
-        radius=radius, bank=_radians(bank), pitch_rate=_radians(pull_up) or 0.0,
-        roll_rate=_radians(roll_rate) or 0.0, roll_axis=roll_axis,
-    )  # fmt: skip
+    return condition_from_user({OPTION_FIELDS[name]: value for name, value in options.items()})
 
 
 @click.command("trim")
@@ -263,7 +251,8 @@ def condition_from_options(
 def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_options):
     """Trim the aircraft (default: the bundled Beaver) in steady flight.
 
-    Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with pz solved.
+    Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with pz solved;
+    without --speed or --rpm, the aircraft's nominal airspeed or engine speed.
     Exit status 3 when no steady condition exists (the message says why), 2 for bad
     arguments.
     """

@@ -13,22 +13,24 @@
     warnings: []
 
 State and inputs use the canonical signal names in SI units and radians; the condition is
-what the user asked for, in customary units with `_deg` / `_deg_s` names for angles and
-rates. Unset condition fields are omitted. FDC `.tri` and `.lin` files are read too (state
+what the user asked for, as a trim request (fdc_cli.analysis.trim_request: the fields of a
+scenario's initial.trim) with `_deg` / `_deg_s` names for angles and rates. Unset condition
+fields are omitted. FDC `.tri` and `.lin` files are read too (state
 and inputs only). Reading validates with pydantic and reports one problem per field.
 """
 
 from __future__ import annotations
 
 import json
-import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, ValidationError, create_model
+from pydantic import Field, ValidationError, create_model
 
-from ..errors import InputFileError, Problem
+from ..analysis.trim_request import TrimRequest, user_from_condition
+from ..errors import InputFileError, Problem, UsageError
+from ..fields import Strict
 from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
 from .documents import Document, problems_from_pydantic, read_document
 
@@ -36,60 +38,25 @@ FORMAT = "fdc-trim/1"
 SUFFIXES = (".yaml", ".yml", ".toml", ".json")
 FDC_SUFFIXES = (".tri", ".lin")
 
-# condition field (SI, rad) -> (file field, factor from SI to the file's unit)
-_CONDITION_FIELDS = {
-    "speed": ("speed", 1.0),
-    "speed_type": ("speed_type", None),
-    "altitude": ("altitude", 1.0),
-    "heading": ("heading_deg", 180.0 / math.pi),
-    "flaps": ("flaps_deg", 180.0 / math.pi),
-    "rpm": ("rpm", 1.0),
-    "gamma": ("gamma_deg", 180.0 / math.pi),
-    "climb_rate": ("climb_rate", 1.0),
-    "pz": ("pz", 1.0),
-    "turn_rate": ("turn_rate_deg_s", 180.0 / math.pi),
-    "radius": ("radius", 1.0),
-    "bank": ("bank_deg", 180.0 / math.pi),
-    "pitch_rate": ("pitch_rate_deg_s", 180.0 / math.pi),
-    "roll_rate": ("roll_rate_deg_s", 180.0 / math.pi),
-    "roll_axis": ("roll_axis", None),
-}
 
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
-class AircraftRef(_Strict):
+class AircraftRef(Strict):
     name: str = ""
     file: str | None = None
     sha256: str | None = None
 
 
-class ConditionSpec(_Strict):
+class ConditionSpec(TrimRequest):
+    """The trim request of the file (fields as in a scenario's initial.trim), with what fdc
+    said about it."""
+
     kind: str | None = None
     description: str | None = None
     method: Literal["root", "fdc"] = "root"
-    speed: float = 45.0
-    speed_type: Literal["true", "indicated", "calibrated", "equivalent"] = "true"
-    altitude: float = 0.0
-    heading_deg: float = 0.0
-    flaps_deg: float = 0.0
-    rpm: float = 1800.0
-    gamma_deg: float | None = None
-    climb_rate: float | None = None
-    pz: float | None = None
-    turn_rate_deg_s: float | None = None
-    radius: float | None = None
-    bank_deg: float | None = None
-    pitch_rate_deg_s: float = 0.0
-    roll_rate_deg_s: float = 0.0
-    roll_axis: Literal["stability", "body"] = "stability"
 
 
 def _vector_model(title: str, names: tuple[str, ...], required: bool):
     fields = {n: ((float, ...) if required else (float | None, None)) for n in names}
-    return create_model(title, __base__=_Strict, **fields)
+    return create_model(title, __base__=Strict, **fields)
 
 
 StateSpec = _vector_model("State", STATE_NAMES, True)
@@ -97,7 +64,7 @@ InputSpec = _vector_model("Inputs", INPUT_NAMES, True)
 DerivativeSpec = _vector_model("Derivatives", DERIVATIVE_NAMES, False)
 
 
-class TrimFile(_Strict):
+class TrimFile(Strict):
     """Schema of a trim file."""
 
     format: Literal["fdc-trim/1"] = FORMAT
@@ -109,7 +76,7 @@ class TrimFile(_Strict):
     derivatives: DerivativeSpec | None = None  # type: ignore[valid-type]
     residual_norm: float | None = None
     converged: bool | None = None
-    warnings: list[str] = []
+    warnings: list[str] = Field(default_factory=list)
 
 
 @dataclass
@@ -131,22 +98,15 @@ class TrimPoint:
 def condition_to_file(condition, method: str = "root") -> dict:
     """A TrimCondition as the file's `condition` table (degrees; unset fields omitted)."""
     out = {"kind": condition.kind, "description": condition.describe(), "method": method}
-    for name, (key, factor) in _CONDITION_FIELDS.items():
-        value = getattr(condition, name)
-        if value is None:
-            continue
-        out[key] = value if factor is None else float(value) * factor
-    return out
+    return out | user_from_condition(condition)
 
 
-def condition_from_file(spec: ConditionSpec) -> dict:
+def condition_from_file(spec: ConditionSpec, path: str = "") -> dict:
     """The file's condition as TrimCondition keyword arguments (SI, rad)."""
-    data = spec.model_dump()
-    kwargs = {}
-    for name, (key, factor) in _CONDITION_FIELDS.items():
-        value = data[key]
-        kwargs[name] = value if factor is None or value is None else value / factor
-    return kwargs
+    try:
+        return spec.condition().to_dict()
+    except UsageError as exc:
+        raise InputFileError([Problem(path, "condition", str(exc))]) from None
 
 
 def trim_to_dict(result, aircraft) -> dict:
@@ -194,7 +154,6 @@ def dumps_trim(data: dict, suffix: str) -> str:
 
 def write_trim(path: str | Path, result, aircraft) -> None:
     """Write a TrimResult to a trim file; the format follows the extension."""
-    from ..errors import UsageError
     from .files import write_text_atomic
 
     path = Path(path)
@@ -245,7 +204,7 @@ def read_trim(path: str | Path) -> TrimPoint:
         spec = TrimFile.model_validate(document.data)
     except ValidationError as exc:
         raise InputFileError(problems_from_pydantic(document, exc)) from None
-    condition = condition_from_file(spec.condition) if spec.condition else None
+    condition = condition_from_file(spec.condition, str(path)) if spec.condition else None
     derivatives = None
     if spec.derivatives is not None:
         values = [getattr(spec.derivatives, n) for n in DERIVATIVE_NAMES]

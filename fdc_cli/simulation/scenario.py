@@ -10,75 +10,19 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 
+from ..analysis.trim_request import TrimRequest
 from ..autopilot.schema import AutopilotSection, check_navaids
+from ..fields import NonNegative, Number, Positive, Strict, one_of
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
 from .disturbances import TurbulenceSection, WindSection
 from .pilot_inputs import InputsSection
 
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
-def _one_of(model, names: tuple[str, ...], what: str, required: bool = False):
-    given = [n for n in names if getattr(model, n) is not None]
-    if len(given) > 1:
-        raise ValueError(f"give at most one of {', '.join(names)} for {what} (got {given})")
-    if required and not given:
-        raise ValueError(f"give one of {', '.join(names)} for {what}")
-    return given[0] if given else None
-
-
-class TrimSpec(Strict):
-    """A steady flight condition, trimmed before the run (the options of `fdc trim`)."""
-
-    speed: Positive = Field(45.0, description="airspeed [m/s] of type speed_type")
-    speed_type: Literal["true", "indicated", "calibrated", "equivalent"] = Field(
-        "true", description="which airspeed `speed` is"
-    )
-    altitude: Number = Field(0.0, description="altitude H [m]")
-    heading_deg: Number = Field(0.0, description="heading psi [deg]")
-    flaps_deg: Number = Field(0.0, description="flap deflection [deg]")
-    rpm: Positive = Field(1800.0, description="engine speed n [rpm]")
-    gamma_deg: Number | None = Field(None, description="flight-path angle [deg] (pz solved)")
-    climb_rate: Number | None = Field(None, description="rate of climb [m/s] (pz solved)")
-    pz: Positive | None = Field(None, description="manifold pressure [inHg] (gamma solved)")
-    turn_rate_deg_s: Number | None = Field(None, description="coordinated turn rate [deg/s]")
-    radius: Number | None = Field(None, description="coordinated turn radius [m]")
-    bank_deg: Number | None = Field(None, description="bank angle [deg]")
-    pull_up_deg_s: Number = Field(0.0, description="pull-up pitch rate [deg/s]")
-    roll_rate_deg_s: Number = Field(0.0, description="steady roll rate [deg/s]")
-    roll_axis: Literal["stability", "body"] = Field("stability", description="roll axis")
-
-    @model_validator(mode="after")
-    def _check(self):
-        _one_of(self, ("gamma_deg", "climb_rate", "pz"), "the vertical condition")
-        _one_of(self, ("turn_rate_deg_s", "radius"), "the turn")
-        return self
-
-    def condition(self):
-        """The trim library's TrimCondition (SI, rad)."""
-        from ..analysis.trim import TrimCondition
-
-        def rad(value):
-            return None if value is None else math.radians(value)
-
-        return TrimCondition(
-            speed=self.speed, altitude=self.altitude, speed_type=self.speed_type,
-            heading=math.radians(self.heading_deg), flaps=math.radians(self.flaps_deg),
-            rpm=self.rpm, gamma=rad(self.gamma_deg), climb_rate=self.climb_rate, pz=self.pz,
-            turn_rate=rad(self.turn_rate_deg_s), radius=self.radius, bank=rad(self.bank_deg),
-            pitch_rate=math.radians(self.pull_up_deg_s),
-            roll_rate=math.radians(self.roll_rate_deg_s), roll_axis=self.roll_axis,
-        )  # fmt: skip
+#: the inline trim of a scenario (`initial.trim`) is a trim request as `fdc trim` takes it
+TrimSpec = TrimRequest
 
 
 class InitialSection(Strict):
@@ -93,17 +37,17 @@ class InitialSection(Strict):
     state: dict[str, Number] | None = Field(
         None,
         description="explicit state by canonical name (SI, rad); missing names are 0, "
-        "V defaults to 45 m/s",
+        "V defaults to the aircraft's nominal airspeed (Beaver: 45 m/s)",
     )
     inputs: dict[str, Number] | None = Field(
         None,
         description="explicit inputs by canonical name (rad, rpm, inHg) with state; "
-        "defaults n = 1800, pz = 20, others 0",
+        "defaults: the aircraft's nominal inputs (Beaver: n = 1800, pz = 20, others 0)",
     )
 
     @model_validator(mode="after")
     def _check(self):
-        kind = _one_of(self, ("trim", "trim_file", "state"), "the initial condition")
+        kind = one_of(self, ("trim", "trim_file", "state"), "the initial condition")
         if self.inputs is not None and kind != "state":
             raise ValueError("inputs go with an explicit state")
         for names, given, what in (
@@ -113,7 +57,7 @@ class InitialSection(Strict):
             unknown = sorted(set(given or {}) - set(names))
             if unknown:
                 raise ValueError(f"unknown {what} names {unknown} (allowed: {', '.join(names)})")
-        if self.state is not None and self.state.get("V", 45.0) <= 0:
+        if (self.state or {}).get("V", math.inf) <= 0:  # unset: the nominal airspeed, > 0
             raise ValueError("the initial airspeed V must be positive")
         return self
 
@@ -221,7 +165,7 @@ class Distribution(Strict):
 
     @model_validator(mode="after")
     def _check(self):
-        _one_of(self, ("values", "normal", "uniform"), f"the variation of {self.path}", True)
+        one_of(self, ("values", "normal", "uniform"), f"the variation of {self.path}", True)
         if self.uniform and self.uniform[0] > self.uniform[1]:
             raise ValueError("uniform: low must not exceed high")
         return self
@@ -252,7 +196,8 @@ class Scenario(Strict):
     )
     initial: InitialSection = Field(
         default_factory=lambda: InitialSection(trim=TrimSpec()),
-        description="initial condition (default: level trim at 45 m/s, H = 0)",
+        description="initial condition (default: level trim at the aircraft's nominal "
+        "airspeed, H = 0)",
     )
     time: TimeSection
     integrator: IntegratorSection = Field(default_factory=IntegratorSection)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -183,3 +184,14 @@ def test_linearize_trim_options_errors(capsys, tmp_path):
     assert code == 2 and "not both" in err
     code, _, err = run(capsys, "linearize", "--speed", "15")
     assert code == 3 and "valid range" in err
+
+
+def test_cli_pull_up_and_pitch_rate_are_one_option(capsys):
+    results = []
+    for option in ("--pull-up", "--pitch-rate"):
+        code, out, err = run(capsys, "trim", option, 2, "--altitude", 1000, "--json")
+        assert code == 0, err
+        results.append(json.loads(out))
+    assert results[0]["state"] == results[1]["state"]
+    # a steady pull-up at θ̇ with wings level: q = θ̇ (06 §6.1)
+    assert results[0]["state"]["q"] == pytest.approx(math.radians(2.0), rel=1e-12)

@@ -25,7 +25,7 @@ def test_write_read_round_trip(beaver, tmp_path, suffix):
     assert point.x == pytest.approx(list(result.x), abs=0)
     assert point.u == pytest.approx(list(result.u), abs=0)
     assert point.aircraft_sha256 == beaver.file_sha256
-    assert TrimCondition(**point.condition) == condition
+    assert TrimCondition(**point.condition) == condition.resolved(beaver.nominal)
     if suffix == ".yaml":
         assert "turn_rate_deg_s: 3.0" in path.read_text()
 

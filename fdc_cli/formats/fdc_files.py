@@ -16,15 +16,7 @@ import numpy as np
 
 from ..errors import InputFileError, Problem
 from ..model.propulsion import BEAVER_ENGINE
-from .aircraft_file import AircraftFile, format_product
-
-#: Assumed control limits of the Beaver (spec 01 §1.4; not in FDC's file, not from LR-556).
-BEAVER_LIMITS = {
-    "deltae_deg": (-25.0, 20.0), "deltaa_deg": (-20.0, 20.0), "deltar_deg": (-25.0, 25.0),
-    "deltaf_deg": (0.0, 40.0), "n_rpm": (1500.0, 2300.0), "pz_inHg": (10.0, 36.5),
-}  # fmt: skip
-#: The Beaver's nominal operating point (as in aircraft/beaver.yaml; not in FDC's file).
-BEAVER_NOMINAL = {"airspeed": 45.0, "inputs": {"n": 1800.0, "pz": 20.0}}
+from .aircraft_file import AircraftFile, format_product, read_aircraft_file
 
 #: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
 AM_REGRESSOR = (
@@ -100,8 +92,9 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             "description": "Imported from an FDC 1.3 aircraft.dat (matrices AM, EM, GM1).",
             "provenance": {
                 "source": f"FDC aircraft model file {Path(path).name}",
-                "notes": "Engine power constants are the Beaver's (FDC FMPROP); control limits, "
-                "envelope and nominal operating point are fdc's Beaver defaults.",
+                "notes": "Engine power constants are the Beaver's (FDC FMPROP); the envelope "
+                "is fdc's default; control limits and nominal operating point are those of "
+                "fdc's bundled Beaver.",
             },
             "geometry": {"chord": cbar, "span": b, "wing_area": S},
             "mass_properties": {
@@ -116,10 +109,15 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
             "aerodynamics": aero,
             "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
             "envelope": {},  # fdc's defaults: the Beaver's envelope
-            "limits": BEAVER_LIMITS,
-            "nominal": BEAVER_NOMINAL,
+            **_beaver_limits_and_nominal(),
         }
     )
+
+
+def _beaver_limits_and_nominal() -> dict:
+    """The control limits and nominal point of the bundled Beaver (neither is in FDC's file)."""
+    beaver, _ = read_aircraft_file("beaver")
+    return {"limits": beaver.limits.model_dump(), "nominal": beaver.nominal.model_dump()}
 
 
 @dataclass(frozen=True)

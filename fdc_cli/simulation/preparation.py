@@ -83,9 +83,10 @@ def initial_condition(scenario: Scenario, resources: Resources) -> tuple:
     if initial.trim_file is not None:
         point = resources.trim_point(initial.trim_file)
         return point.x.copy(), point.u.copy(), point.info, list(point.warnings)
+    nominal = resources.aircraft.nominal  # what the state and inputs leave out
     x = np.zeros(len(STATE_NAMES))
-    x[0] = 45.0
-    u = np.array([0.0, 0.0, 0.0, 0.0, 1800.0, 20.0])
+    x[0] = nominal.airspeed
+    u = nominal.input_vector()
     for name, value in (initial.state or {}).items():
         x[STATE_NAMES.index(name)] = value
     for name, value in (initial.inputs or {}).items():

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..layout import Layout
 from ..model._jit import kernel
+from ..units import FT
 
 CONSTANT, BOUNDARY_LAYER, LOGARITHMIC, POWER_LAW, GUST = 0, 1, 2, 3, 4
 #: a component row: type, parameters (by type, below), switch-on time, ramp time
@@ -52,7 +53,6 @@ for _params in (CONSTANT_ROW, BOUNDARY_LAYER_ROW, LOGARITHMIC_ROW, POWER_LAW_ROW
 EARTH = Layout(("wind", 3), ("rate", 3), ("body_gust", 3), ("body_gust_rate", 3))
 E_WIND, E_RATE, E_BODY, E_BODY_RATE = (EARTH.offset(n) for n in EARTH.names)
 EARTH_SIZE = EARTH.size
-FT = 0.3048
 BL_TOP = 300.0  # FDC's boundary-layer profile is constant above 300 m
 
 

@@ -271,7 +271,10 @@ def prepare_members(scenario: Scenario, aircraft, base_dir: Path, source: str = 
         x0, u0, trim_info, warnings = trims[key]
         inputs_key = member_scenario.inputs.model_dump_json()
         if inputs_key not in encoded:
-            encoded[inputs_key] = encode_inputs(member_scenario.inputs, base_dir, source)
+            from ..formats.input_tables import read_input_tables
+
+            tables = read_input_tables(member_scenario.inputs, base_dir, source)
+            encoded[inputs_key] = encode_inputs(member_scenario.inputs, tables)
         inputs = encoded[inputs_key]
         wind, gusts = encode_wind(member_scenario.wind)
         rows = encode_turbulence(member_scenario.turbulence, float(x0[11]))

@@ -10,11 +10,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
-from fdc_cli.errors import InputFileError
+from fdc_cli.errors import UsageError
 from fdc_cli.simulation.pilot_inputs import (
     CHANNELS,
     COL_AMPLITUDE,
     COL_START,
+    N_COLUMNS,
     PIECE_TYPES,
     EncodedInputs,
     InputsSection,
@@ -22,15 +23,14 @@ from fdc_cli.simulation.pilot_inputs import (
     evaluate_inputs,
     inputs_at,
     pilot_inputs,
-    read_table_csv,
     validate_channel_inputs,
 )
 
 DEG = math.pi / 180
 
 
-def encode(tmp_path=None, **channels) -> EncodedInputs:
-    return encode_inputs(InputsSection.model_validate(channels), tmp_path or ".")
+def encode(**channels) -> EncodedInputs:
+    return encode_inputs(InputsSection.model_validate(channels))
 
 
 def values_at(encoded: EncodedInputs, times, channel="deltae") -> np.ndarray:
@@ -159,11 +159,11 @@ def test_pieces_add_up_per_channel():
     du = np.zeros(6)
     pilot_inputs(2.0, e.pieces, e.table_time, e.table_value, du)
     np.testing.assert_allclose(du, [3, 0, 0, 0, 0, 5])
-    assert encode().pieces.shape == (0, 8)
+    assert encode().pieces.shape == (0, N_COLUMNS)
     np.testing.assert_array_equal(evaluate_inputs(encode(), [0.0, 1.0]), np.zeros((2, 6)))
 
 
-def test_kernel_equals_numpy_for_every_type(tmp_path):
+def test_kernel_equals_numpy_for_every_type():
     pieces = {
         "deltae": [
             {"type": "step", "start": 0.3, "amplitude": 0.1},
@@ -204,7 +204,7 @@ def test_kernel_equals_numpy_for_every_type(tmp_path):
             {"type": "table", "time": [0.5, 2, 7], "value": [1, -2, 0]},
         ],
     }
-    e = encode(tmp_path, **pieces)
+    e = encode(**pieces)
     times = np.linspace(-1.0, 12.0, 1301)
     kernel = np.array([inputs_at(e, t) for t in times])
     np.testing.assert_allclose(evaluate_inputs(e, times), kernel, rtol=0, atol=1e-12)
@@ -301,50 +301,28 @@ def test_non_monotonic_table_rejected():
     assert "time must be strictly increasing: entry 2 (1) is not after entry 1 (2)" in message
 
 
-# --- CSV tables --------------------------------------------------------------------------------
+# --- tables read from files --------------------------------------------------------------------
 
 
-def test_csv_table_with_header_relative_to_base_dir(tmp_path):
-    (tmp_path / "tables").mkdir()
-    (tmp_path / "tables" / "de.csv").write_text("# elevator\ntime,value\n0,0\n1, 2\n\n3,2\n")
-    e = encode(
-        tmp_path, deltae=[{"type": "table", "file": "tables/de.csv", "file_value_deg": True}]
+def test_table_file_arrays_by_file_name_and_degrees():
+    section = InputsSection.model_validate(
+        {
+            "deltae": [{"type": "table", "file": "de.csv", "file_value_deg": True}],
+            "pz": [{"type": "table", "file": "de.csv", "interpolation": "hold"}],
+        }
     )
-    np.testing.assert_allclose(e.table_time, [0, 1, 3])
+    e = encode_inputs(section, {"de.csv": (np.array([0.0, 1.0, 3.0]), np.array([0.0, 2.0, 2.0]))})
+    np.testing.assert_allclose(e.table_time, [0, 1, 3, 0, 1, 3])
     np.testing.assert_allclose(values_at(e, [0.5, 2.0, 5.0]), [DEG, 2 * DEG, 2 * DEG])
-    times, values = read_table_csv(tmp_path / "tables" / "de.csv")
-    np.testing.assert_allclose(times, [0, 1, 3])
-    np.testing.assert_allclose(values, [0, 2, 2])
+    np.testing.assert_allclose(values_at(e, [0.5, 2.0, 5.0], "pz"), [0.0, 2.0, 2.0])
 
 
-def test_csv_table_missing_file_is_named(tmp_path):
+def test_table_file_not_read_is_a_usage_error():
     section = InputsSection.model_validate({"pz": [{"type": "table", "file": "nope.csv"}]})
-    with pytest.raises(InputFileError) as info:
-        encode_inputs(section, tmp_path, source="scenario.yaml")
-    [problem] = info.value.problems
-    assert problem.file == "scenario.yaml"
-    assert problem.field == "inputs.pz.0.file"
-    assert str(tmp_path / "nope.csv") in problem.message
-
-
-@pytest.mark.parametrize(
-    "text, line, message",
-    [
-        ("time,value\n0,1\n1,2\n1,3\n", 4, "strictly increasing"),
-        ("0,1\n1,2,3\n", 2, "expected 2 columns"),
-        ("0,1\n1,abc\n", 2, "not a number"),
-        ("time,value\n", None, "no data rows"),
-    ],
-)
-def test_csv_table_problems_name_file_and_line(tmp_path, text, line, message):
-    path = tmp_path / "t.csv"
-    path.write_text(text)
-    with pytest.raises(InputFileError) as info:
-        encode(tmp_path, deltae=[{"type": "table", "file": "t.csv"}])
-    [problem] = info.value.problems
-    assert problem.file == str(path)
-    assert problem.line == line
-    assert message in problem.message
+    with pytest.raises(UsageError, match=r"inputs\.pz\[0\]\.file: the table file 'nope.csv'"):
+        encode_inputs(section)
+    with pytest.raises(UsageError, match=r"tables read: 'other\.csv'"):
+        encode_inputs(section, {"other.csv": (np.zeros(1), np.zeros(1))})
 
 
 # --- ensembles ----------------------------------------------------------------------------------
@@ -363,7 +341,7 @@ def test_locate_and_member_variation():
     with pytest.raises(KeyError, match=r"inputs.deltaa\[0\]"):
         e.row_of("deltaa", 0)
     members = e.for_members(3)
-    assert members.shape == (3, 2, 8)
+    assert members.shape == (3, 2, N_COLUMNS)
     members[:, row, column] = np.array([1.0, 2.0, 4.0]) * factor
     du = np.zeros(6)
     pilot_inputs(1.5, members[2], e.table_time, e.table_value, du)

@@ -14,6 +14,8 @@ the parameters of its type, named in `PARAMETERS`:
     chirp              A                length                 f0_hz, f1_hz, logarithmic (0/1)
     rate_limited_step  A (final value)  -                      rate [SI unit/s]
     table              scale (1.0)      -                      offset, length, hold (0/1)
+    sine_sweep         A                length T               f_min_hz, f_max_hz, fade_in [s],
+                                                               fade_out [s]
 
 Table points live in the flat arrays `table_time`, `table_value`; a table row holds the offset
 and length of its points. A table's start column (0.0) shifts it in time and its amplitude
@@ -50,6 +52,7 @@ from .schema import (
     RampInput,
     RateLimitedStepInput,
     SineInput,
+    SineSweepInput,
     TableInput,
 )
 
@@ -64,6 +67,7 @@ PARAMETERS = {
     "chirp": ("f0_hz", "f1_hz", "logarithmic"),
     "rate_limited_step": ("rate",),
     "table": ("offset", "length", "hold"),
+    "sine_sweep": ("f_min_hz", "f_max_hz", "fade_in", "fade_out"),
 }
 _COMMON = ("channel", "type", "start", "amplitude", "duration")
 #: one piece row: the columns of every type, then room for the parameters of the widest type
@@ -210,7 +214,7 @@ def encode_inputs(section: InputsSection, tables: Tables | None = None) -> Encod
 def _named_values(piece) -> dict[str, float]:
     """SI value of each named column of a piece other than a table."""
     named = {"start": piece.start, "amplitude": piece.amplitude_si}
-    if isinstance(piece, (BlockInput, RampInput, ChirpInput)):
+    if isinstance(piece, (BlockInput, RampInput, ChirpInput, SineSweepInput)):
         named["duration"] = piece.duration
     elif isinstance(piece, DoubletInput):
         named["duration"] = piece.half_duration
@@ -225,6 +229,9 @@ def _named_values(piece) -> dict[str, float]:
     if isinstance(piece, ChirpInput):
         named["f0_hz"], named["f1_hz"] = piece.f0_hz, piece.f1_hz
         named["logarithmic"] = 1.0 if piece.sweep == "logarithmic" else 0.0
+    elif isinstance(piece, SineSweepInput):
+        named["f_min_hz"], named["f_max_hz"] = piece.f_min_hz, piece.f_max_hz
+        named["fade_in"], named["fade_out"] = piece.fade_in, piece.fade_out
     return named
 
 

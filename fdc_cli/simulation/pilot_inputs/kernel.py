@@ -33,6 +33,7 @@ SINE = KIND_CODES["sine"]
 CHIRP = KIND_CODES["chirp"]
 RATE_LIMITED_STEP = KIND_CODES["rate_limited_step"]
 TABLE = KIND_CODES["table"]
+SINE_SWEEP = KIND_CODES["sine_sweep"]
 
 SINE_FREQUENCY = PARAMETER_COLUMNS["sine"].offset("frequency_hz")
 SINE_PHASE = PARAMETER_COLUMNS["sine"].offset("phase")
@@ -43,6 +44,15 @@ RATE = PARAMETER_COLUMNS["rate_limited_step"].offset("rate")
 TABLE_OFFSET = PARAMETER_COLUMNS["table"].offset("offset")
 TABLE_LENGTH = PARAMETER_COLUMNS["table"].offset("length")
 TABLE_HOLD = PARAMETER_COLUMNS["table"].offset("hold")
+SWEEP_F_MIN = PARAMETER_COLUMNS["sine_sweep"].offset("f_min_hz")
+SWEEP_F_MAX = PARAMETER_COLUMNS["sine_sweep"].offset("f_max_hz")
+SWEEP_FADE_IN = PARAMETER_COLUMNS["sine_sweep"].offset("fade_in")
+SWEEP_FADE_OUT = PARAMETER_COLUMNS["sine_sweep"].offset("fade_out")
+
+# The exponential sweep's constants (Tischler & Remple, Aircraft and Rotorcraft System
+# Identification, 2nd ed. 2012, ch. 5): K = C2 (exp(C1 t/T) - 1).
+SWEEP_C1 = 4.0
+SWEEP_C2 = 0.0187
 
 
 @kernel
@@ -118,6 +128,15 @@ def piece_value(t, pieces, i, table_time, table_value):
     if kind == RATE_LIMITED_STEP:
         reached = pieces[i, RATE] * tau
         return A if reached >= abs(A) else math.copysign(reached, A)
+    if kind == SINE_SWEEP:
+        if tau >= d:
+            return 0.0
+        taper = _sweep_taper(tau, d, pieces[i, SWEEP_FADE_IN], pieces[i, SWEEP_FADE_OUT])
+        return (
+            A
+            * taper
+            * math.sin(sweep_phase(tau, d, pieces[i, SWEEP_F_MIN], pieces[i, SWEEP_F_MAX]))
+        )
     return 0.0
 
 
@@ -130,6 +149,26 @@ def _chirp_phase(tau, d, f0, f1, logarithmic):
     if abs(k - 1.0) < 1e-12:
         return 2.0 * math.pi * f0 * tau
     return 2.0 * math.pi * f0 * d * (k ** (tau / d) - 1.0) / math.log(k)
+
+
+@kernel
+def sweep_phase(tau, d, f_min, f_max):
+    """Phase [rad] of the exponential sweep over d [s] from f_min to f_max [Hz], at tau [s]:
+    the integral from 0 of ω = ω_min + C2 (exp(C1 τ/d) - 1)(ω_max - ω_min)."""
+    growth = d / SWEEP_C1 * math.expm1(SWEEP_C1 * tau / d) - tau  # ∫ (exp(C1 τ/d) - 1) dτ
+    return 2.0 * math.pi * (f_min * tau + SWEEP_C2 * (f_max - f_min) * growth)
+
+
+@kernel
+def _sweep_taper(tau, d, fade_in, fade_out):
+    """Amplitude factor of the sweep at tau [s]: linear from 0 over fade_in [s], linear to 0
+    over the last fade_out [s], 1 between."""
+    taper = 1.0
+    if fade_in > 0.0 and tau < fade_in:
+        taper = tau / fade_in
+    if fade_out > 0.0 and d - tau < fade_out:
+        taper = min(taper, (d - tau) / fade_out)
+    return taper
 
 
 @inline_kernel

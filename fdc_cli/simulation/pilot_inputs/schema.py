@@ -200,6 +200,42 @@ def _increasing_problem(times) -> str | None:
     return None
 
 
+class SineSweepInput(_WithAmplitude):
+    """An exponential frequency sweep for frequency-response flight tests (Tischler & Remple,
+    Aircraft and Rotorcraft System Identification, 2nd ed. 2012, ch. 5), zero outside
+    [start, start + duration]: A g(τ) sin θ(τ), τ = t - start, T = duration, with the
+    frequency ω(τ) = ω_min + K (ω_max - ω_min), K = C2 (exp(C1 τ/T) - 1), C1 = 4.0,
+    C2 = 0.0187, θ = ∫ ω dτ from 0, and g a linear taper from 0 to 1 over `fade_in` and from 1
+    to 0 over `fade_out` (1 without fades). Unlike a logarithmic `chirp` (f0 (f1/f0)^(τ/T)),
+    the frequency rises by an exponentially growing fraction of the range, so the sweep spends
+    most of its time at low frequency; it ends at ω_min + C2 (e^4 - 1)(ω_max - ω_min), 0.23 %
+    of the range above ω_max."""
+
+    type: Literal["sine_sweep"] = Field(description="piece type")
+    duration: Positive = Field(description="length T of the sweep [s]")
+    f_min_hz: Positive = Field(description="frequency at the start of the sweep [Hz]")
+    f_max_hz: Positive = Field(description="frequency at the end of the sweep [Hz]")
+    fade_in: NonNegative = Field(
+        0.0, description="time over which the amplitude rises linearly from 0 [s]"
+    )
+    fade_out: NonNegative = Field(
+        0.0, description="time over which the amplitude falls linearly to 0 at the end [s]"
+    )
+
+    @model_validator(mode="after")
+    def _check_sweep(self):
+        if not self.f_max_hz > self.f_min_hz:
+            raise ValueError(
+                f"f_max_hz ({self.f_max_hz:g}) must be greater than f_min_hz ({self.f_min_hz:g})"
+            )
+        if self.fade_in + self.fade_out > self.duration:
+            raise ValueError(
+                f"fade_in + fade_out ({self.fade_in:g} s + {self.fade_out:g} s) must fit within "
+                f"the duration ({self.duration:g} s)"
+            )
+        return self
+
+
 #: every piece model; a piece type's number in the compiled rows is its place here
 PIECE_MODELS = (
     StepInput,
@@ -211,6 +247,7 @@ PIECE_MODELS = (
     ChirpInput,
     RateLimitedStepInput,
     TableInput,
+    SineSweepInput,
 )
 
 

@@ -23,7 +23,14 @@ from .kernel import (
     SINE,
     SINE_FREQUENCY,
     SINE_PHASE,
+    SINE_SWEEP,
     STEP,
+    SWEEP_C1,
+    SWEEP_C2,
+    SWEEP_F_MAX,
+    SWEEP_F_MIN,
+    SWEEP_FADE_IN,
+    SWEEP_FADE_OUT,
     TABLE,
     TABLE_HOLD,
     TABLE_LENGTH,
@@ -69,6 +76,14 @@ def _piece_values(row: np.ndarray, times: np.ndarray, encoded: EncodedInputs) ->
     if kind == RATE_LIMITED_STEP:
         reached = np.maximum(row[RATE] * tau, 0.0)
         return np.where(reached >= abs(A), A, np.copysign(reached, A))
+    if kind == SINE_SWEEP:
+        s = np.clip(tau, 0.0, d)
+        values = (
+            A
+            * _sweep_tapers(row, s)
+            * np.sin(sweep_phases(s, d, row[SWEEP_F_MIN], row[SWEEP_F_MAX]))
+        )
+        return np.where(on & (tau < d), values, 0.0)
     raise ValueError(f"unknown piece type code {kind}")
 
 
@@ -90,3 +105,16 @@ def _chirp_phases(row: np.ndarray, s: np.ndarray) -> np.ndarray:
         return 2.0 * np.pi * f0 * s
     k = f1 / f0
     return 2.0 * np.pi * f0 * d * (k ** (s / d) - 1.0) / np.log(k)
+
+
+def sweep_phases(s: np.ndarray, d: float, f_min: float, f_max: float) -> np.ndarray:
+    """Phase [rad] of the exponential sweep (kernel.sweep_phase) at s [s] after its start."""
+    growth = d / SWEEP_C1 * np.expm1(SWEEP_C1 * s / d) - s
+    return 2.0 * np.pi * (f_min * s + SWEEP_C2 * (f_max - f_min) * growth)
+
+
+def _sweep_tapers(row: np.ndarray, s: np.ndarray) -> np.ndarray:
+    d, fade_in, fade_out = row[COL_DURATION], row[SWEEP_FADE_IN], row[SWEEP_FADE_OUT]
+    rise = np.clip(s / fade_in, 0.0, 1.0) if fade_in > 0.0 else np.ones_like(s)
+    fall = np.clip((d - s) / fade_out, 0.0, 1.0) if fade_out > 0.0 else np.ones_like(s)
+    return np.minimum(rise, fall)

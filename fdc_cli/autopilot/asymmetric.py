@@ -32,10 +32,14 @@ from __future__ import annotations
 import math
 
 from ..model._jit import kernel
+from ..units import DEG
 from .layout import (
     D_WINGS_LEVEL,
-    D_YMOD_A,
-    DEG,
+    D_YA_HH,
+    D_YA_LOC,
+    D_YA_NAV,
+    D_YA_ON,
+    D_YA_OUTER,
     F_I_PHI,
     F_LOC_DIFF,
     F_NAV_LAG,
@@ -101,9 +105,9 @@ def vor_deviation(course, qdr, scale, cdi, mode):
 def asymmetric_law(t, prm, disc, z, g, f, fdot, w):
     """Aileron and rudder commands [rad ≙ V] (before delay and limiter), returned as a pair;
     filter derivatives into fdot[F_I_PHI, F_NAV_LAG, F_NAV_WO, F_LOC_DIFF]; signals into w."""
-    on = disc[D_YMOD_A]
-    outer = disc[D_YMOD_A + 1]
-    f_hh, f_nav, f_loc = disc[D_YMOD_A + 2], disc[D_YMOD_A + 3], disc[D_YMOD_A + 4]
+    on = disc[D_YA_ON]
+    outer = disc[D_YA_OUTER]
+    f_hh, f_nav, f_loc = disc[D_YA_HH], disc[D_YA_NAV], disc[D_YA_LOC]
     Kpsi = g[G_KPSI]
     dpsi = z[Z_DPSI]
     psi0 = prm[P_Z0 + M_PSI]

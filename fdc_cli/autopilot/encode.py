@@ -35,6 +35,7 @@ from ..navigation.layout import (
     VOR_NOISE,
     VOR_SCALE,
 )
+from ..units import DEG
 from . import actuators, delay
 from .asymmetric import vor_deviation
 from .kernels import SIGNALS
@@ -56,7 +57,14 @@ from .layout import (
     D_T_GS,
     D_T_LOC,
     D_T_NAV,
-    DEG,
+    E_ASYM,
+    E_INDEX_A,
+    E_INDEX_B,
+    E_NOT_BEFORE,
+    E_SOURCE,
+    E_SYM,
+    E_THRESHOLD,
+    E_TRIGGER,
     EV_ABOVE,
     EV_BELOW,
     EV_CAPTURED,
@@ -66,9 +74,17 @@ from .layout import (
     F_LOC_DIFF,
     F_NAV_LAG,
     F_NAV_WO,
+    FILTERS,
     FLAG_NAMES,
+    M_H,
+    M_HDOT,
+    M_PHI,
+    M_PSI,
+    M_THETA,
+    M_V,
     MA_MAX,
     MEAS_NAMES,
+    N_DELAY_BLOCKS,
     N_DISCRETE,
     N_FILTERS,
     N_HEADER,
@@ -133,6 +149,7 @@ from .layout import (
     SYM_MODES,
     SYM_OFF,
     UNCHANGED,
+    VOLT,
 )
 from .modes import engage
 from .schema import REFERENCE_FIELDS, AutopilotSection, check_navaids
@@ -188,17 +205,18 @@ def _nominal_nav(navaids, x0) -> np.ndarray:
 
 
 def _event_row(event, navaids) -> np.ndarray:
+    """The EVENT row of a scenario event (trigger, source, threshold, modes to engage)."""
     row = np.zeros(EVENT_WIDTH)
     if event.at is not None:
-        row[0], row[4] = EV_TIME, event.at
+        row[E_TRIGGER], row[E_THRESHOLD] = EV_TIME, event.at
     else:
         c = event.when
-        row[5] = c.not_before
+        row[E_NOT_BEFORE] = c.not_before
         if c.captured is not None:
-            row[0], row[2] = EV_CAPTURED, FLAG_NAMES[c.captured]
+            row[E_TRIGGER], row[E_INDEX_A] = EV_CAPTURED, FLAG_NAMES[c.captured]
         else:
-            row[0] = EV_BELOW if c.below is not None else EV_ABOVE
-            row[4] = c.below if c.below is not None else c.above
+            row[E_TRIGGER] = EV_BELOW if c.below is not None else EV_ABOVE
+            row[E_THRESHOLD] = c.below if c.below is not None else c.above
             if "." in c.signal:
                 aid, name = c.signal.split(".", 1)
                 k = navaids.names.index(aid)
@@ -208,17 +226,198 @@ def _event_row(event, navaids) -> np.ndarray:
                         f"event condition on {c.signal!r}: {aid} has no signal {name!r} "
                         f"(allowed: {', '.join(names)})"
                     )
-                row[1], row[2], row[3] = SRC_NAV, k, names.index(name)
+                row[E_SOURCE], row[E_INDEX_A], row[E_INDEX_B] = SRC_NAV, k, names.index(name)
             else:
-                row[1], row[2] = SRC_MEAS, MEAS_NAMES.index(c.signal)
+                row[E_SOURCE], row[E_INDEX_A] = SRC_MEAS, MEAS_NAMES.index(c.signal)
     sym = next((SYM_MODES[m] for m in event.engage if m in SYM_MODES), UNCHANGED)
     asym = next((ASYM_MODES[m] for m in event.engage if m in ASYM_MODES), UNCHANGED)
     if "symmetric" in event.disengage:
         sym = SYM_OFF
     if "asymmetric" in event.disengage:
         asym = ASYM_OFF
-    row[6], row[7] = sym, asym
+    row[E_SYM], row[E_ASYM] = sym, asym
     return row
+
+
+def _encode_hardware(head: np.ndarray, section: AutopilotSection) -> None:
+    """Header: the FCC (continuous or discrete, delay), the limiters and the sensor models."""
+    head[P_FCC] = 1.0 if section.fcc.type == "discrete" else 0.0
+    head[P_TS] = 1.0 / section.fcc.sample_rate
+    head[P_TDELAY] = section.fcc.delay
+    head[P_LIMIT] = section.limit_volts * VOLT
+    s = section.sensors
+    head[P_SENSORS] = 1.0 if s.delays else 0.0
+    head[P_ALT_MODE] = ALTITUDE_MODES[s.altitude]
+    head[P_QUANT], head[P_MA_N], head[P_MA_TS] = QUANTUM, MA_SAMPLES, MA_TS
+
+
+def _encode_radio(head: np.ndarray, chosen: dict[str, str], navaids) -> None:
+    """Header: the rows and geometry of the ILS and the VOR the radio modes read (defaults
+    without them: a 3° glideslope, antennas 300 m and 2200 m beyond the threshold)."""
+    head[P_ILS_ROW] = head[P_VOR_ROW] = -1.0
+    head[P_SIN_GS] = math.sin(3.0 * DEG)
+    head[P_XGS], head[P_XLOC] = 300.0, 2200.0
+    head[P_VOR_SCALE], head[P_VOR_CDI] = 1.0, 10.0 * DEG
+    if "ils" in chosen:
+        k = navaids.names.index(chosen["ils"])
+        p = navaids.params[k]
+        head[P_ILS_ROW] = k
+        head[P_HRW] = p[ILS_H]
+        head[P_SIN_GS] = math.sin(abs(p[ILS_GAMMA]))
+        head[P_XGS], head[P_XLOC] = p[ILS_XGS], p[ILS_XLOC]
+    elif navaids is not None and "ils" in navaids.kinds:
+        head[P_ILS_ROW] = navaids.kinds.index("ils")
+    if "vor" in chosen:
+        k = navaids.names.index(chosen["vor"])
+        p = navaids.params[k]
+        head[P_VOR_ROW] = k
+        head[P_VOR_SCALE], head[P_VOR_CDI] = p[VOR_SCALE], p[VOR_CDI]
+        head[P_VOR_MODE], head[P_VOR_COURSE] = p[VOR_MODE], p[VOR_COURSE]
+
+
+def _encode_mode_logic(head: np.ndarray, section: AutopilotSection) -> None:
+    """Header: the modes at t = 0, the go-around and the capture thresholds (07 §7.7)."""
+    head[P_GA_THETA] = section.go_around_pitch_deg * DEG
+    head[P_GA_LATERAL] = 0.0 if section.go_around_lateral == "wings_level" else 1.0
+    head[P_ALS_TAU], head[P_ALS_BAND] = section.als_capture_time, section.als_capture_band
+    head[P_ALS_TARGET] = 1.0 if section.references.altitude is not None else 0.0
+    head[P_GS_THRESHOLD], head[P_LOC_THRESHOLD] = 0.005, 1e-4
+    head[P_LOC_HORIZON], head[P_NAV_THRESHOLD] = 10.0, 1e-4
+    head[P_SYM0] = next((SYM_MODES[m] for m in section.modes if m in SYM_MODES), SYM_OFF)
+    head[P_ASYM0] = next((ASYM_MODES[m] for m in section.modes if m in ASYM_MODES), ASYM_OFF)
+
+
+def _encode_trim(head: np.ndarray, aircraft, x0: np.ndarray, hdot0: float) -> None:
+    """Header: the aircraft's c̄ and b, g0, and the trim values z0 = [x0; Ḣ0]."""
+    cbar = aircraft.cbar if aircraft is not None else BEAVER_CHORD
+    span = aircraft.span if aircraft is not None else BEAVER_SPAN
+    head[P_CB], head[P_B], head[P_G0] = cbar, span, G0
+    head[P_Z0 : P_Z0 + 12] = x0
+    head[P_Z0 + M_HDOT] = hdot0
+
+
+def _encode_references(head: np.ndarray, section: AutopilotSection) -> list[tuple]:
+    """Header: which channels are used and fixed (absolute values); returns the PIECE rows of
+    their steps and ramps. The selected course defaults to the VOR's (header P_VOR_COURSE)."""
+    pieces = []
+    for name, ref in section.references.items():
+        channel_name, _, factor = REFERENCE_FIELDS[name]
+        c = CHANNEL_OF[channel_name]
+        head[P_REF_USED + c] = 1.0
+        if ref.value is not None:
+            head[P_REF_FIXED + c] = 1.0
+            head[P_REF_VALUE + c] = ref.value * factor
+        pieces += [(c, PIECE_STEP, st.at, 0.0, st.size * factor) for st in ref.steps]
+        pieces += [(c, PIECE_RAMP, r.at, r.duration, r.rate * factor) for r in ref.ramps]
+    if section.references.course_deg is None or section.references.course_deg.value is None:
+        head[P_REF_FIXED + R_COURSE] = 1.0
+        head[P_REF_VALUE + R_COURSE] = head[P_VOR_COURSE]
+    head[P_N_PIECES] = len(pieces)
+    return pieces
+
+
+def _delay_orders(section: AutopilotSection) -> tuple[int, int]:
+    """Padé orders of the sensor delays and of the computational delay (0: none)."""
+    n_sens = section.sensors.pade_order if section.sensors.delays else 0
+    n_cmd = 0 if section.fcc.type == "discrete" else section.fcc.pade_order
+    return n_sens, n_cmd
+
+
+def _encode_delays(section: AutopilotSection) -> list[np.ndarray]:
+    """The DELAYS blocks: V, H, Ḣ sensor delays, then the elevator, aileron, rudder commands."""
+    n_sens, n_cmd = _delay_orders(section)
+    blocks = [delay.encode_delay(T, n_sens) for T in SENSOR_DELAYS]
+    blocks += [delay.encode_delay(section.fcc.delay, n_cmd) for _ in range(3)]
+    assert len(blocks) == N_DELAY_BLOCKS
+    return blocks
+
+
+def _encode_actuators(section: AutopilotSection, speed: float) -> tuple[int, list[np.ndarray]]:
+    """The actuator-and-cable set (nearest the trim speed [m/s] for `auto`) and its blocks."""
+    act_set = actuators.nearest_set(speed) if section.actuators == "auto" else section.actuators
+    return act_set, [actuators.encode_channel(act_set, ch) for ch in actuators.CHANNELS]
+
+
+def _state_layout(head: np.ndarray, section: AutopilotSection) -> tuple[str, ...]:
+    """Header S_* columns: the continuous states (sensor delays, FCC filters of the
+    continuous FCC, computational delays, actuators); returns their names."""
+    n_sens, n_cmd = _delay_orders(section)
+    discrete_fcc = section.fcc.type == "discrete"
+    names = []
+    head[S_OFF_SENS] = 0
+    for label in ("V", "H", "Hdot"):
+        names += [f"sensor_{label}_delay{j}" for j in range(n_sens)]
+    head[S_OFF_FILT] = len(names) if not discrete_fcc else -1
+    if not discrete_fcc:
+        names += [f"f_{name}" for name in FILTERS.names]
+    head[S_OFF_DELAY] = len(names)
+    for label in ("e", "a", "r"):
+        names += [f"delay_{label}{j}" for j in range(n_cmd)]
+    head[S_OFF_ACT] = len(names)
+    for label in ("e", "a", "r"):
+        names += [f"actuator_{label}{j}" for j in range(3)]
+    head[S_COUNT] = len(names)
+    return tuple(names)
+
+
+def _parameter_vector(head, delays, acts, pieces, events) -> np.ndarray:
+    """prm: the header, then the delay, actuator, reference-piece and event blocks, their
+    offsets in the header's B_* columns."""
+    head[P_N_EVENTS] = len(events)
+    offset = N_HEADER
+    head[B_DELAY] = offset
+    offset += len(delays) * delay.DELAY_WIDTH
+    head[B_ACT] = offset
+    offset += len(acts) * actuators.ACT_WIDTH
+    head[B_PIECES] = offset
+    offset += len(pieces) * PIECE_WIDTH
+    head[B_EVENTS] = offset
+    rows = [np.array(p, dtype=np.float64) for p in pieces]
+    return np.concatenate([head, *delays, *acts, *rows, *events])
+
+
+def _initial_discrete(head: np.ndarray, x0: np.ndarray, hdot0: float) -> np.ndarray:
+    """The discrete state before the initial engagement: no captures, the reference bases
+    (absolute values where fixed, else the trim values)."""
+    disc = np.zeros(N_DISCRETE)
+    disc[[D_T_LOC, D_T_GS, D_T_NAV, D_T_ALT, D_PREV_EPS, D_PREV_GVOR]] = math.nan
+    base = np.zeros(N_REF)
+    base[[R_THETA, R_H, R_HDOT, R_PHI, R_PSI, R_COURSE]] = (
+        x0[M_THETA], x0[M_H], hdot0, x0[M_PHI], x0[M_PSI], head[P_VOR_COURSE]
+    )  # fmt: skip
+    for c in range(N_REF):
+        disc[D_BASE + c] = head[P_REF_VALUE + c] if head[P_REF_FIXED + c] else base[c]
+    return disc
+
+
+def _initial_filters(head, disc, nav0: np.ndarray, x0: np.ndarray) -> np.ndarray:
+    """FCC filter states at t = 0: the differentiating and VOR filters start at the radio
+    deviations nav0 of x0 (noise-free), so that they start in steady state."""
+    filters = np.zeros(N_FILTERS)
+    if head[P_ILS_ROW] >= 0:
+        k = int(head[P_ILS_ROW])
+        filters[F_GS_DIFF] = nav0[k, O_GS_DEV] / DEG
+        filters[F_LOC_DIFF] = nav0[k, O_LOC_DEV]
+    if head[P_VOR_ROW] >= 0:
+        k = int(head[P_VOR_ROW])
+        filters[F_NAV_LAG] = vor_deviation(
+            disc[D_BASE + R_COURSE], nav0[k, O_QDR], head[P_VOR_SCALE], head[P_VOR_CDI],
+            head[P_VOR_MODE],
+        )  # fmt: skip
+    course = disc[D_BASE + R_COURSE]
+    filters[F_NAV_WO] = (course - x0[M_PSI] + math.pi) % (2 * math.pi) - math.pi
+    return filters
+
+
+def _engage_initial_modes(prm, y0, disc, nav0, x0: np.ndarray, hdot0: float) -> np.ndarray:
+    """Engage (and log) the modes of t = 0 as the loop would; returns the continuous states."""
+    meas = np.concatenate([x0, [hdot0]])
+    assert len(meas) == N_MEAS
+    z = np.zeros(N_Z)
+    full = np.concatenate([x0, y0])
+    measured_deviations(full, 12, prm, disc, meas, nav0, z, np.zeros(8))
+    engage(0.0, full, 12, prm, disc, prm[P_SYM0], prm[P_ASYM0], meas, z)
+    return full[12:].copy()
 
 
 def encode_autopilot(
@@ -247,133 +446,26 @@ def encode_autopilot(
     hdot0 = float(trim_xdot[11]) if trim_xdot is not None else climb_rate(x0)
 
     head = np.zeros(N_HEADER)
-    discrete_fcc = section.fcc.type == "discrete"
-    head[P_FCC] = 1.0 if discrete_fcc else 0.0
-    head[P_TS] = 1.0 / section.fcc.sample_rate
-    head[P_TDELAY] = section.fcc.delay
-    head[P_LIMIT] = section.limit_volts * DEG
-    s = section.sensors
-    head[P_SENSORS] = 1.0 if s.delays else 0.0
-    head[P_ALT_MODE] = ALTITUDE_MODES[s.altitude]
-    head[P_QUANT], head[P_MA_N], head[P_MA_TS] = QUANTUM, MA_SAMPLES, MA_TS
-    head[P_ILS_ROW] = head[P_VOR_ROW] = -1.0
-    head[P_SIN_GS] = math.sin(3.0 * DEG)
-    head[P_XGS], head[P_XLOC] = 300.0, 2200.0
-    head[P_VOR_SCALE], head[P_VOR_CDI] = 1.0, 10.0 * DEG
-    if "ils" in chosen:
-        k = navaids_encoded.names.index(chosen["ils"])
-        p = navaids_encoded.params[k]
-        head[P_ILS_ROW] = k
-        head[P_HRW] = p[ILS_H]
-        head[P_SIN_GS] = math.sin(abs(p[ILS_GAMMA]))
-        head[P_XGS], head[P_XLOC] = p[ILS_XGS], p[ILS_XLOC]
-    elif navaids_encoded is not None and "ils" in navaids_encoded.kinds:
-        head[P_ILS_ROW] = navaids_encoded.kinds.index("ils")
-    if "vor" in chosen:
-        k = navaids_encoded.names.index(chosen["vor"])
-        p = navaids_encoded.params[k]
-        head[P_VOR_ROW] = k
-        head[P_VOR_SCALE], head[P_VOR_CDI] = p[VOR_SCALE], p[VOR_CDI]
-        head[P_VOR_MODE], head[P_VOR_COURSE] = p[VOR_MODE], p[VOR_COURSE]
-    head[P_GA_THETA] = section.go_around_pitch_deg * DEG
-    head[P_GA_LATERAL] = 0.0 if section.go_around_lateral == "wings_level" else 1.0
-    head[P_ALS_TAU], head[P_ALS_BAND] = section.als_capture_time, section.als_capture_band
-    head[P_ALS_TARGET] = 1.0 if section.references.altitude is not None else 0.0
-    head[P_GS_THRESHOLD], head[P_LOC_THRESHOLD] = 0.005, 1e-4
-    head[P_LOC_HORIZON], head[P_NAV_THRESHOLD] = 10.0, 1e-4
-    cbar = aircraft.cbar if aircraft is not None else BEAVER_CHORD
-    span = aircraft.span if aircraft is not None else BEAVER_SPAN
-    head[P_CB], head[P_B], head[P_G0] = cbar, span, G0
-    head[P_Z0 : P_Z0 + 12] = x0
-    head[P_Z0 + 12] = hdot0
-
-    # references: absolute values (fixed) and pieces
-    pieces = []
-    for name, ref in section.references.items():
-        channel_name, _, factor = REFERENCE_FIELDS[name]
-        c = CHANNEL_OF[channel_name]
-        head[P_REF_USED + c] = 1.0
-        if ref.value is not None:
-            head[P_REF_FIXED + c] = 1.0
-            head[P_REF_VALUE + c] = ref.value * factor
-        pieces += [(c, PIECE_STEP, st.at, 0.0, st.size * factor) for st in ref.steps]
-        pieces += [(c, PIECE_RAMP, r.at, r.duration, r.rate * factor) for r in ref.ramps]
-    if section.references.course_deg is None or section.references.course_deg.value is None:
-        head[P_REF_FIXED + R_COURSE] = 1.0
-        head[P_REF_VALUE + R_COURSE] = head[P_VOR_COURSE]
+    _encode_hardware(head, section)
+    _encode_radio(head, chosen, navaids_encoded)
+    _encode_mode_logic(head, section)
+    _encode_trim(head, aircraft, x0, hdot0)
+    pieces = _encode_references(head, section)
     events = [_event_row(e, navaids_encoded) for e in section.events]
+    delays = _encode_delays(section)
+    act_set, acts = _encode_actuators(section, float(x0[M_V]))
+    names = _state_layout(head, section)
+    prm = _parameter_vector(head, delays, acts, pieces, events)
 
-    # delay blocks and actuators
-    n_sens = s.pade_order if s.delays else 0
-    n_cmd = 0 if discrete_fcc else section.fcc.pade_order
-    blocks = [delay.encode_delay(T, n_sens) for T in SENSOR_DELAYS]
-    blocks += [delay.encode_delay(section.fcc.delay, n_cmd) for _ in range(3)]
-    speed = float(x0[0])
-    act_set = actuators.nearest_set(speed) if section.actuators == "auto" else section.actuators
-    act = [actuators.encode_channel(act_set, ch) for ch in actuators.CHANNELS]
-
-    head[P_N_PIECES], head[P_N_EVENTS] = len(pieces), len(events)
-    head[P_SYM0] = next((SYM_MODES[m] for m in section.modes if m in SYM_MODES), SYM_OFF)
-    head[P_ASYM0] = next((ASYM_MODES[m] for m in section.modes if m in ASYM_MODES), ASYM_OFF)
-    # continuous-state layout
-    names = []
-    head[S_OFF_SENS] = 0
-    for label in ("V", "H", "Hdot"):
-        names += [f"sensor_{label}_delay{j}" for j in range(n_sens)]
-    head[S_OFF_FILT] = len(names) if not discrete_fcc else -1
-    if not discrete_fcc:
-        names += ["f_als", "f_washout", "f_i_theta", "f_gs_diff", "f_i_phi", "f_nav_lag",
-                  "f_nav_washout", "f_loc_diff"]  # fmt: skip
-    head[S_OFF_DELAY] = len(names)
-    for label in ("e", "a", "r"):
-        names += [f"delay_{label}{j}" for j in range(n_cmd)]
-    head[S_OFF_ACT] = len(names)
-    for label in ("e", "a", "r"):
-        names += [f"actuator_{label}{j}" for j in range(3)]
-    head[S_COUNT] = len(names)
-    offset = N_HEADER
-    head[B_DELAY] = offset
-    offset += len(blocks) * delay.DELAY_WIDTH
-    head[B_ACT] = offset
-    offset += len(act) * actuators.ACT_WIDTH
-    head[B_PIECES] = offset
-    offset += len(pieces) * PIECE_WIDTH
-    head[B_EVENTS] = offset
-    prm = np.concatenate(
-        [head, *blocks, *act] + [np.array(p, dtype=np.float64) for p in pieces] + events
-    )
-
-    # initial states
+    disc = _initial_discrete(head, x0, hdot0)
     y0 = np.zeros(len(names))
-    disc = np.zeros(N_DISCRETE)
-    disc[[D_T_LOC, D_T_GS, D_T_NAV, D_T_ALT, D_PREV_EPS, D_PREV_GVOR]] = math.nan
-    base = [x0[7], x0[11], hdot0, x0[8], x0[6], head[P_VOR_COURSE]]
-    for c in range(N_REF):
-        disc[D_BASE + c] = head[P_REF_VALUE + c] if head[P_REF_FIXED + c] else base[c]
     nav0 = _nominal_nav(navaids_encoded, x0)
-    filters = np.zeros(N_FILTERS)
-    if head[P_ILS_ROW] >= 0:
-        k = int(head[P_ILS_ROW])
-        filters[F_GS_DIFF] = nav0[k, O_GS_DEV] / DEG
-        filters[F_LOC_DIFF] = nav0[k, O_LOC_DEV]
-    if head[P_VOR_ROW] >= 0:
-        k = int(head[P_VOR_ROW])
-        filters[F_NAV_LAG] = vor_deviation(
-            disc[D_BASE + R_COURSE], nav0[k, O_QDR], head[P_VOR_SCALE], head[P_VOR_CDI],
-            head[P_VOR_MODE],
-        )  # fmt: skip
-    course = disc[D_BASE + R_COURSE]
-    filters[F_NAV_WO] = (course - x0[6] + math.pi) % (2 * math.pi) - math.pi
-    if discrete_fcc:
+    filters = _initial_filters(head, disc, nav0, x0)
+    if section.fcc.type == "discrete":
         disc[D_FILT : D_FILT + N_FILTERS] = filters
     else:
         k = int(head[S_OFF_FILT])
         y0[k : k + N_FILTERS] = filters
-    meas = np.concatenate([x0, [hdot0]])
-    z = np.zeros(N_Z)
-    full = np.concatenate([x0, y0])
-    measured_deviations(full, 12, prm, disc, meas, nav0, z, np.zeros(8))
-    engage(0.0, full, 12, prm, disc, head[P_SYM0], head[P_ASYM0], meas, z)
-    y0 = full[12:].copy()
-    assert len(meas) == N_MEAS and MA_MAX >= MA_SAMPLES
-    return EncodedAutopilot(prm, y0, disc, tuple(names), actuator_set=act_set, navaids=chosen)
+    y0 = _engage_initial_modes(prm, y0, disc, nav0, x0, hdot0)
+    assert MA_MAX >= MA_SAMPLES
+    return EncodedAutopilot(prm, y0, disc, names, actuator_set=act_set, navaids=chosen)

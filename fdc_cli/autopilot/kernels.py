@@ -17,7 +17,8 @@ cables → Δδe, Δδa, Δδr added to the trim inputs.
         before the call is stale and must be re-evaluated. May reset FCC filter states in y at
         a mode engagement (a discrete reset at the step boundary).
     autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig)
-        the recorded signals (encode.SIGNALS) into sig.
+        the recorded signals into sig (N_SIGNALS,), in the order of SIGNALS (this module;
+        recorded as /autopilot/<name>); the SIG_* indices derive from that table.
 
 Continuous FCC (FDC's structure): the law filters are states in y, the 0.03 s delay is a Padé
 approximation per channel. Discrete FCC: the laws run at the sample instants on their own
@@ -29,6 +30,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..layout import Layout
 from ..model._jit import inline_kernel, kernel
 from .actuators import ACT_WIDTH, actuator_derivative, actuator_output
 from .asymmetric import asymmetric_law
@@ -73,7 +75,7 @@ from .layout import (
     P_Z0,
     Q_MAX,
     Q_WIDTH,
-    R_THETA,
+    REF_NAMES,
     S_OFF_ACT,
     S_OFF_DELAY,
     S_OFF_FILT,
@@ -88,27 +90,27 @@ from .layout import (
     Z_V,
 )
 from .limiters import saturate
+from .mode_table import ASYMMETRIC, SYMMETRIC, code_list
 from .modes import mode_update
 from .references import reference
 from .schedules import N_GAINS, gains
 from .sensors import altitude_update, measured_deviations, sensor_derivative
 from .symmetric import symmetric_law
 
-# work vector partition
-WK_Z = 0
-WK_G = WK_Z + N_Z
-WK_W = WK_G + N_GAINS
-WK_S = WK_W + N_W  # scratch (8)
-WK_FDOT = WK_S + 8
-WK_CMD = WK_FDOT + N_FILTERS  # 3 commands before delay
-WK_LIM = WK_CMD + 3  # 3 actuator inputs (delayed, limited)
-N_WORK = WK_LIM + 3
+#: the work vector of the kernels: measured deviations z, gains g, law outputs w, scratch,
+#: filter derivatives, the 3 commands before the delay, the 3 actuator inputs (delayed, limited)
+WORK = Layout(("z", N_Z), ("g", N_GAINS), ("w", N_W), ("scratch", 8), ("fdot", N_FILTERS),
+              ("cmd", 3), ("lim", 3))  # fmt: skip
+WK_Z, WK_G, WK_W = WORK.offset("z"), WORK.offset("g"), WORK.offset("w")
+WK_S, WK_FDOT = WORK.offset("scratch"), WORK.offset("fdot")
+WK_CMD, WK_LIM = WORK.offset("cmd"), WORK.offset("lim")
+N_WORK = WORK.size
 
 #: recorded signals (name, unit, description), in the order of autopilot_signals
 SIGNALS = (
-    ("sym_mode", "1", "symmetric mode code: 0 off, 1 PAH, 2 ALH, 3 ALS, 4 GS, 5 GA"),
+    ("sym_mode", "1", f"symmetric mode code: {code_list(SYMMETRIC)}"),
     ("sym_phase", "1", "symmetric phase: 0 armed (ALS climbing), 1 coupled (ALS captured)"),
-    ("asym_mode", "1", "asymmetric mode code: 0 off, 1 RAH, 2 HH, 3 NAV, 4 LOC"),
+    ("asym_mode", "1", f"asymmetric mode code: {code_list(ASYMMETRIC)}"),
     ("asym_phase", "1", "asymmetric phase: 0 armed, 1 coupled"),
     ("loc_captured", "1", "localizer captured"),
     ("gs_captured", "1", "glideslope captured"),
@@ -138,7 +140,42 @@ SIGNALS = (
     ("dH_meas", "m", "sensed altitude deviation (delay, quantiser, moving average)"),
     ("dHdot_meas", "m/s", "sensed climb-rate deviation"),
 )
+SIGNAL_NAMES = tuple(name for name, _, _ in SIGNALS)
+SIGNAL_INDEX = {name: j for j, name in enumerate(SIGNAL_NAMES)}
 N_SIGNALS = len(SIGNALS)
+
+
+def _run(names: tuple[str, ...]) -> int:
+    """Index of the first of `names`, which the kernels write as a block (checked in order)."""
+    first = SIGNAL_INDEX[names[0]]
+    if SIGNAL_NAMES[first : first + len(names)] != names:
+        raise ValueError(f"autopilot SIGNALS: {', '.join(names)} must follow each other")
+    return first
+
+
+SIG_SYM_MODE = SIGNAL_INDEX["sym_mode"]
+SIG_SYM_PHASE = SIGNAL_INDEX["sym_phase"]
+SIG_ASYM_MODE = SIGNAL_INDEX["asym_mode"]
+SIG_ASYM_PHASE = SIGNAL_INDEX["asym_phase"]
+SIG_LOC_CAPTURED = SIGNAL_INDEX["loc_captured"]
+SIG_GS_CAPTURED = SIGNAL_INDEX["gs_captured"]
+SIG_NAV_CAPTURED = SIGNAL_INDEX["nav_captured"]
+SIG_ALT_CAPTURED = SIGNAL_INDEX["alt_captured"]
+SIG_T_SYM_CHANGE = SIGNAL_INDEX["t_sym_change"]
+SIG_T_ASYM_CHANGE = SIGNAL_INDEX["t_asym_change"]
+SIG_REFERENCES = _run(REF_NAMES)  # the N_REF references, in channel (R_*) order
+SIG_THETA_REF = SIGNAL_INDEX["theta_ref"]
+SIG_DTHETA_R = SIGNAL_INDEX["dtheta_r"]
+SIG_DPHI_R = SIGNAL_INDEX["dphi_r"]
+SIG_GAMMA_VOR_SEL = SIGNAL_INDEX["Gamma_vor_sel"]
+SIG_CMD_E = SIGNAL_INDEX["cmd_e"]
+SIG_CMD_A = SIGNAL_INDEX["cmd_a"]
+SIG_CMD_R = SIGNAL_INDEX["cmd_r"]
+SIG_ACT_IN = _run(("act_in_e", "act_in_a", "act_in_r"))  # per channel e, a, r
+SIG_DEFLECTIONS = _run(("ddeltae_ap", "ddeltaa_ap", "ddeltar_ap"))  # per channel e, a, r
+SIG_V_MEAS = SIGNAL_INDEX["V_meas"]
+SIG_DH_MEAS = SIGNAL_INDEX["dH_meas"]
+SIG_DHDOT_MEAS = SIGNAL_INDEX["dHdot_meas"]
 
 
 @kernel
@@ -196,8 +233,9 @@ def _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, derivatives):
 @inline_kernel
 def _views(work):
     """The parts of the work array: (z, g, w, scratch, fdot, cmd, lim)."""
-    return (work[WK_Z:WK_G], work[WK_G:WK_W], work[WK_W:WK_S], work[WK_S:WK_FDOT],
-            work[WK_FDOT:WK_CMD], work[WK_CMD:WK_LIM], work[WK_LIM:N_WORK])  # fmt: skip
+    return (work[WK_Z : WK_Z + N_Z], work[WK_G : WK_G + N_GAINS], work[WK_W : WK_W + N_W],
+            work[WK_S : WK_S + 8], work[WK_FDOT : WK_FDOT + N_FILTERS], work[WK_CMD : WK_CMD + 3],
+            work[WK_LIM : WK_LIM + 3])  # fmt: skip
 
 
 @kernel
@@ -260,31 +298,31 @@ def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
         f = disc[D_FILT : D_FILT + N_FILTERS]
     _laws(t, prm, disc, z, g, f, fdot, w, cmd)
     _actuator_inputs(y, offset, prm, disc, cmd, lim, fdot, False)
-    sig[0] = disc[D_SYM]
-    sig[1] = disc[D_SYM_PHASE]
-    sig[2] = disc[D_ASYM]
-    sig[3] = disc[D_ASYM_PHASE]
-    sig[4] = disc[D_LOC_CAPT]
-    sig[5] = disc[D_GS_CAPT]
-    sig[6] = disc[D_NAV_CAPT]
-    sig[7] = disc[D_ALT_CAPT]
-    sig[8] = disc[D_T_SYM]
-    sig[9] = disc[D_T_ASYM]
+    sig[SIG_SYM_MODE] = disc[D_SYM]
+    sig[SIG_SYM_PHASE] = disc[D_SYM_PHASE]
+    sig[SIG_ASYM_MODE] = disc[D_ASYM]
+    sig[SIG_ASYM_PHASE] = disc[D_ASYM_PHASE]
+    sig[SIG_LOC_CAPTURED] = disc[D_LOC_CAPT]
+    sig[SIG_GS_CAPTURED] = disc[D_GS_CAPT]
+    sig[SIG_NAV_CAPTURED] = disc[D_NAV_CAPT]
+    sig[SIG_ALT_CAPTURED] = disc[D_ALT_CAPT]
+    sig[SIG_T_SYM_CHANGE] = disc[D_T_SYM]
+    sig[SIG_T_ASYM_CHANGE] = disc[D_T_ASYM]
     for c in range(N_REF):
-        sig[10 + c] = reference(t, prm, disc, c)
+        sig[SIG_REFERENCES + c] = reference(t, prm, disc, c)
     if int(disc[D_SYM]) == GA:  # GA flies PAH at the go-around attitude, not θ_ref
-        sig[10 + R_THETA] = prm[P_Z0 + M_THETA] + prm[P_GA_THETA]
-    sig[16] = w[W_DTHETA_R]
-    sig[17] = w[W_DPHI_R]
-    sig[18] = w[W_GVOR]
-    sig[19] = w[W_CMD_E]
-    sig[20] = w[W_CMD_A]
-    sig[21] = w[W_CMD_R]
+        sig[SIG_THETA_REF] = prm[P_Z0 + M_THETA] + prm[P_GA_THETA]
+    sig[SIG_DTHETA_R] = w[W_DTHETA_R]
+    sig[SIG_DPHI_R] = w[W_DPHI_R]
+    sig[SIG_GAMMA_VOR_SEL] = w[W_GVOR]
+    sig[SIG_CMD_E] = w[W_CMD_E]
+    sig[SIG_CMD_A] = w[W_CMD_A]
+    sig[SIG_CMD_R] = w[W_CMD_R]
     for c in range(3):
-        sig[22 + c] = lim[c]
+        sig[SIG_ACT_IN + c] = lim[c]
     k = offset + int(prm[S_OFF_ACT])
     for c in range(3):
-        sig[25 + c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
-    sig[28] = z[Z_V]
-    sig[29] = z[Z_DH]
-    sig[30] = z[Z_DHDOT]
+        sig[SIG_DEFLECTIONS + c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
+    sig[SIG_V_MEAS] = z[Z_V]
+    sig[SIG_DH_MEAS] = z[Z_DH]
+    sig[SIG_DHDOT_MEAS] = z[Z_DHDOT]

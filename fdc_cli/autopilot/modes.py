@@ -33,12 +33,15 @@ clears its capture flag; engaging ALS clears the ALS filter, an axis switched on
 clears its PI integrator (bumpless engagement; the filter states are in y for the continuous
 FCC, in disc for the discrete one). GA engages PAH at the go-around pitch attitude and, unless
 the event names a lateral mode, wings level (RAH, φ_ref = 0) or heading hold of the current
-heading. Every change of mode or phase is appended to the log in disc (time, modes, phases).
+heading. Every change of mode or phase is appended to the log in disc (time, modes, phases),
+which `mode_changes` decodes.
 """
 
 from __future__ import annotations
 
 import math
+
+import numpy as np
 
 from ..model._jit import kernel
 from .asymmetric import vor_deviation
@@ -71,8 +74,26 @@ from .layout import (
     D_T_NAV,
     D_T_SYM,
     D_WINGS_LEVEL,
+    D_YA_HH,
+    D_YA_LOC,
+    D_YA_NAV,
+    D_YA_ON,
+    D_YA_OUTER,
     D_YMOD_A,
     D_YMOD_S,
+    D_YS_ALH,
+    D_YS_ALS,
+    D_YS_GS,
+    D_YS_ON,
+    D_YS_OUTER,
+    E_ASYM,
+    E_INDEX_A,
+    E_INDEX_B,
+    E_NOT_BEFORE,
+    E_SOURCE,
+    E_SYM,
+    E_THRESHOLD,
+    E_TRIGGER,
     EV_ABOVE,
     EV_BELOW,
     EV_CAPTURED,
@@ -89,6 +110,11 @@ from .layout import (
     GA,
     GS,
     HH,
+    L_ASYM,
+    L_ASYM_PHASE,
+    L_SYM,
+    L_SYM_PHASE,
+    L_TIME,
     LOC,
     LOG_MAX,
     LOG_WIDTH,
@@ -96,6 +122,8 @@ from .layout import (
     M_PHI,
     M_PSI,
     M_THETA,
+    N_YMOD_A,
+    N_YMOD_S,
     NAV,
     P_ALS_BAND,
     P_ALS_TARGET,
@@ -134,6 +162,7 @@ from .layout import (
     Z_QDR,
     Z_VOR_OK,
 )
+from .mode_table import ASYMMETRIC, SYMMETRIC, label
 from .references import reference, sync_base
 
 
@@ -169,37 +198,39 @@ def als_capture(to_go, band):
 @kernel
 def set_mode_vectors(disc):
     """ymodS and ymodA (07 §7.2) from the modes and phases."""
-    for j in range(5):
+    for j in range(N_YMOD_S):
         disc[D_YMOD_S + j] = 0.0
+    for j in range(N_YMOD_A):
         disc[D_YMOD_A + j] = 0.0
     s, sp = int(disc[D_SYM]), disc[D_SYM_PHASE]
     if s != SYM_OFF:
-        disc[D_YMOD_S] = 1.0
+        disc[D_YS_ON] = 1.0
     if s == ALH or (s == ALS and sp != 0.0) or (s == GS and sp == 0.0):
-        disc[D_YMOD_S + 1] = 1.0
-        disc[D_YMOD_S + 2] = 1.0
+        disc[D_YS_OUTER] = 1.0
+        disc[D_YS_ALH] = 1.0
     elif s == ALS:
-        disc[D_YMOD_S + 1] = 1.0
-        disc[D_YMOD_S + 3] = 1.0
+        disc[D_YS_OUTER] = 1.0
+        disc[D_YS_ALS] = 1.0
     elif s == GS:
-        disc[D_YMOD_S + 1] = 1.0
-        disc[D_YMOD_S + 4] = 1.0
+        disc[D_YS_OUTER] = 1.0
+        disc[D_YS_GS] = 1.0
     a, ap = int(disc[D_ASYM]), disc[D_ASYM_PHASE]
     if a != ASYM_OFF:
-        disc[D_YMOD_A] = 1.0
+        disc[D_YA_ON] = 1.0
     if a == HH or ((a == NAV or a == LOC) and ap == 0.0):  # noqa: SIM109 (compiled code)
-        disc[D_YMOD_A + 1] = 1.0
-        disc[D_YMOD_A + 2] = 1.0
+        disc[D_YA_OUTER] = 1.0
+        disc[D_YA_HH] = 1.0
     elif a == NAV:
-        disc[D_YMOD_A + 1] = 1.0
-        disc[D_YMOD_A + 3] = 1.0
+        disc[D_YA_OUTER] = 1.0
+        disc[D_YA_NAV] = 1.0
     elif a == LOC:
-        disc[D_YMOD_A + 1] = 1.0
-        disc[D_YMOD_A + 4] = 1.0
+        disc[D_YA_OUTER] = 1.0
+        disc[D_YA_LOC] = 1.0
 
 
 @kernel
 def log_change(t, disc):
+    """Append the modes and phases at time t to the mode-change log (LOG_ROW rows)."""
     n = int(disc[D_LOG_COUNT])
     if n >= LOG_MAX:  # keep the latest entries
         for e in range(LOG_MAX - 1):
@@ -207,11 +238,11 @@ def log_change(t, disc):
                 disc[D_LOG + e * LOG_WIDTH + j] = disc[D_LOG + (e + 1) * LOG_WIDTH + j]
         n = LOG_MAX - 1
     row = D_LOG + n * LOG_WIDTH
-    disc[row] = t
-    disc[row + 1] = disc[D_SYM]
-    disc[row + 2] = disc[D_SYM_PHASE]
-    disc[row + 3] = disc[D_ASYM]
-    disc[row + 4] = disc[D_ASYM_PHASE]
+    disc[row + L_TIME] = t
+    disc[row + L_SYM] = disc[D_SYM]
+    disc[row + L_SYM_PHASE] = disc[D_SYM_PHASE]
+    disc[row + L_ASYM] = disc[D_ASYM]
+    disc[row + L_ASYM_PHASE] = disc[D_ASYM_PHASE]
     disc[D_LOG_COUNT] = n + 1
 
 
@@ -315,12 +346,13 @@ def _flag(disc, which):
 def event_due(t, prm, disc, e, meas, nav):
     """True when event e (not yet fired) fires at time t."""
     row = int(prm[B_EVENTS]) + e * EVENT_WIDTH
-    trigger = int(prm[row])
+    trigger = int(prm[row + E_TRIGGER])
     if trigger == EV_TIME:
-        return t >= prm[row + 4] - 1e-9
-    if t < prm[row + 5] - 1e-9:
+        return t >= prm[row + E_THRESHOLD] - 1e-9
+    if t < prm[row + E_NOT_BEFORE] - 1e-9:
         return False
-    source, a, b = int(prm[row + 1]), int(prm[row + 2]), int(prm[row + 3])
+    source, a = int(prm[row + E_SOURCE]), int(prm[row + E_INDEX_A])
+    b = int(prm[row + E_INDEX_B])
     if trigger == EV_CAPTURED:
         return _flag(disc, a) != 0.0
     if source == SRC_MEAS:
@@ -334,9 +366,9 @@ def event_due(t, prm, disc, e, meas, nav):
     else:
         return False
     if trigger == EV_BELOW:
-        return value < prm[row + 4]
+        return value < prm[row + E_THRESHOLD]
     if trigger == EV_ABOVE:
-        return value > prm[row + 4]
+        return value > prm[row + E_THRESHOLD]
     return False
 
 
@@ -350,7 +382,7 @@ def run_events(t, y, offset, prm, disc, meas, nav, z):
         if event_due(t, prm, disc, e, meas, nav):
             disc[D_EVENT_DONE + e] = 1.0
             row = int(prm[B_EVENTS]) + e * EVENT_WIDTH
-            engage(t, y, offset, prm, disc, prm[row + 6], prm[row + 7], meas, z)
+            engage(t, y, offset, prm, disc, prm[row + E_SYM], prm[row + E_ASYM], meas, z)
             fired += 1
     return fired
 
@@ -410,3 +442,19 @@ def mode_update(t, y, offset, prm, disc, meas, nav, z):
     n = run_events(t, y, offset, prm, disc, meas, nav, z)
     n += captures(t, y, offset, prm, disc, z)
     return (CHANGED_DERIVATIVE | CHANGED_MODE) if n else 0
+
+
+def mode_changes(disc: np.ndarray) -> list[dict]:
+    """The mode-change log of one autopilot's discrete state (N_DISCRETE,): one entry per
+    change, {"time": t [s], "symmetric": "GS armed", "asymmetric": "LOC coupled"}, oldest
+    first (the latest LOG_MAX changes)."""
+    count = int(disc[D_LOG_COUNT])
+    rows = np.asarray(disc[D_LOG : D_LOG + count * LOG_WIDTH]).reshape(-1, LOG_WIDTH)
+    return [
+        {
+            "time": float(r[L_TIME]),
+            "symmetric": label(SYMMETRIC, r[L_SYM], r[L_SYM_PHASE]),
+            "asymmetric": label(ASYMMETRIC, r[L_ASYM], r[L_ASYM_PHASE]),
+        }
+        for r in rows
+    ]

@@ -15,7 +15,18 @@ are included). The bases live in the discrete state (disc[D_BASE + channel]).
 from __future__ import annotations
 
 from ..model._jit import kernel
-from .layout import B_PIECES, D_BASE, P_N_PIECES, PIECE_RAMP, PIECE_WIDTH
+from .layout import (
+    B_PIECES,
+    D_BASE,
+    P_N_PIECES,
+    PC_CHANNEL,
+    PC_DURATION,
+    PC_KIND,
+    PC_SIZE,
+    PC_START,
+    PIECE_RAMP,
+    PIECE_WIDTH,
+)
 
 
 @kernel
@@ -26,18 +37,18 @@ def piece_sum(t, prm, channel):
     acc = 0.0
     for j in range(n):
         row = start + j * PIECE_WIDTH
-        if int(prm[row]) != channel:
+        if int(prm[row + PC_CHANNEL]) != channel:
             continue
-        t0 = prm[row + 2]
+        t0 = prm[row + PC_START]
         if t < t0:
             continue
-        if int(prm[row + 1]) == PIECE_RAMP:
+        if int(prm[row + PC_KIND]) == PIECE_RAMP:
             dt = t - t0
-            if dt > prm[row + 3]:
-                dt = prm[row + 3]
-            acc += prm[row + 4] * dt
+            if dt > prm[row + PC_DURATION]:
+                dt = prm[row + PC_DURATION]
+            acc += prm[row + PC_SIZE] * dt
         else:
-            acc += prm[row + 4]
+            acc += prm[row + PC_SIZE]
     return acc
 
 

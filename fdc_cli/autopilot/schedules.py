@@ -10,18 +10,33 @@ polynomials are evaluated as they are (no clamping), as in FDC.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from ..layout import Layout
 from ..model._jit import kernel
+from ..units import DEG
 
-(G_KTHETA, G_KQ, G_A0, G_KT_PAH, G_KT_ALH, G_KH, G_KHDOT, G_KEPS_GS, G_KPHI, G_KPSI, G_DRR,
- G_KR, G_DAR, G_KGAMMA_LOC, G_KGAMMA_VOR, G_KI_PAH, G_KI_RAH) = range(17)  # fmt: skip
-N_GAINS = 17
 GAIN_NAMES = ("Ktheta", "Kq", "a0", "Kt_PAH", "Kt_ALH", "KH", "KHdot", "Keps_gs", "Kphi", "Kpsi",
               "drr", "Kr", "dar", "KGamma_loc", "KGamma_VOR", "Ki_PAH", "Ki_RAH")  # fmt: skip
-D2R = math.pi / 180.0
+GAINS = Layout(*GAIN_NAMES)
+G_KTHETA = GAINS.offset("Ktheta")
+G_KQ = GAINS.offset("Kq")
+G_A0 = GAINS.offset("a0")
+G_KT_PAH = GAINS.offset("Kt_PAH")
+G_KT_ALH = GAINS.offset("Kt_ALH")
+G_KH = GAINS.offset("KH")
+G_KHDOT = GAINS.offset("KHdot")
+G_KEPS_GS = GAINS.offset("Keps_gs")
+G_KPHI = GAINS.offset("Kphi")
+G_KPSI = GAINS.offset("Kpsi")
+G_DRR = GAINS.offset("drr")
+G_KR = GAINS.offset("Kr")
+G_DAR = GAINS.offset("dar")
+G_KGAMMA_LOC = GAINS.offset("KGamma_loc")
+G_KGAMMA_VOR = GAINS.offset("KGamma_VOR")
+G_KI_PAH = GAINS.offset("Ki_PAH")
+G_KI_RAH = GAINS.offset("Ki_RAH")
+N_GAINS = GAINS.size
 
 #: The design table of spec 07 §7.3 (KH, KḢ in deg/m, deg/(m/s), as printed; Kr·g/V omitted).
 TABLE_SPEEDS = (35.0, 40.0, 45.0, 50.0, 55.0)
@@ -52,8 +67,8 @@ def gains(V, g):
     g[G_A0] = -2.5e-3 * V + 0.2875
     g[G_KT_PAH] = 5.0e-4 * V2 - 0.03 * V + 0.9375
     g[G_KT_ALH] = 0.03 * V + 0.25
-    g[G_KH] = (-1.0e-4 * V2 + 0.015 * V - 0.5975) * D2R
-    g[G_KHDOT] = (-3.875e-4 * V2 + 0.04025 * V - 1.1041) * D2R
+    g[G_KH] = (-1.0e-4 * V2 + 0.015 * V - 0.5975) * DEG
+    g[G_KHDOT] = (-3.875e-4 * V2 + 0.04025 * V - 1.1041) * DEG
     g[G_KEPS_GS] = (0.00575 * V2 - 0.63 * V + 18.00625) / 1000.0
     g[G_KPHI] = 9.75e-4 * V2 - 0.108 * V + 2.335625
     g[G_KPSI] = 0.05 * V - 1.1

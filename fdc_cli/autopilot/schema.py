@@ -23,36 +23,30 @@ navigation aids (NAV needs a VOR, LOC/GS need an ILS) run when the section is va
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, model_validator
+from pydantic import Field, ValidationInfo, model_validator
 
+from ..fields import NonNegative, Number, Positive, Strict
+from ..units import DEG
 from .layout import ASYM_MODES, MAX_EVENTS, MEAS_NAMES, SYM_MODES
-
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+from .mode_table import ASYMMETRIC, SYMMETRIC, engageable
 
 MODE_NAMES = (*SYM_MODES, *ASYM_MODES)
 #: reference field name -> (channel, unit of the field, factor to SI, |limit| of a total change)
 REFERENCE_FIELDS = {
-    "pitch_deg": ("theta", "deg", math.pi / 180.0),
+    "pitch_deg": ("theta", "deg", DEG),
     "altitude": ("H", "m", 1.0),
     "climb_rate": ("Hdot", "m/s", 1.0),
-    "roll_deg": ("phi", "deg", math.pi / 180.0),
-    "heading_deg": ("psi", "deg", math.pi / 180.0),
-    "course_deg": ("course", "deg", math.pi / 180.0),
+    "roll_deg": ("phi", "deg", DEG),
+    "heading_deg": ("psi", "deg", DEG),
+    "course_deg": ("course", "deg", DEG),
 }
 PITCH_RANGE_DEG = (-8.0, 18.0)  # the inner loop's Δθ_r limits (07 §7.4)
 ROLL_LIMIT_DEG = 30.0  # the inner loop's Δφ_r limit (07 §7.5)
 CLIMB_LIMIT = 10.0  # m/s
 ALTITUDE_RANGE = (-500.0, 11000.0)  # the atmosphere model's troposphere
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
 
 
 class Step(Strict):
@@ -267,8 +261,8 @@ class AutopilotSection(Strict):
 
     modes: list[str] = Field(
         default_factory=list,
-        description="modes engaged at t = 0: at most one symmetric (PAH, ALH, ALS, GS, GA) and "
-        "one asymmetric (RAH, HH/HS, NAV, LOC)",
+        description=f"modes engaged at t = 0: at most one symmetric ({engageable(SYMMETRIC)}) "
+        f"and one asymmetric ({engageable(ASYMMETRIC)})",
     )
     events: list[Event] = Field(default_factory=list, description="later engagements")
     references: References = Field(default_factory=References, description="reference signals")

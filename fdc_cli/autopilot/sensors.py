@@ -37,6 +37,7 @@ from ..navigation.layout import (
     O_QDR,
     O_VOR_RANGE,
 )
+from ..units import RAD_TO_DEG
 from .delay import DELAY_WIDTH, pade_derivative, pade_output
 from .layout import (
     ALT_AVERAGED,
@@ -90,7 +91,6 @@ from .layout import (
     Z_VOR_OK,
 )
 
-RAD2DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
 #: the used navigation output columns, exported for the loop's documentation
 NAV_COLUMNS = (
@@ -207,7 +207,7 @@ def measured_deviations(y, offset, prm, disc, meas, nav, z, scratch):
     z[Z_PHI] = meas[M_PHI]
     ils = int(prm[P_ILS_ROW])
     if ils >= 0:
-        z[Z_EPS_DEG] = nav[ils, O_GS_DEV] * RAD2DEG
+        z[Z_EPS_DEG] = nav[ils, O_GS_DEV] * RAD_TO_DEG
         z[Z_GLOC] = nav[ils, O_LOC_DEV]
         z[Z_HF] = nav[ils, O_HF]
         z[Z_ILS_OK] = 1.0 if nav[ils, O_GS_FLAG] < 0.5 and nav[ils, O_LOC_FLAG] < 0.5 else 0.0

@@ -37,12 +37,16 @@ from __future__ import annotations
 import math
 
 from ..model._jit import kernel
+from ..units import DEG
 from .layout import (
     ALS,
     D_SYM,
     D_SYM_PHASE,
-    D_YMOD_S,
-    DEG,
+    D_YS_ALH,
+    D_YS_ALS,
+    D_YS_GS,
+    D_YS_ON,
+    D_YS_OUTER,
     F_ALS,
     F_GS_DIFF,
     F_I_THETA,
@@ -124,9 +128,9 @@ def climb_rate_reference(t, prm, disc, z):
 def symmetric_law(t, prm, disc, z, g, f, fdot, w):
     """Elevator command [rad ≙ V] (before delay and limiter); filter derivatives into
     fdot[F_ALS, F_WASHOUT, F_I_THETA, F_GS_DIFF]; internal signals into w."""
-    on = disc[D_YMOD_S]
-    outer = disc[D_YMOD_S + 1]
-    f_alh, f_als, f_gs = disc[D_YMOD_S + 2], disc[D_YMOD_S + 3], disc[D_YMOD_S + 4]
+    on = disc[D_YS_ON]
+    outer = disc[D_YS_OUTER]
+    f_alh, f_als, f_gs = disc[D_YS_ALH], disc[D_YS_ALS], disc[D_YS_GS]
     mode = int(disc[D_SYM])
     Ktheta = g[G_KTHETA]
 

@@ -460,7 +460,9 @@ class _Run:
         self.cfg[kernel.CFG_NOISE_EVERY] = self.noise_every if turbulent else self.n_steps + 1
         n_ap = len(self._autopilot_y0(members[0]))
         self.cfg[kernel.CFG_AP_OFFSET] = self.Y.shape[1] - n_ap
-        self.cfg[kernel.CFG_NAVAIDS] = self.autopilot_arrays[2].shape[1] if self.autopilot else 0
+        self.cfg[kernel.CFG_NAVAIDS] = (
+            self.autopilot_arrays.nav_prm.shape[1] if self.autopilot else 0
+        )
         self.stops = stop_conditions(scenario, aircraft)
         self.stop_table = np.array(
             [[s.state, s.kind, s.limit, i + 2] for i, s in enumerate(self.stops)], dtype=float
@@ -474,54 +476,25 @@ class _Run:
     def _autopilot_y0(member: Member) -> np.ndarray:
         return np.zeros(0) if member.autopilot is None else member.autopilot.y0
 
-    def _autopilot_arrays(self) -> tuple:
-        """(ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count) stacked per member: the
-        autopilot's parameters (padded to the longest) and discrete state (updated in place by
-        the loop), and the navaids it reads with their noise, identical to the noise of the
-        recorded navigation signals (same seed and sample time)."""
-        from ..navigation.layout import N_PARAMS
+    def _autopilot_arrays(self):
+        """The members' autopilots as AutopilotArrays, with the navaids they read and their
+        noise, identical to the noise of the recorded navigation signals (same seed and
+        sample time)."""
+        from ..autopilot import stack_autopilots
         from ..navigation.signals import noise_sequences
 
-        n = len(self.members)
-        encoded = [m.autopilot for m in self.members]
-        width = max(len(e.params) for e in encoded)
-        ap_prm = np.zeros((n, width))
-        for i, e in enumerate(encoded):
-            ap_prm[i, : len(e.params)] = e.params
-        ap_disc = np.array([e.discrete for e in encoded])
-        nav_prm = np.array([m.navaids.params for m in self.members]).reshape(n, -1, N_PARAMS)
         duration = self.scenario.time.duration
         tables = [
             noise_sequences(m.navaids, m.seed, duration, sample_time=self.h) for m in self.members
         ]
-        samples = max(t.values.shape[1] for t in tables)
-        channels = tables[0].values.shape[0]
-        nav_noise = np.zeros((n, channels, samples))
-        for i, t in enumerate(tables):
-            nav_noise[i, :, : t.values.shape[1]] = t.values
-        nav_dt = np.array([t.dt for t in tables]).reshape(n, channels)
-        nav_count = np.array([t.count for t in tables], dtype=np.int64).reshape(n, channels)
-        return ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count
+        return stack_autopilots([m.autopilot for m in self.members],
+                                [m.navaids for m in self.members], tables)  # fmt: skip
 
     def mode_changes(self) -> list[list[dict]]:
         """The autopilot's mode-change log of every member (from its discrete state)."""
-        from ..autopilot.layout import ASYM_NAMES, D_LOG, D_LOG_COUNT, LOG_WIDTH, SYM_NAMES
+        from ..autopilot import mode_changes
 
-        disc = self.autopilot_arrays[1]
-        logs = []
-        for i in range(len(self.members)):
-            rows = disc[i, D_LOG : D_LOG + int(disc[i, D_LOG_COUNT]) * LOG_WIDTH]
-            logs.append(
-                [
-                    {
-                        "time": float(r[0]),
-                        "symmetric": _mode_label(SYM_NAMES[int(r[1])], r[2]),
-                        "asymmetric": _mode_label(ASYM_NAMES[int(r[3])], r[4]),
-                    }
-                    for r in rows.reshape(-1, LOG_WIDTH)
-                ]
-            )
-        return logs
+        return [mode_changes(disc) for disc in self.autopilot_arrays.disc]
 
     def _noise(self) -> np.ndarray:
         """White-noise samples (N, n_samples, 3) of every member, from its own seed."""
@@ -712,13 +685,6 @@ class _Run:
             trim=self.members[0].trim,
             metadata=metadata,
         )
-
-
-def _mode_label(mode: str, phase: float) -> str:
-    """'GS armed', 'ALS captured', 'PAH': a mode with its phase where it has one."""
-    phases = {"ALS": ("climbing", "captured"), "GS": ("armed", "coupled"),
-              "NAV": ("armed", "coupled"), "LOC": ("armed", "coupled")}  # fmt: skip
-    return f"{mode} {phases[mode][int(phase != 0)]}" if mode in phases else mode
 
 
 def _event(stop: StopCondition):

@@ -14,11 +14,11 @@ Arrays are passed grouped in tuples:
           trim state and inputs, pilot-input pieces and tables (pilot_inputs), wind
           components (wind.py), turbulence filter rows (turbulence.py), linear model
           [xdot0 | A | B] (12 x 25)
-  autopilot  None without an autopilot, else (ap_prm, ap_disc, nav_prm, nav_noise, nav_dt,
-          nav_count) stacked along the members (index i): the autopilot's parameters and
-          discrete state (fdc_cli.autopilot.encode; ap_disc is updated in place), the
-          navigation aids' parameter rows and noise table (fdc_cli.navigation.signals) that
-          the autopilot reads. numba compiles the kernels separately for None, without the
+  autopilot  None without an autopilot, else fdc_cli.autopilot.AutopilotArrays (a named
+          tuple: prm, disc, nav_prm, nav_noise, nav_dt, nav_count) stacked along the members
+          (index i): the autopilot's parameters and discrete state (disc is updated in place),
+          the navigation aids' parameter rows and noise table (fdc_cli.navigation.signals)
+          that the autopilot reads. numba compiles the kernels separately for None, without the
           autopilot's code (`is None` on an argument is resolved at compile time).
   cfg     int64 configuration, indices CFG_*
   stops   float64 (n, 4): [state index, kind (STOP_*), limit, reason code]
@@ -87,7 +87,7 @@ def derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out):
         u[j] = u0[j]
     pilot_inputs(t, pieces, table_t, table_v, u)
     if autopilot is not None:  # the actuator deflections add to trim and pilot inputs
-        autopilot_deflections(y, cfg[CFG_AP_OFFSET], autopilot[0][i], uc)
+        autopilot_deflections(y, cfg[CFG_AP_OFFSET], autopilot.prm[i], uc)
         for j in range(3):
             u[j] += uc[j]
     n_gusts = cfg[CFG_GUSTS]
@@ -120,9 +120,9 @@ def derivative(t, y, ydot, cfg, model, member, autopilot, i, noise, work, out):
     if autopilot is not None:
         build_measurements(y, ydot, meas)
         if cfg[CFG_NAVAIDS] > 0:
-            all_navaid_signals(t, y, autopilot[2][i], autopilot[3][i], autopilot[4][i],
-                               autopilot[5][i], nav)  # fmt: skip
-        autopilot_derivative(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas,
+            all_navaid_signals(t, y, autopilot.nav_prm[i], autopilot.nav_noise[i],
+                               autopilot.nav_dt[i], autopilot.nav_count[i], nav)  # fmt: skip
+        autopilot_derivative(t, y, cfg[CFG_AP_OFFSET], autopilot.prm[i], autopilot.disc[i], meas,
                              nav, uc, ydot, ap_work)  # fmt: skip
 
 
@@ -146,8 +146,8 @@ def step_boundary(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_ou
     changed = 0
     if autopilot is not None:
         _, _, _, _, _, _, meas, nav, ap_work = work
-        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i],
-                                   meas, nav, ap_work)  # fmt: skip
+        changed = autopilot_update(t, y, cfg[CFG_AP_OFFSET], autopilot.prm[i],
+                                   autopilot.disc[i], meas, nav, ap_work)  # fmt: skip
         if changed & CHANGED_DERIVATIVE:
             derivative(t, y, f1, cfg, model, member, autopilot, i, noise, work, no_out)
     return changed
@@ -174,8 +174,8 @@ def signal_vector(t, y, cfg, model, member, autopilot, i, noise, sig):
         sig[SIG_EARTH_WIND + j] = E[j]
     ap_sig = sig[SIG_AUTOPILOT : SIG_AUTOPILOT + N_AUTOPILOT_SIGNALS]
     if autopilot is not None:
-        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], autopilot[0][i], autopilot[1][i], meas, nav,
-                          ap_work, ap_sig)  # fmt: skip
+        autopilot_signals(t, y, cfg[CFG_AP_OFFSET], autopilot.prm[i], autopilot.disc[i], meas,
+                          nav, ap_work, ap_sig)  # fmt: skip
     else:
         ap_sig[:] = np.nan
 

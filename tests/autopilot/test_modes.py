@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from fdc_cli.autopilot import encode_autopilot
+from fdc_cli.autopilot import encode_autopilot, mode_changes
 from fdc_cli.autopilot.kernels import autopilot_update, new_work
 from fdc_cli.autopilot.layout import (
     ALH,
@@ -179,6 +179,13 @@ def test_events_time_condition_capture_and_log():
     assert log[1, 4] == 1.0  # LOC coupled at t = 1
     assert log[-1, 0] == 50.0
     _ = HH
+    assert mode_changes(b.disc) == [
+        {"time": 0.0, "symmetric": "ALH", "asymmetric": "LOC armed"},
+        {"time": 1.0, "symmetric": "ALH", "asymmetric": "LOC coupled"},
+        {"time": 1.01, "symmetric": "GS armed", "asymmetric": "LOC coupled"},
+        {"time": 2.0, "symmetric": "GA", "asymmetric": "RAH"},
+        {"time": 50.0, "symmetric": "PAH", "asymmetric": "RAH"},
+    ]
 
 
 def test_heading_reference_syncs_at_a_later_engagement():

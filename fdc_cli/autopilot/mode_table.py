@@ -1,0 +1,69 @@
+"""The autopilot's modes: the one table of their names, codes, aliases and phases (spec 07 §7.2).
+
+A mode's code is its position in its axis's table (0: the axis is off); the layout's mode
+constants (layout.PAH, ...), the scenario schema's allowed names, the descriptions of the
+recorded mode signals and the labels of the mode-change log all derive from these tables.
+A mode with a capture has two phases: phase 0 (armed, or ALS climbing) and phase 1 (coupled,
+or ALS captured into ALH); the others have one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One autopilot mode of an axis."""
+
+    name: str
+    description: str
+    phases: tuple[str, str] | None = None  # labels of phase 0 and 1 (modes with a capture)
+    aliases: tuple[str, ...] = ()  # other names accepted in scenarios
+
+
+OFF = "off"
+
+SYMMETRIC = (
+    Mode(OFF, "symmetric axis off"),
+    Mode("PAH", "pitch attitude hold"),
+    Mode("ALH", "altitude hold"),
+    Mode("ALS", "altitude select", ("climbing", "captured")),
+    Mode("GS", "glideslope", ("armed", "coupled")),
+    Mode("GA", "go-around"),
+)
+
+ASYMMETRIC = (
+    Mode(OFF, "asymmetric axis off"),
+    Mode("RAH", "roll attitude hold"),
+    Mode("HH", "heading hold/select", aliases=("HS",)),
+    Mode("NAV", "VOR radial", ("armed", "coupled")),
+    Mode("LOC", "localizer", ("armed", "coupled")),
+)
+
+AXES = {"symmetric": SYMMETRIC, "asymmetric": ASYMMETRIC}
+
+
+def codes(table: tuple[Mode, ...]) -> dict[str, int]:
+    """{name or alias: code} of the modes of an axis that can be engaged (not `off`)."""
+    out = {}
+    for code, mode in enumerate(table):
+        if mode.name != OFF:
+            out.update({name: code for name in (mode.name, *mode.aliases)})
+    return out
+
+
+def code_list(table: tuple[Mode, ...]) -> str:
+    """'0 off, 1 PAH, 2 ALH, ...': the codes of an axis, for signal descriptions."""
+    return ", ".join(f"{code} {mode.name}" for code, mode in enumerate(table))
+
+
+def engageable(table: tuple[Mode, ...]) -> str:
+    """'RAH, HH/HS, NAV, LOC': the modes of an axis as a scenario names them."""
+    return ", ".join("/".join((m.name, *m.aliases)) for m in table if m.name != OFF)
+
+
+def label(table: tuple[Mode, ...], code: float, phase: float) -> str:
+    """'GS armed', 'ALS captured', 'PAH': a mode with its phase where it has one."""
+    mode = table[int(code)]
+    return mode.name if mode.phases is None else f"{mode.name} {mode.phases[int(phase != 0)]}"

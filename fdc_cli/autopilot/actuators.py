@@ -25,14 +25,17 @@ from importlib import resources
 
 import numpy as np
 
+from ..layout import Layout
 from ..model._jit import kernel
 
 SETS = (35, 45, 55)
 CHANNELS = ("elevator", "aileron", "rudder")
 OUTPUT_FACTOR = {"elevator": 1.0, "aileron": 2.0, "rudder": 1.0}
-AC_A, AC_B, AC_C = 0, 9, 15
-ACT_WIDTH = 18
 N_ACT_STATES = 3
+#: a channel's block: A (3 x 3), B (3 x 2: command, rate), k·C (1 x 3), row-major
+ACTUATOR = Layout(("A", N_ACT_STATES**2), ("B", N_ACT_STATES * 2), ("C", N_ACT_STATES))
+AC_A, AC_B, AC_C = ACTUATOR.offset("A"), ACTUATOR.offset("B"), ACTUATOR.offset("C")
+ACT_WIDTH = ACTUATOR.size
 
 
 @lru_cache(maxsize=1)
@@ -61,9 +64,9 @@ def encode_channel(set_speed: int, channel: str) -> np.ndarray:
     """The prm block (ACT_WIDTH,) of a channel: A row-major, B row-major, k·C."""
     m = matrices(set_speed, channel)
     block = np.empty(ACT_WIDTH)
-    block[AC_A:AC_B] = m["A"].reshape(-1)
-    block[AC_B:AC_C] = m["B"].reshape(-1)
-    block[AC_C:] = OUTPUT_FACTOR[channel] * m["C"].reshape(-1)
+    block[ACTUATOR.slice("A")] = m["A"].reshape(-1)
+    block[ACTUATOR.slice("B")] = m["B"].reshape(-1)
+    block[ACTUATOR.slice("C")] = OUTPUT_FACTOR[channel] * m["C"].reshape(-1)
     return block
 
 

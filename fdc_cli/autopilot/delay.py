@@ -24,12 +24,15 @@ import math
 
 import numpy as np
 
+from ..layout import Layout
 from ..model._jit import kernel
 
 MAX_ORDER = 4
-DL_ORDER, DL_T, DL_A, DL_R = 0, 1, 2, 2 + MAX_ORDER
-DL_D = 2 + 2 * MAX_ORDER
-DELAY_WIDTH = DL_D + 1
+#: a delay block: order n, T [s], denominator a_0.., numerator r_0.., feedthrough d
+PADE = Layout("order", "T", ("a", MAX_ORDER), ("r", MAX_ORDER), "d")
+PD_ORDER, PD_T, PD_D = PADE.offset("order"), PADE.offset("T"), PADE.offset("d")
+PD_A, PD_R = PADE.offset("a"), PADE.offset("r")
+DELAY_WIDTH = PADE.size
 
 
 def pade_polynomials(T: float, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -54,54 +57,54 @@ def encode_delay(T: float, n: int) -> np.ndarray:
     if not 0 <= n <= MAX_ORDER:
         raise ValueError(f"Padé order {n} outside 0..{MAX_ORDER}")
     block = np.zeros(DELAY_WIDTH)
-    block[DL_T] = T
+    block[PD_T] = T
     if n == 0 or T <= 0.0:
-        block[DL_D] = 1.0
+        block[PD_D] = 1.0
         return block
     num, den = pade_polynomials(T, n)
     num, den = num / den[n], den / den[n]
     d = num[n]
-    block[DL_ORDER] = n
-    block[DL_A : DL_A + n] = den[:n]
-    block[DL_R : DL_R + n] = num[:n] - d * den[:n]
-    block[DL_D] = d
+    block[PD_ORDER] = n
+    block[PD_A : PD_A + n] = den[:n]
+    block[PD_R : PD_R + n] = num[:n] - d * den[:n]
+    block[PD_D] = d
     return block
 
 
 def state_space(block: np.ndarray):
     """(A, B, C, D) of a delay block (for linear analysis and tests)."""
-    n = int(block[DL_ORDER])
+    n = int(block[PD_ORDER])
     A = np.zeros((n, n))
     if n:
         A[:-1, 1:] = np.eye(n - 1)
-        A[-1, :] = -block[DL_A : DL_A + n]
+        A[-1, :] = -block[PD_A : PD_A + n]
     B = np.zeros((n, 1))
     if n:
         B[-1, 0] = 1.0
-    C = block[DL_R : DL_R + n].reshape(1, n).copy()
-    D = np.array([[block[DL_D]]])
+    C = block[PD_R : PD_R + n].reshape(1, n).copy()
+    D = np.array([[block[PD_D]]])
     return A, B, C, D
 
 
 @kernel
 def pade_output(y, k, block, u):
     """Delayed output of the block with states y[k:k+n] and input u."""
-    n = int(block[DL_ORDER])
-    out = block[DL_D] * u
+    n = int(block[PD_ORDER])
+    out = block[PD_D] * u
     for i in range(n):
-        out += block[DL_R + i] * y[k + i]
+        out += block[PD_R + i] * y[k + i]
     return out
 
 
 @kernel
 def pade_derivative(y, k, block, u, ydot):
     """State derivatives of the block into ydot[k:k+n]; returns n."""
-    n = int(block[DL_ORDER])
+    n = int(block[PD_ORDER])
     if n == 0:
         return 0
     last = u
     for i in range(n):
-        last -= block[DL_A + i] * y[k + i]
+        last -= block[PD_A + i] * y[k + i]
     for i in range(n - 1):
         ydot[k + i] = y[k + i + 1]
     ydot[k + n - 1] = last

@@ -355,7 +355,7 @@ def _state_layout(head: np.ndarray, section: AutopilotSection) -> tuple[str, ...
         names += [f"delay_{label}{j}" for j in range(n_cmd)]
     head[S_OFF_ACT] = len(names)
     for label in ("e", "a", "r"):
-        names += [f"actuator_{label}{j}" for j in range(3)]
+        names += [f"actuator_{label}{j}" for j in range(actuators.N_ACT_STATES)]
     head[S_COUNT] = len(names)
     return tuple(names)
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel
-from .actuators import ACT_WIDTH, actuator_derivative, actuator_output
+from .actuators import ACT_WIDTH, N_ACT_STATES, actuator_derivative, actuator_output
 from .asymmetric import asymmetric_law
 from .delay import DELAY_WIDTH, pade_derivative, pade_output, queue_pop_due, queue_push
 from .layout import (
@@ -201,7 +201,7 @@ def autopilot_deflections(y, offset, prm, u_command):
     """u_command[0:3] = Δδe, Δδa, Δδr [rad] of the actuator outputs."""
     k = offset + int(prm[S_OFF_ACT])
     for c in range(3):
-        u_command[c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
+        u_command[c] = actuator_output(y, k + N_ACT_STATES * c, _act_block(prm, c))
 
 
 @kernel
@@ -258,8 +258,8 @@ def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, wo
     k = offset + int(prm[S_OFF_ACT])
     for c in range(3):
         block = _act_block(prm, c)
-        actuator_derivative(y, k + 3 * c, block, lim[c], rates[c], ydot)
-        u_command[c] = actuator_output(y, k + 3 * c, block)
+        actuator_derivative(y, k + N_ACT_STATES * c, block, lim[c], rates[c], ydot)
+        u_command[c] = actuator_output(y, k + N_ACT_STATES * c, block)
 
 
 @kernel
@@ -322,7 +322,7 @@ def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
         sig[SIG_ACT_IN + c] = lim[c]
     k = offset + int(prm[S_OFF_ACT])
     for c in range(3):
-        sig[SIG_DEFLECTIONS + c] = actuator_output(y, k + 3 * c, _act_block(prm, c))
+        sig[SIG_DEFLECTIONS + c] = actuator_output(y, k + N_ACT_STATES * c, _act_block(prm, c))
     sig[SIG_V_MEAS] = z[Z_V]
     sig[SIG_DH_MEAS] = z[Z_DH]
     sig[SIG_DHDOT_MEAS] = z[Z_DHDOT]

@@ -20,6 +20,7 @@ class Mode:
     description: str
     phases: tuple[str, str] | None = None  # labels of phase 0 and 1 (modes with a capture)
     aliases: tuple[str, ...] = ()  # other names accepted in scenarios
+    needs: str | None = None  # the navaid it reads: "ils" or "vor" (checked in the schema)
 
 
 OFF = "off"
@@ -29,7 +30,7 @@ SYMMETRIC = (
     Mode("PAH", "pitch attitude hold"),
     Mode("ALH", "altitude hold"),
     Mode("ALS", "altitude select", ("climbing", "captured")),
-    Mode("GS", "glideslope", ("armed", "coupled")),
+    Mode("GS", "glideslope", ("armed", "coupled"), needs="ils"),
     Mode("GA", "go-around"),
 )
 
@@ -37,8 +38,8 @@ ASYMMETRIC = (
     Mode(OFF, "asymmetric axis off"),
     Mode("RAH", "roll attitude hold"),
     Mode("HH", "heading hold/select", aliases=("HS",)),
-    Mode("NAV", "VOR radial", ("armed", "coupled")),
-    Mode("LOC", "localizer", ("armed", "coupled")),
+    Mode("NAV", "VOR radial", ("armed", "coupled"), needs="vor"),
+    Mode("LOC", "localizer", ("armed", "coupled"), needs="ils"),
 )
 
 AXES = {"symmetric": SYMMETRIC, "asymmetric": ASYMMETRIC}
@@ -51,6 +52,11 @@ def codes(table: tuple[Mode, ...]) -> dict[str, int]:
         if mode.name != OFF:
             out.update({name: code for name in (mode.name, *mode.aliases)})
     return out
+
+
+def needing(aid: str) -> tuple[str, ...]:
+    """Names of the modes that read the navaid `aid` ("ils", "vor"), asymmetric first."""
+    return tuple(m.name for m in (*ASYMMETRIC, *SYMMETRIC) if m.needs == aid)
 
 
 def code_list(table: tuple[Mode, ...]) -> str:

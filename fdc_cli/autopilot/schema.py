@@ -30,8 +30,8 @@ from pydantic import Field, ValidationInfo, model_validator
 
 from ..fields import NonNegative, Number, Positive, Strict
 from ..units import DEG
-from .layout import ASYM_MODES, MAX_EVENTS, MEAS_NAMES, SYM_MODES
-from .mode_table import ASYMMETRIC, SYMMETRIC, engageable
+from .layout import ASYM_MODES, FLAG_NAMES, MAX_EVENTS, MEAS_NAMES, SYM_MODES
+from .mode_table import ASYMMETRIC, SYMMETRIC, engageable, needing
 
 MODE_NAMES = (*SYM_MODES, *ASYM_MODES)
 #: reference field name -> (channel, unit of the field, factor to SI, |limit| of a total change)
@@ -157,7 +157,7 @@ class Condition(Strict):
     )
     below: Number | None = Field(None, description="fire when the signal falls below")
     above: Number | None = Field(None, description="fire when the signal rises above")
-    captured: Literal["LOC", "GS", "NAV", "ALT"] | None = Field(
+    captured: Literal[tuple(FLAG_NAMES)] | None = Field(
         None, description="fire when this capture has happened (ALT: ALS captured its altitude)"
     )
     not_before: NonNegative = Field(0.0, description="earliest time the condition counts [s]")
@@ -339,11 +339,12 @@ def check_navaids(section: AutopilotSection, navaids: Mapping[str, str]) -> dict
     {"ils": name, "vor": name} (only those needed). Raises ValueError with a clear message."""
     used = section.all_modes()
     chosen = {}
-    for mode in ("LOC", "GS"):
+    for mode in needing("ils"):
         if mode in used:
             chosen["ils"] = _pick("ils", section.ils, navaids, ("ils",), mode)
-    if "NAV" in used:
-        chosen["vor"] = _pick("vor", section.vor, navaids, ("vor", "vordme"), "NAV")
+    for mode in needing("vor"):
+        if mode in used:
+            chosen["vor"] = _pick("vor", section.vor, navaids, ("vor", "vordme"), mode)
     for e in section.events:
         sig = e.when.signal if e.when is not None else None
         if sig and "." in sig:

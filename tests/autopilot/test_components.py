@@ -138,7 +138,7 @@ def test_pade_delay_step_response():
     # the step arrives T later on average: ∫(1 − y) dt = T (matched first moment)
     assert np.trapezoid(1.0 - y, t) == pytest.approx(T, rel=1e-3)
     assert y.min() < 0.0  # the Padé undershoot (order 2 starts at +1, dips, recovers)
-    assert delay.encode_delay(0.03, 0)[delay.DL_D] == 1.0  # order 0: no delay
+    assert delay.encode_delay(0.03, 0)[delay.PD_D] == 1.0  # order 0: no delay
 
 
 def test_sample_queue():

@@ -5,6 +5,13 @@ constants (layout.PAH, ...), the scenario schema's allowed names, the descriptio
 recorded mode signals and the labels of the mode-change log all derive from these tables.
 A mode with a capture has two phases: phase 0 (armed, or ALS climbing) and phase 1 (coupled,
 or ALS captured into ALH); the others have one.
+
+Adding a mode: its row here (code, scenario name and aliases, their validation, the navaid it
+needs, the signal descriptions and the log labels follow); in layout.py a constant of its
+code for the kernels, and where it needs them its ymod flag, reference channel, header
+parameters, filter states and capture flag; its engagement, mode vectors and capture in
+modes.py; its law in symmetric.py or asymmetric.py; its parameters and initial filter
+states in encode.py; a new reference field in schema.py; docs/autopilot.md; its tests.
 """
 
 from __future__ import annotations

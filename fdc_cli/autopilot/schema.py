@@ -23,36 +23,30 @@ navigation aids (NAV needs a VOR, LOC/GS need an ILS) run when the section is va
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, model_validator
+from pydantic import Field, ValidationInfo, model_validator
 
-from .layout import ASYM_MODES, MAX_EVENTS, MEAS_NAMES, SYM_MODES
-
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+from ..fields import NonNegative, Number, Positive, Strict
+from ..units import DEG
+from .layout import ASYM_MODES, FLAG_NAMES, MAX_EVENTS, MEAS_NAMES, SYM_MODES
+from .mode_table import ASYMMETRIC, SYMMETRIC, engageable, needing
 
 MODE_NAMES = (*SYM_MODES, *ASYM_MODES)
 #: reference field name -> (channel, unit of the field, factor to SI, |limit| of a total change)
 REFERENCE_FIELDS = {
-    "pitch_deg": ("theta", "deg", math.pi / 180.0),
+    "pitch_deg": ("theta", "deg", DEG),
     "altitude": ("H", "m", 1.0),
     "climb_rate": ("Hdot", "m/s", 1.0),
-    "roll_deg": ("phi", "deg", math.pi / 180.0),
-    "heading_deg": ("psi", "deg", math.pi / 180.0),
-    "course_deg": ("course", "deg", math.pi / 180.0),
+    "roll_deg": ("phi", "deg", DEG),
+    "heading_deg": ("psi", "deg", DEG),
+    "course_deg": ("course", "deg", DEG),
 }
 PITCH_RANGE_DEG = (-8.0, 18.0)  # the inner loop's Δθ_r limits (07 §7.4)
 ROLL_LIMIT_DEG = 30.0  # the inner loop's Δφ_r limit (07 §7.5)
 CLIMB_LIMIT = 10.0  # m/s
 ALTITUDE_RANGE = (-500.0, 11000.0)  # the atmosphere model's troposphere
-
-
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
 
 
 class Step(Strict):
@@ -163,7 +157,7 @@ class Condition(Strict):
     )
     below: Number | None = Field(None, description="fire when the signal falls below")
     above: Number | None = Field(None, description="fire when the signal rises above")
-    captured: Literal["LOC", "GS", "NAV", "ALT"] | None = Field(
+    captured: Literal[tuple(FLAG_NAMES)] | None = Field(
         None, description="fire when this capture has happened (ALT: ALS captured its altitude)"
     )
     not_before: NonNegative = Field(0.0, description="earliest time the condition counts [s]")
@@ -267,8 +261,8 @@ class AutopilotSection(Strict):
 
     modes: list[str] = Field(
         default_factory=list,
-        description="modes engaged at t = 0: at most one symmetric (PAH, ALH, ALS, GS, GA) and "
-        "one asymmetric (RAH, HH/HS, NAV, LOC)",
+        description=f"modes engaged at t = 0: at most one symmetric ({engageable(SYMMETRIC)}) "
+        f"and one asymmetric ({engageable(ASYMMETRIC)})",
     )
     events: list[Event] = Field(default_factory=list, description="later engagements")
     references: References = Field(default_factory=References, description="reference signals")
@@ -345,11 +339,12 @@ def check_navaids(section: AutopilotSection, navaids: Mapping[str, str]) -> dict
     {"ils": name, "vor": name} (only those needed). Raises ValueError with a clear message."""
     used = section.all_modes()
     chosen = {}
-    for mode in ("LOC", "GS"):
+    for mode in needing("ils"):
         if mode in used:
             chosen["ils"] = _pick("ils", section.ils, navaids, ("ils",), mode)
-    if "NAV" in used:
-        chosen["vor"] = _pick("vor", section.vor, navaids, ("vor", "vordme"), "NAV")
+    for mode in needing("vor"):
+        if mode in used:
+            chosen["vor"] = _pick("vor", section.vor, navaids, ("vor", "vordme"), mode)
     for e in section.events:
         sig = e.when.signal if e.when is not None else None
         if sig and "." in sig:

@@ -121,34 +121,10 @@ def _metadata(run: PreparedRun, info: RunInfo, times, stop_reason: str, complete
         "warnings": json.dumps(sorted({w for m in run.members for w in m.warnings})),
     }
     if run.has_autopilot:
-        logs = [_mode_changes(run.autopilot[1][i]) for i in range(len(run.members))]
+        from ..autopilot import mode_changes
+
+        logs = [mode_changes(disc) for disc in run.autopilot.disc]
         metadata["autopilot_mode_changes"] = json.dumps(logs[0] if len(logs) == 1 else logs)
         metadata["autopilot_actuators"] = run.members[0].autopilot.actuator_set
         metadata["autopilot_states"] = json.dumps(list(run.members[0].autopilot.state_names))
     return metadata
-
-
-def _mode_changes(disc) -> list[dict]:
-    """The autopilot's mode-change log of one member (from its discrete state)."""
-    from ..autopilot.layout import ASYM_NAMES, D_LOG, D_LOG_COUNT, LOG_WIDTH, SYM_NAMES
-
-    rows = disc[D_LOG : D_LOG + int(disc[D_LOG_COUNT]) * LOG_WIDTH]
-    return [
-        {
-            "time": float(r[0]),
-            "symmetric": _mode_label(SYM_NAMES[int(r[1])], r[2]),
-            "asymmetric": _mode_label(ASYM_NAMES[int(r[3])], r[4]),
-        }
-        for r in rows.reshape(-1, LOG_WIDTH)
-    ]
-
-
-def _mode_label(mode: str, phase: float) -> str:
-    """'GS armed', 'ALS captured', 'PAH': a mode with its phase where it has one."""
-    phases = {
-        "ALS": ("climbing", "captured"),
-        "GS": ("armed", "coupled"),
-        "NAV": ("armed", "coupled"),
-        "LOC": ("armed", "coupled"),
-    }
-    return f"{mode} {phases[mode][int(phase != 0)]}" if mode in phases else mode

@@ -13,9 +13,9 @@ Arguments are named tuples (numba compiles attribute access to plain loads):
   model      fdc_cli.model.aircraft.ModelArrays: the aircraft (equations_of_motion)
   ensemble   EnsembleArrays: per-member arrays stacked along a first axis (tables shared);
              member_arrays(ensemble, i) is member i's MemberArrays
-  autopilot  None without an autopilot, else fdc_cli.autopilot's arrays stacked along the
-             members (index i); numba compiles the kernels separately for None, without the
-             autopilot's code (`is None` on an argument is resolved at compile time)
+  autopilot  None without an autopilot, else fdc_cli.autopilot.AutopilotArrays stacked along
+             the members (index i); numba compiles the kernels separately for None, without
+             the autopilot's code (`is None` on an argument is resolved at compile time)
   stops      float64 (n, STOP_WIDTH) rows: state index, kind (STOP_*), limit, reason code
   status     int64 (N, STATUS_WIDTH): reason code of the stop (0: running), step of the stop,
              derivatives in the Adams-Bashforth history
@@ -201,7 +201,7 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
         u[j] = member.u0[j]
     pilot_inputs(t, member.pieces, member.table_time, member.table_value, u)
     if autopilot is not None:  # the actuator deflections add to trim and pilot inputs
-        autopilot_deflections(y, config.autopilot_offset, autopilot[0][i], work.deflections)
+        autopilot_deflections(y, config.autopilot_offset, autopilot.prm[i], work.deflections)
         for j in range(N_AP_DEFLECTIONS):
             u[j] += work.deflections[j]
     n_gusts = config.gusts
@@ -229,14 +229,20 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
         build_measurements(y, ydot, work.meas)
         if config.navaids > 0:
             all_navaid_signals(
-                t, y, autopilot[2][i], autopilot[3][i], autopilot[4][i], autopilot[5][i], work.nav
+                t,
+                y,
+                autopilot.nav_prm[i],
+                autopilot.nav_noise[i],
+                autopilot.nav_dt[i],
+                autopilot.nav_count[i],
+                work.nav,
             )
         autopilot_derivative(
             t,
             y,
             config.autopilot_offset,
-            autopilot[0][i],
-            autopilot[1][i],
+            autopilot.prm[i],
+            autopilot.disc[i],
             work.meas,
             work.nav,
             work.deflections,
@@ -257,8 +263,8 @@ def step_boundary(t, y, f1, config, model, member, autopilot, i, noise, work, no
             t,
             y,
             config.autopilot_offset,
-            autopilot[0][i],
-            autopilot[1][i],
+            autopilot.prm[i],
+            autopilot.disc[i],
             work.meas,
             work.nav,
             work.autopilot,
@@ -293,8 +299,8 @@ def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
             t,
             y,
             config.autopilot_offset,
-            autopilot[0][i],
-            autopilot[1][i],
+            autopilot.prm[i],
+            autopilot.disc[i],
             work.meas,
             work.nav,
             work.autopilot,

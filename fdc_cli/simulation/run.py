@@ -108,7 +108,7 @@ class PreparedRun:
             turbulence_offset=self.layout.offset("turbulence"),
             noise_every=self.noise_every if self.turbulent else self.n_steps + 1,
             autopilot_offset=self.layout.offset("autopilot"),
-            navaids=self.autopilot[2].shape[1] if self.autopilot is not None else 0,
+            navaids=self.autopilot.nav_prm.shape[1] if self.autopilot is not None else 0,
         )
 
     # --- arrays ------------------------------------------------------------------------------
@@ -150,34 +150,19 @@ class PreparedRun:
         assert state.shape[1] == self.layout.size
         return state
 
-    def _autopilot_arrays(self) -> tuple:
-        """(ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count) stacked per member: the
-        autopilot's parameters (padded to the longest) and discrete state (updated in place by
-        the loop), and the navaids it reads with their noise, identical to the noise of the
-        recorded navigation signals (same seed and sample time)."""
-        from ..navigation.layout import N_PARAMS
+    def _autopilot_arrays(self):
+        """The members' autopilots as fdc_cli.autopilot.AutopilotArrays, with the navaids they
+        read and their noise, identical to the noise of the recorded navigation signals (same
+        seed and sample time)."""
+        from ..autopilot import stack_autopilots
         from ..navigation.signals import noise_sequences
 
-        n = len(self.members)
-        encoded = [m.autopilot for m in self.members]
-        width = max(len(e.params) for e in encoded)
-        ap_prm = np.zeros((n, width))
-        for i, e in enumerate(encoded):
-            ap_prm[i, : len(e.params)] = e.params
-        ap_disc = np.array([e.discrete for e in encoded])
-        nav_prm = np.array([m.navaids.params for m in self.members]).reshape(n, -1, N_PARAMS)
         duration = self.scenario.time.duration
         tables = [
             noise_sequences(m.navaids, m.seed, duration, sample_time=self.h) for m in self.members
         ]
-        samples = max(t.values.shape[1] for t in tables)
-        channels = tables[0].values.shape[0]
-        nav_noise = np.zeros((n, channels, samples))
-        for i, t in enumerate(tables):
-            nav_noise[i, :, : t.values.shape[1]] = t.values
-        nav_dt = np.array([t.dt for t in tables]).reshape(n, channels)
-        nav_count = np.array([t.count for t in tables], dtype=np.int64).reshape(n, channels)
-        return ap_prm, ap_disc, nav_prm, nav_noise, nav_dt, nav_count
+        encoded = [m.autopilot for m in self.members]
+        return stack_autopilots(encoded, [m.navaids for m in self.members], tables)
 
     def _noise(self) -> np.ndarray:
         """White-noise samples (N, n_samples, 3) of every member, from its own seed."""

@@ -8,7 +8,7 @@ out = ac.outputs(x, u)                  # name -> value or (N,) array
 
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from .version import __version__
 
 __all__ = ["__version__", "load_aircraft"]
 

@@ -1,7 +1,8 @@
 """Batch runs and campaigns: many scenarios in parallel processes (or on a Dask cluster), with
 pass/fail checks, summaries and JUnit reports.
 
-    runner.py       work items, the worker function, the local process pool (crash isolation)
+    work.py         work items, their statuses and exit codes, the worker function
+    runner.py       the local process pool (crash isolation) and the choice local / Dask
     campaign.py     campaign files: grids, random and Latin-hypercube samples, seeds; planning
                     into ensembles and single runs; resumable execution
     summary.py      summary tables (CSV, JSON, HDF5)

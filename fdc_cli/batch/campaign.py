@@ -15,12 +15,12 @@
     checks: [...]                      # more checks for every run (besides the scenario's)
 
 Runs: every grid point times every sample (a point), times `seeds` replicates. The seeds of a
-point's replicates are those of the members of an ensemble with the campaign seed (engine's
-member_seeds), so the replicates of a point run as ONE vectorised ensemble and give the same
-numbers as single runs with those seeds. Without `seeds`, points that differ only in numeric
-fields an ensemble can vary (initial, inputs, wind) of a deterministic scenario (no turbulence,
-no noise) are merged into ensembles of up to `execution.max_members`; anything else runs as
-single runs in processes. Reference: docs/batch-and-campaigns.md.
+point's replicates are those of the members of an ensemble with the campaign seed
+(fdc_cli.seeds.member_seeds), so the replicates of a point run as ONE vectorised ensemble and
+give the same numbers as single runs with those seeds. Without `seeds`, points that differ
+only in numeric fields an ensemble can vary (initial, inputs, wind) of a deterministic scenario
+(no turbulence, no noise) are merged into ensembles of up to `execution.max_members`; anything
+else runs as single runs in processes. Reference: docs/batch-and-campaigns.md.
 """
 
 from __future__ import annotations
@@ -29,16 +29,15 @@ import contextlib
 import copy
 import hashlib
 import itertools
-import json
-import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, model_validator
 
-from .runner import WorkItem
+from ..fields import Strict
+from .work import WorkItem
 
 #: scenario sections whose numeric fields an ensemble can vary per member
 ENSEMBLE_PREFIXES = ("initial.", "inputs.", "wind.")
@@ -46,18 +45,14 @@ ENSEMBLE_PREFIXES = ("initial.", "inputs.", "wind.")
 STRUCTURAL = re.compile(r"(^|\.)(type|time|value|value_deg|file|file_value_deg|interpolation)$")
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
-class GridAxis(_Strict):
+class GridAxis(Strict):
     """One axis of the grid: a scenario field and its values."""
 
     path: str = Field(min_length=1, description="scenario field, as for --set")
     values: list[Any] = Field(min_length=1, description="the values (any YAML value)")
 
 
-class SampledField(_Strict):
+class SampledField(Strict):
     """A scenario field drawn per sample: uniform, normal or one of a list."""
 
     path: str = Field(min_length=1, description="scenario field, as for --set")
@@ -93,7 +88,7 @@ class SampledField(_Strict):
         return round(value) if self.integer else float(value)
 
 
-class SampleSection(_Strict):
+class SampleSection(Strict):
     method: Literal["random", "latin_hypercube"] = Field(
         description="independent random samples, or a Latin hypercube (stratified per field)"
     )
@@ -101,14 +96,14 @@ class SampleSection(_Strict):
     vary: list[SampledField] = Field(min_length=1, description="the sampled fields")
 
 
-class ExecutionSection(_Strict):
+class ExecutionSection(Strict):
     ensembles: Literal["auto", "never"] = Field(
         "auto", description="auto: run what an ensemble can express as ensembles; never"
     )
     max_members: int = Field(1000, ge=1, description="largest merged ensemble")
 
 
-class CampaignFile(_Strict):
+class CampaignFile(Strict):
     """A campaign: a base scenario and its variations."""
 
     description: str = Field("", description="what the campaign shows")
@@ -281,31 +276,56 @@ def _ensemble_path(path: str, values: list) -> bool:
 def plan_campaign(path: str | Path, outdir: str | Path | None = None,
                   resume: bool = True) -> Plan:  # fmt: skip
     """Validate a campaign and plan its work items (nothing is simulated)."""
-    from ..errors import FdcError, InputFileError
-    from ..formats.scenario_file import read_scenario
-    from ..simulation.overrides import set_path
-    from ..simulation.scenario import Scenario
-    from ..simulation.seeds import member_seeds
-
     campaign, text, cpath = read_campaign(path)
     base = str((cpath.parent / campaign.scenario).resolve())
     outdir = Path(outdir) if outdir else cpath.parent / f"{cpath.stem}-results"
+    problem = _problem_in(cpath)
     common = _set_list(campaign)
+    first = _base_scenario(base, common, problem).scenario
+    pts = points(campaign)
+    runs = _runs(campaign, pts, first.seed, problem)
+    _validate_points(campaign, pts, first, problem)
+    plan = Plan(campaign, cpath, text, outdir, runs)
+    extra = dict(checks=list(campaign.checks), metrics=list(campaign.metrics), resume=resume)
+    for item_id, folder, overrides, group in _groups(campaign, pts, runs, first, common):
+        plan.items.append(WorkItem(
+            id=item_id, scenario=base, overrides=tuple(overrides),
+            output=str(outdir / folder / f"{item_id}.h5"), runs=[_public(r) for r in group],
+            **extra,
+        ))  # fmt: skip
+    return plan
+
+
+def _problem_in(cpath: Path):
+    """problem(location, message): a Problem at a field of the campaign file."""
 
     def problem(location, message):
         from ..formats.documents import read_document
 
         return read_document(cpath).problem(location, message)
 
+    return problem
+
+
+def _base_scenario(base: str, common: list[str], problem):
+    """The base scenario with the campaign's `set` overrides (InputFileError at `set`)."""
+    from ..errors import FdcError, InputFileError
+    from ..formats.scenario_file import read_scenario
+
     try:
-        first = read_scenario(base, common)
+        return read_scenario(base, common)
     except FdcError as exc:
         raise InputFileError(
             [problem(("set",), f"the base scenario with `set`: {m}") for m in exc.messages()]
         ) from None
-    pts = points(campaign)
-    replicates = campaign.seeds or 1
-    seeds = member_seeds(campaign.seed, replicates) if campaign.seeds else [first.scenario.seed]
+
+
+def _runs(campaign: CampaignFile, pts: list[dict], base_seed: int, problem) -> list[dict]:
+    """Every run: each point times its replicates ({id, parameters, seed, point, replicate})."""
+    from ..errors import InputFileError
+    from ..seeds import member_seeds
+
+    seeds = member_seeds(campaign.seed, campaign.seeds) if campaign.seeds else [base_seed]
     runs = []
     for p, point in enumerate(pts):
         for k, seed in enumerate(seeds):
@@ -313,8 +333,16 @@ def plan_campaign(path: str | Path, outdir: str | Path | None = None,
                          "seed": int(seed), "point": p, "replicate": k})  # fmt: skip
     if len(runs) > 2_000_000:
         raise InputFileError([problem((), f"{len(runs)} runs: too many (at most 2,000,000)")])
-    # validate every point (the run's scenario) before anything runs
-    data = first.scenario.model_dump(exclude_none=True)
+    return runs
+
+
+def _validate_points(campaign: CampaignFile, pts: list[dict], scenario, problem) -> None:
+    """Validate the scenario of every point before anything runs."""
+    from ..errors import InputFileError
+    from ..simulation.overrides import set_path
+    from ..simulation.scenario import Scenario
+
+    data = scenario.model_dump(exclude_none=True)
     for p, point in enumerate(pts):
         trial = copy.deepcopy(data)
         try:
@@ -323,59 +351,55 @@ def plan_campaign(path: str | Path, outdir: str | Path | None = None,
             Scenario.model_validate(trial)
         except (ValueError, ValidationError) as exc:
             where = ", ".join(f"{k}={_yaml_value(v)}" for k, v in point.items())
-            text_error = str(exc).splitlines()
-            detail = "; ".join(line.strip() for line in text_error[:4])
+            detail = "; ".join(line.strip() for line in str(exc).splitlines()[:4])
             message = f"point {p + 1} ({where}): {detail}"
             raise InputFileError([problem(_where(campaign, point), message)]) from None
-    plan = Plan(campaign, cpath, text, outdir, runs)
-    extra = dict(checks=list(campaign.checks), metrics=list(campaign.metrics), resume=resume)
+
+
+def _groups(campaign: CampaignFile, pts: list[dict], runs: list[dict], scenario,
+            common: list[str]) -> list[tuple[str, str, list[str], list[dict]]]:  # fmt: skip
+    """How the runs are executed: (item id, results folder, overrides, runs) per work item.
+
+    Replicates of a point (`seeds`) run as one ensemble per point; points that differ only in
+    fields an ensemble can vary, of a deterministic scenario, are merged into ensembles of up
+    to `execution.max_members`; anything else runs as single runs."""
+    use_ensembles = campaign.execution.ensembles == "auto" and scenario.ensemble is None
+    if use_ensembles and campaign.seeds and campaign.seeds > 1:
+        ensemble = _override("ensemble", {"members": campaign.seeds})
+        return [
+            (f"ens-{p + 1:05d}", "ensembles",
+             [*common, *(_override(k, v) for k, v in point.items()), f"seed={campaign.seed}",
+              ensemble],
+             [r for r in runs if r["point"] == p])
+            for p, point in enumerate(pts)
+        ]  # fmt: skip
     vary_paths = list(pts[0]) if pts else []
-    has_ensemble = first.scenario.ensemble is not None
-    use_ensembles = campaign.execution.ensembles == "auto" and not has_ensemble
-    if use_ensembles and replicates > 1:
-        for p, point in enumerate(pts):
-            group = [r for r in runs if r["point"] == p]
-            ensemble = _override("ensemble", {"members": replicates})
-            overrides = [*common, *(_override(k, v) for k, v in point.items()),
-                         f"seed={campaign.seed}", ensemble]  # fmt: skip
-            plan.items.append(WorkItem(
-                id=f"ens-{p + 1:05d}", scenario=base, overrides=tuple(overrides),
-                output=str(outdir / "ensembles" / f"ens-{p + 1:05d}.h5"),
-                runs=[_public(r) for r in group], **extra,
-            ))  # fmt: skip
-        return plan
     mergeable = (
         use_ensembles
         and len(pts) > 1
-        and _is_deterministic(first.scenario)
+        and _is_deterministic(scenario)
         and all(_ensemble_path(k, [pt[k] for pt in pts]) for k in vary_paths)
     )
     if mergeable:
         size = campaign.execution.max_members
+        groups = []
         for g, start in enumerate(range(0, len(runs), size)):
             group = runs[start : start + size]
-            vary = [{"path": k, "values": [float(r["parameters"][k]) for r in group]}
-                    for k in vary_paths]  # fmt: skip
-            ensemble = {"members": len(group), "vary": vary}
             if len(group) == 1:
                 overrides = [*common, *(_override(k, v) for k, v in group[0]["parameters"].items())]
             else:
-                overrides = [*common, _override("ensemble", ensemble)]
-            plan.items.append(WorkItem(
-                id=f"ens-{g + 1:05d}", scenario=base, overrides=tuple(overrides),
-                output=str(outdir / "ensembles" / f"ens-{g + 1:05d}.h5"),
-                runs=[_public(r) for r in group], **extra,
-            ))  # fmt: skip
-        return plan
+                vary = [{"path": k, "values": [float(r["parameters"][k]) for r in group]}
+                        for k in vary_paths]  # fmt: skip
+                overrides = [*common, _override("ensemble", {"members": len(group), "vary": vary})]
+            groups.append((f"ens-{g + 1:05d}", "ensembles", overrides, group))
+        return groups
+    singles = []
     for run in runs:
         overrides = [*common, *(_override(k, v) for k, v in run["parameters"].items())]
         if campaign.seeds:
             overrides.append(f"seed={run['seed']}")
-        plan.items.append(WorkItem(
-            id=run["id"], scenario=base, overrides=tuple(overrides),
-            output=str(outdir / "runs" / f"{run['id']}.h5"), runs=[_public(run)], **extra,
-        ))  # fmt: skip
-    return plan
+        singles.append((run["id"], "runs", overrides, [run]))
+    return singles
 
 
 def _public(run: dict) -> dict:
@@ -435,10 +459,6 @@ def write_campaign_summaries(plan: Plan, records: list[dict]) -> None:
     write_summary(clean, plan.outdir / "summary.h5", info)
 
 
-def nan_to_none(value):
-    return None if isinstance(value, float) and math.isnan(value) else value
-
-
 def plan_text(plan: Plan) -> str:
     """What `fdc campaign run --dry-run` prints."""
     lines = [
@@ -451,7 +471,3 @@ def plan_text(plan: Plan) -> str:
     if len(plan.items) > 20:
         lines.append(f"  ... and {len(plan.items) - 20} more")
     return "\n".join(lines)
-
-
-def _json(value) -> str:
-    return json.dumps(value, sort_keys=True)

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import UsageError
-from .runner import WorkItem, execute, failure_records
+from .work import WorkItem, execute, failure_records
 
 
 def connect(scheduler: str):

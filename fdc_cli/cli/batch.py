@@ -68,8 +68,8 @@ def run_ids(paths: list[Path]) -> list[str]:
 
 
 def _finish(records: list[dict], quiet: bool, what: str) -> None:
-    from ..batch.runner import STATUS_CODES, worst_status
     from ..batch.summary import counts_line, format_table
+    from ..batch.work import STATUS_CODES, worst_status
 
     if not quiet:
         click.echo(format_table(records))
@@ -117,8 +117,9 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
     status: 0 when every run passed, else that of the most serious outcome (1 crash or
     internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed).
     """
-    from ..batch.runner import BatchProgress, WorkItem, run_items
+    from ..batch.runner import BatchProgress, run_items
     from ..batch.summary import write_summary
+    from ..batch.work import WorkItem
 
     summary_path = Path(summary_file) if summary_file else Path(outdir) / "summary.csv"
     if summary_path.suffix.lower() not in (".csv", ".json", ".h5", ".hdf5"):

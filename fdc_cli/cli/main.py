@@ -12,8 +12,8 @@ import sys
 
 import click
 
-from .. import __version__
 from ..errors import ExitStatus, FdcError
+from ..version import __version__
 
 # name -> (module, attribute, one-line help shown by `fdc --help`)
 COMMANDS = {

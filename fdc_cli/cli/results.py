@@ -173,10 +173,10 @@ def results(
     why it stopped), the time span, and every signal with units and meaning.
     """
     from ..formats.files import write_text_atomic
+    from ..formats.hdf5_results import read_results
     from ..postprocessing import export
     from ..postprocessing.plots import select_signals
     from ..postprocessing.statistics import format_statistics, signal_statistics
-    from ..simulation.results import Results
     from .plot import parse_time_window, signal_error
 
     if output and not export_format:
@@ -187,7 +187,7 @@ def results(
     if export_format and (stats or as_json):
         raise UsageError("--export writes the signals; use --stats or --json separately")
     window = parse_time_window(time_window)
-    res = Results.from_hdf5(results_file)
+    res = read_results(results_file)
     names = _split(signal_args)
     try:
         if export_format:

@@ -74,6 +74,7 @@ def sim(scenario_file, output, overrides, quiet):
     written and marked incomplete), 5 when one of the scenario's `checks:` failed (the results
     file records every check), 130 when interrupted (likewise).
     """
+    from ..formats.hdf5_results import write_results
     from ..formats.scenario_file import read_scenario
     from ..simulation.engine import SimulationInterrupted, simulate
 
@@ -90,7 +91,7 @@ def sim(scenario_file, output, overrides, quiet):
         )
     except SimulationInterrupted as stop:
         progress.close()
-        stop.results.to_hdf5(out)
+        write_results(stop.results, out)
         click.echo(f"fdc: interrupted; partial results written to {out}", err=True)
         raise SystemExit(int(ExitStatus.INTERRUPTED)) from None
     progress.close()
@@ -101,7 +102,7 @@ def sim(scenario_file, output, overrides, quiet):
         outcomes = evaluate_checks(loaded.scenario.checks, results)
         results.metadata["checks"] = outcomes_json(outcomes)
         results.metadata["checks_passed"] = all(o.passed for o in outcomes)
-    results.to_hdf5(out)
+    write_results(results, out)
     if not quiet:
         click.echo(summary(results, out))
     failed = [o for o in outcomes if not o.passed]

@@ -1,5 +1,8 @@
 """HDF5 results files ("fdc-results/1"): writing and reading `Results`.
 
+    write_results(results, "run.h5")       # compression=None (fastest), "gzip" or "lzf"
+    res = read_results("run.h5")           # InputFileError when it is not an fdc results file
+
 Layout (documented for plain h5py users in docs/hdf5-results.md):
 
     /                      attributes: format = "fdc-results/1", groups (signal groups in order),
@@ -23,7 +26,7 @@ import h5py
 import numpy as np
 
 from ..errors import InputFileError, Problem
-from ..simulation.results import Results, _plain
+from ..simulation.results import Results, to_plain
 from .files import replaced_atomically
 
 FORMAT = "fdc-results/1"
@@ -75,7 +78,7 @@ def _write(f: h5py.File, results: Results, compression: str | None) -> None:
         f["autopilot"].attrs["mode_changes"] = results.metadata["autopilot_mode_changes"]
 
     trim = f.create_group("trim", track_order=True)
-    trim.attrs["json"] = json.dumps(_plain(results.trim))
+    trim.attrs["json"] = json.dumps(to_plain(results.trim))
     for key, value in results.trim.items():
         if key == "json":
             continue
@@ -96,9 +99,9 @@ def _write_attributes(attrs, values: dict) -> list[str]:
     """Store each value natively where HDF5 can, else as JSON text; return the JSON keys."""
     as_json = []
     for key, value in values.items():
-        stored = _native(_plain(value))
+        stored = _native(to_plain(value))
         if stored is None:
-            attrs[str(key)] = json.dumps(_plain(value))
+            attrs[str(key)] = json.dumps(to_plain(value))
             as_json.append(str(key))
         else:
             attrs[str(key)] = stored

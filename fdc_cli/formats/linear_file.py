@@ -46,7 +46,7 @@ def write_linear(path: str | Path, model, extra: dict | None = None) -> None:
 
 
 def _write_json(path: Path, model, extra: dict) -> None:
-    from .. import __version__
+    from ..version import __version__
 
     data = {"format": "fdc-linear/1", "fdc_version": __version__, **model.to_dict(), **extra}
     path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
@@ -78,7 +78,7 @@ def _write_mat(path: Path, model, extra: dict) -> None:
 def _write_h5(path: Path, model, extra: dict) -> None:
     import h5py
 
-    from .. import __version__
+    from ..version import __version__
 
     strings = h5py.string_dtype()
     with h5py.File(path, "w") as f:

@@ -151,7 +151,7 @@ def condition_from_file(spec: ConditionSpec) -> dict:
 
 def trim_to_dict(result, aircraft) -> dict:
     """The file content for a TrimResult of `aircraft` (plain data, JSON/YAML/TOML-ready)."""
-    from .. import __version__
+    from ..version import __version__
 
     return {
         "format": FORMAT,

@@ -20,7 +20,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..model._jit import kernel
-from ..simulation.seeds import member_seeds
+from ..seeds import member_seeds
 from .dme import dme_signals
 from .ils import category_errors, ils_signals, sensitivities
 from .layout import (

@@ -4,15 +4,16 @@ RESPLOT, spec 06 §6.5).
 Every plotting function returns a `matplotlib.figure.Figure` built without pyplot's global
 state, so notebooks and scripts can restyle, combine and save them:
 
-    from fdc_cli.simulation.results import Results
+    from fdc_cli.formats.hdf5_results import read_results
     from fdc_cli.postprocessing import plots
 
-    res = Results.from_hdf5("oloop1.h5")
+    res = read_results("oloop1.h5")
     fig = plots.time_history(res, ["V", "alpha", "outputs/C*"], deg=True)
     fig.savefig("oloop1.png")
 
 Modules: `plots` (time histories, FDC's four standard figures, presets, run comparison,
-ensembles), `analysis_plots` (trim curve, pole map, Bode, step and impulse responses),
-`statistics` (min, max, mean, final value per signal), `export` (CSV and JSON),
-`schema_doc` (the scenario-file reference generated from the JSON Schema).
+ensembles; built from `runs`, `selection`, `presets`, `events` and `figure_files`),
+`campaign_plots` (campaign summaries), `analysis_plots` (trim curve, pole map, Bode, step and
+impulse responses), `statistics` (min, max, mean, final value per signal), `export` (CSV and
+JSON), `schema_doc` (the scenario-file reference generated from the JSON Schema).
 """

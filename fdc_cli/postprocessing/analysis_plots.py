@@ -19,10 +19,12 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from .plots import axis_label, display_units, finish_time_grid
+from ..units import DEG, RAD_TO_DEG
+from .plots import finish_time_grid
+from .selection import axis_label, display_units
 
 # default step amplitudes by input units (rad: one degree)
-DEFAULT_AMPLITUDE = {"rad": math.radians(1.0), "rpm": 100.0, "inHg": 1.0, "m/s": 1.0}
+DEFAULT_AMPLITUDE = {"rad": DEG, "rpm": 100.0, "inHg": 1.0, "m/s": 1.0}
 
 
 def _units(name: str) -> str:
@@ -54,7 +56,7 @@ def trim_curve(
     left out and marked along the x axis.
     """
     x = np.asarray(x, dtype=float)
-    de = np.asarray(deltae, dtype=float) * (1.0 if deltae_in_degrees else 180.0 / math.pi)
+    de = np.asarray(deltae, dtype=float) * (1.0 if deltae_in_degrees else RAD_TO_DEG)
     fig = _new(fig, (6.5, 4.2))
     ax = fig.add_subplot()
     ok = np.isfinite(de)
@@ -322,7 +324,7 @@ def linear_model_figures(
 ) -> int:
     """Save the pole map of a LinearModel, plus Bode plots and step/impulse responses, to
     `path`: a multi-page PDF, or one PNG/SVG with the figures stacked. Returns the count."""
-    from .plots import save_figures
+    from .figure_files import save_figures
 
     makers = [lambda f: pole_map(analysis or model, title=f"poles — {title}" if title else None,
                                  fig=f)]  # fmt: skip

@@ -29,7 +29,7 @@ UNIT_STYLES = ("row", "header")
 
 
 def _selection(results, signals, time_window):
-    from .plots import select_signals, time_mask
+    from .selection import select_signals, time_mask
 
     names = results.signal_names() if signals is None else select_signals(results, signals)
     return names, time_mask(results.time, time_window)

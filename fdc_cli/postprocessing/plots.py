@@ -1,6 +1,6 @@
 """Time-history figures of simulation results (FDC's RESPLOT and more), as matplotlib Figures.
 
-    res = Results.from_hdf5("oloop1.h5")
+    res = read_results("oloop1.h5")                          # fdc_cli.formats.hdf5_results
     figs = fdc_figures(res)                                  # FDC's four standard figures
     fig = time_history(res, ["V", "alpha", "outputs/C*"], deg=True, time_window=(0, 30))
     fig = time_history([("baseline", a), ("new", b)], ["V"])  # run comparison, with a legend
@@ -12,317 +12,28 @@ objects (pass `fig=` to draw into one you made, e.g. with `plt.figure()` to show
 Axis labels carry the units of the HDF5 attributes; with `deg=True` signals in rad, rad/s
 and rad/s^2 are converted to degrees. Stop events of a run (and of ensemble members) and
 recorded events or mode changes are marked.
+
+This module draws; what it draws comes from its neighbours, whose public names it re-exports:
+`runs` (results and their labels), `selection` (signals, units, time windows), `presets` (the
+figures of each preset), `events` (stops and mode changes), `figure_files` (saving).
 """
 
 from __future__ import annotations
 
-import fnmatch
-import json
 import math
 import warnings
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..formats.files import replaced_atomically
+from .events import Event, events_of
+from .figure_files import FORMATS, save_figures
+from .presets import FDC_FIGURES, PRESETS, FigureSpec, available_specs
+from .runs import Run, RunsLike, as_runs, describe
+from .selection import axis_label, display_units, select_signals, time_mask
 
-DEG = 180.0 / math.pi
-DEGREE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s^2": "deg/s^2", "1/rad": "1/deg"}
 MEMBER_MODES = ("band", "percentile", "all")
-
-# readable symbols for axis labels (the canonical name is used for anything else)
-SYMBOLS = {
-    "alpha": "α",
-    "beta": "β",
-    "psi": "ψ",
-    "theta": "θ",
-    "phi": "φ",
-    "deltae": "δe",
-    "deltaa": "δa",
-    "deltar": "δr",
-    "deltaf": "δf",
-    "alphadot": "α̇",
-    "betadot": "β̇",
-    "psidot": "ψ̇",
-    "thetadot": "θ̇",
-    "phidot": "φ̇",
-    "gamma": "γ",
-    "chi": "χ",
-    "Phi": "Φ",
-    "rho": "ρ",
-    "mu": "μ",
-}
-
-
-@dataclass(frozen=True)
-class FigureSpec:
-    """One figure of a preset: a title and the signals (names or globs) it shows."""
-
-    title: str
-    signals: tuple[str, ...]
-
-
-FDC_FIGURES = (
-    FigureSpec("airspeed, angle of attack, sideslip, altitude", ("V", "alpha", "beta", "H")),
-    FigureSpec("body rates", ("p", "q", "r")),
-    FigureSpec("attitude", ("psi", "theta", "phi")),
-    FigureSpec(
-        "controls and wind",
-        ("deltae", "deltaa", "deltar", "wind/uw", "wind/vw", "wind/ww"),
-    ),
-)
-
-PRESETS: dict[str, tuple[FigureSpec, ...]] = {
-    "fdc": FDC_FIGURES,
-    "longitudinal": (
-        FigureSpec(
-            "longitudinal motion",
-            ("V", "alpha", "q", "theta", "H", "outputs/gamma", "deltae", "pz"),
-        ),
-    ),
-    "lateral": (
-        FigureSpec(
-            "lateral motion",
-            ("beta", "p", "r", "phi", "psi", "outputs/Ay", "deltaa", "deltar"),
-        ),
-    ),
-    "controls": (FigureSpec("controls", ("inputs/*",)),),
-    "airdata": (
-        FigureSpec(
-            "air data",
-            (
-                "V",
-                "outputs/Vc",
-                "outputs/Ve",
-                "outputs/M",
-                "outputs/qdyn",
-                "outputs/rho",
-                "alpha",
-                "beta",
-            ),
-        ),
-    ),
-    "wind": (
-        FigureSpec("wind", ("wind/*",)),
-        FigureSpec("turbulence", ("turbulence/*", "turbulence/*/*")),
-    ),
-    "navigation": (FigureSpec("navigation", ("navigation/*", "navigation/*/*")),),
-    "autopilot": (
-        FigureSpec(
-            "autopilot modes and captures",
-            ("autopilot/sym_mode", "autopilot/sym_phase", "autopilot/asym_mode",
-             "autopilot/asym_phase", "autopilot/loc_captured", "autopilot/gs_captured",
-             "autopilot/nav_captured", "autopilot/alt_captured"),
-        ),
-        FigureSpec(
-            "autopilot references and response",
-            ("theta", "autopilot/theta_ref", "H", "autopilot/H_ref", "phi", "autopilot/phi_ref",
-             "psi", "autopilot/psi_ref"),
-        ),
-        FigureSpec(
-            "autopilot commands and actuators",
-            ("autopilot/cmd_e", "autopilot/act_in_e", "autopilot/ddeltae_ap",
-             "autopilot/cmd_a", "autopilot/act_in_a", "autopilot/ddeltaa_ap",
-             "autopilot/cmd_r", "autopilot/act_in_r", "autopilot/ddeltar_ap"),
-        ),
-    ),
-    "approach": (
-        FigureSpec(
-            "approach: beams, modes, flight path",
-            ("navigation/*/i_loc", "navigation/*/i_gs", "autopilot/sym_mode",
-             "autopilot/asym_mode", "H", "V", "phi", "deltae"),
-        ),
-    ),
-}  # fmt: skip
-
-
-@dataclass
-class Run:
-    """A results object with the label it carries in legends and titles."""
-
-    results: Any
-    label: str
-    path: str | None = None
-
-    @classmethod
-    def from_path(cls, path: str | Path, label: str | None = None) -> Run:
-        from ..simulation.results import Results
-
-        return cls(Results.from_hdf5(path), label or Path(path).name, str(path))
-
-    @property
-    def scenario(self) -> str:
-        name = str(self.results.metadata.get("scenario_file") or "")
-        return Path(name).name if name else ""
-
-
-RunsLike = Any  # Results | Run | (label, Results) | a sequence of those
-
-
-def as_runs(runs: RunsLike) -> list[Run]:
-    """Normalise a Results, a Run, a (label, Results) pair or a sequence of them to [Run]."""
-    if isinstance(runs, (Run, tuple)) or hasattr(runs, "signal_names"):
-        runs = [runs]
-    out: list[Run] = []
-    for k, item in enumerate(runs):
-        if isinstance(item, Run):
-            out.append(item)
-        elif isinstance(item, tuple):
-            label, results = item
-            out.append(Run(results, str(label)))
-        else:
-            scenario = Path(str(item.metadata.get("scenario_file") or "")).stem
-            out.append(Run(item, scenario or f"run {k + 1}"))
-    if not out:
-        raise ValueError("no results to plot")
-    labels = [r.label for r in out]
-    if len(set(labels)) < len(labels):  # make legend entries distinct
-        out = [Run(r.results, f"{r.label} ({k + 1})", r.path) for k, r in enumerate(out)]
-    return out
-
-
-def describe(runs: Sequence[Run]) -> str:
-    """Text naming the scenario and file(s), for figure titles."""
-    if len(runs) == 1:
-        run = runs[0]
-        name = Path(run.path).name if run.path else run.label
-        scenario = run.scenario
-        return f"{scenario} ({name})" if scenario and scenario != name else name
-    return " vs ".join(r.label for r in runs)
-
-
-# -- signal selection and units ---------------------------------------------------------------
-
-
-def _is_glob(pattern: str) -> bool:
-    return any(c in pattern for c in "*?[")
-
-
-def select_signals(results, patterns: Iterable[str], *, strict: bool = True) -> list[str]:
-    """Full names ('group/name') of the signals matching names or globs, in recording order.
-
-    A bare name or glob (no '/') matches signal names in any group; 'outputs/C*' matches in a
-    group. strict: a pattern matching nothing raises KeyError (with close-match suggestions
-    for names); otherwise it is skipped.
-    """
-    names = results.signal_names()
-    chosen: list[str] = []
-    for pattern in patterns:
-        pattern = pattern.strip()
-        if not pattern:
-            continue
-        if _is_glob(pattern):
-            if "/" in pattern:
-                found = [n for n in names if fnmatch.fnmatchcase(n, pattern)]
-            else:
-                found = [n for n in names if fnmatch.fnmatchcase(n.rpartition("/")[2], pattern)]
-            if not found and strict:
-                raise KeyError(f"no signal matches {pattern!r}")
-        else:
-            try:
-                group, bare = results.resolve(pattern)
-                found = [f"{group}/{bare}"]
-            except KeyError:
-                if strict:
-                    raise
-                found = []
-        chosen.extend(n for n in found if n not in chosen)
-    return chosen
-
-
-def display_units(units: str, deg: bool) -> tuple[str, float]:
-    """(units shown, factor applied to values) for a signal's units."""
-    if deg and units in DEGREE_UNITS:
-        return DEGREE_UNITS[units], (1.0 / DEG if units == "1/rad" else DEG)
-    return units, 1.0
-
-
-def axis_label(name: str, units: str) -> str:
-    """'α [deg]', 'V [m/s]', 'CX [-]' (dimensionless), 'name' (units unknown)."""
-    bare = name.rpartition("/")[2]
-    symbol = SYMBOLS.get(bare, bare)
-    if not units:
-        return symbol
-    return f"{symbol} [{'-' if units == '1' else units}]"
-
-
-def time_mask(time: np.ndarray, time_window) -> np.ndarray:
-    """Boolean mask of the samples in (start, end) (either may be None); ValueError if empty."""
-    if time_window is None:
-        return np.ones(len(time), dtype=bool)
-    start, end = time_window
-    start = -np.inf if start is None else start
-    end = np.inf if end is None else end
-    if end <= start:
-        raise ValueError(f"time window {start:g}:{end:g} is empty (END must exceed START)")
-    mask = (time >= start) & (time <= end)
-    if not mask.any():
-        raise ValueError(
-            f"time window {start:g}:{end:g} holds no samples (the results cover "
-            f"{time[0]:g} to {time[-1]:g} s)"
-        )
-    return mask
-
-
-# -- events -----------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class Event:
-    time: float
-    label: str
-    member: int | None = None
-
-
-def events_of(results) -> list[Event]:
-    """Stop events, recorded events (metadata 'events': [{time, label}]) and mode changes.
-
-    A single run that did not complete normally gets its stop time; an ensemble one event per
-    member that stopped early. Mode changes are value changes of signals named '*mode*' in the
-    'autopilot' group.
-    """
-    meta = results.metadata
-    found: list[Event] = []
-    reasons = meta.get("member_stop_reason")
-    if results.members is not None and reasons is not None:
-        times = list(meta.get("member_stop_time", []))
-        for i, reason in enumerate(reasons):
-            if reason not in ("completed", "") and i < len(times):
-                found.append(Event(float(times[i]), str(reason), i))
-    else:
-        reason = str(meta.get("stop_reason", "") or "")
-        if reason not in ("", "completed") and len(results.time):
-            found.append(Event(float(results.time[-1]), reason))
-    recorded = meta.get("events")
-    if isinstance(recorded, str):
-        try:
-            recorded = json.loads(recorded)
-        except ValueError:
-            recorded = None
-    if isinstance(recorded, list):
-        for item in recorded:
-            if isinstance(item, dict) and "time" in item:
-                label = item.get("label") or item.get("name") or item.get("mode") or "event"
-                found.append(Event(float(item["time"]), str(label)))
-    for group, signals in results.groups.items():
-        if group.split("/")[0] != "autopilot":
-            continue
-        for name, values in signals.items():
-            if "mode" not in name.lower() or results.members is not None:
-                continue
-            values = np.asarray(values)
-            finite = np.isfinite(values[1:]) & np.isfinite(values[:-1])  # NaN: not recorded
-            change = np.nonzero((np.diff(values) != 0) & finite)[0]
-            for k in change[:50]:
-                found.append(Event(float(results.time[k + 1]), f"{name} → {values[k + 1]:g}"))
-    return found
-
-
-# -- drawing ----------------------------------------------------------------------------------
 
 
 def _quiet(function, *args, **kwargs):
@@ -516,31 +227,13 @@ def time_history(
     return fig
 
 
-def _specs(preset: str | Sequence[FigureSpec]) -> Sequence[FigureSpec]:
-    if isinstance(preset, str):
-        if preset not in PRESETS:
-            raise KeyError(f"no preset {preset!r}; presets: {', '.join(PRESETS)}")
-        return PRESETS[preset]
-    return preset
-
-
-def available_specs(runs: RunsLike, preset: str | Sequence[FigureSpec]) -> list[FigureSpec]:
-    """The figures of a preset that have at least one signal in the (first) results."""
-    first = as_runs(runs)[0].results
-    specs = [s for s in _specs(preset) if select_signals(first, s.signals, strict=False)]
-    if not specs:
-        name = preset if isinstance(preset, str) else "the figures"
-        raise KeyError(f"none of the signals of {name} is in the results")
-    return specs
-
-
 def preset_figures(
     runs: RunsLike, preset: str | Sequence[FigureSpec] = "fdc", **options
 ) -> list[Figure]:
     """One figure per FigureSpec of a preset (figures without any signal present are left out).
 
-    Presets: fdc (FDC's four RESPLOT figures), longitudinal, lateral, controls, airdata, wind,
-    navigation. options: as for time_history.
+    Presets (PRESETS): fdc (FDC's four RESPLOT figures), longitudinal, lateral, controls,
+    airdata, wind, navigation, autopilot, approach. options: as for time_history.
     """
     runs = as_runs(runs)
     figures = []
@@ -581,58 +274,6 @@ def figure_grid(
     return fig
 
 
-# -- files ------------------------------------------------------------------------------------
-
-FORMATS = (".png", ".pdf", ".svg")
-
-
-def save_figures(figures: Figure | Sequence[Figure], path: str | Path, dpi: int = 120) -> None:
-    """Save one figure (.png, .pdf, .svg), or several as a multi-page PDF.
-
-    Written to a temporary file in the target folder and renamed, so a failure never leaves
-    a partial image under the final name.
-    """
-
-    path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix not in FORMATS:
-        raise ValueError(f"{path}: figures are written as {', '.join(FORMATS)}")
-    if isinstance(figures, Figure):
-        figures = [figures]
-    if len(figures) > 1 and suffix != ".pdf":
-        raise ValueError(f"{path}: several figures need a .pdf (or combine them with figure_grid)")
-    with replaced_atomically(path) as tmp:
-        if suffix == ".pdf":
-            from matplotlib.backends.backend_pdf import PdfPages
-
-            with PdfPages(tmp) as pdf:
-                for fig in figures:
-                    pdf.savefig(fig)
-        else:
-            figures[0].savefig(tmp, format=suffix[1:], dpi=dpi)
-
-
-__all__ = [
-    "FDC_FIGURES",
-    "PRESETS",
-    "Event",
-    "FigureSpec",
-    "Run",
-    "as_runs",
-    "axis_label",
-    "display_units",
-    "draw_time_history",
-    "events_of",
-    "fdc_figures",
-    "figure_grid",
-    "preset_figures",
-    "save_figures",
-    "select_signals",
-    "time_history",
-    "time_mask",
-]
-
-
 def finish_time_grid(axes, used: int, nrows: int, ncols: int) -> None:
     """Hide the unused axes of a column-major grid; label the time axis under each column."""
     for ax in axes[used:]:
@@ -642,3 +283,28 @@ def finish_time_grid(axes, used: int, nrows: int, ncols: int) -> None:
         if column:
             column[-1].set_xlabel("t [s]")
             column[-1].xaxis.set_tick_params(labelbottom=True)
+
+
+__all__ = [
+    "FDC_FIGURES",
+    "FORMATS",
+    "PRESETS",
+    "Event",
+    "FigureSpec",
+    "Run",
+    "as_runs",
+    "available_specs",
+    "axis_label",
+    "describe",
+    "display_units",
+    "draw_time_history",
+    "events_of",
+    "fdc_figures",
+    "figure_grid",
+    "finish_time_grid",
+    "preset_figures",
+    "save_figures",
+    "select_signals",
+    "time_history",
+    "time_mask",
+]

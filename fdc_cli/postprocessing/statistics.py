@@ -72,13 +72,13 @@ def _row_stats(t: np.ndarray, values: np.ndarray) -> tuple[float, ...]:
 def _names(results, signals: Sequence[str] | None) -> list[str]:
     if signals is None:
         return results.signal_names()
-    from .plots import select_signals
+    from .selection import select_signals
 
     return select_signals(results, signals)
 
 
 def _mask(time: np.ndarray, time_window) -> np.ndarray:
-    from .plots import time_mask
+    from .selection import time_mask
 
     return time_mask(time, time_window)
 
@@ -136,7 +136,7 @@ def _across(name, units, t, values, members) -> SignalStats:
 
 def format_statistics(rows: Sequence[SignalStats], deg: bool = False) -> str:
     """A fixed-width text table of the statistics (angles in degrees with deg=True)."""
-    from .plots import display_units
+    from .selection import display_units
 
     ensemble = any(r.member_of_min is not None for r in rows)
     per_member = any(r.member is not None for r in rows)

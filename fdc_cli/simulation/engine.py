@@ -19,16 +19,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
 from ..autopilot import kernels as autopilot_kernels
 from ..errors import ExitStatus, FdcError, UsageError
 from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATES, WIND, Signal
+from ..seeds import member_seeds
+from ..version import __version__
 from . import kernel
 from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
-from .seeds import member_seeds
 from .turbulence import stationary_initial_state, white_noise
 
 EARTH_WIND = (

@@ -5,7 +5,10 @@
     res.time                       # (n,) [s]
     res.units_of("V")              # "m/s"
     res.member(3)                  # a single-run view of member 3
-    res.to_hdf5("run.h5"); Results.from_hdf5("run.h5")
+
+Results are data only: reading and writing files is the formats layer's job
+(`fdc_cli.formats.hdf5_results.write_results(res, "run.h5")`, `read_results("run.h5")`), so this
+module imports nothing above the simulation layer.
 
 Signals are grouped ('states', 'inputs', 'wind', 'derivatives', 'outputs', nested groups such as
 'navigation/ils1'); a bare name resolves when it is unique across the groups. Values are in the
@@ -19,7 +22,6 @@ import difflib
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -162,7 +164,7 @@ class Results:
                 and isinstance(values, (list, tuple, np.ndarray))
                 and len(values) == self.members
             ):
-                metadata[key[len("member_") :]] = _plain(values[i])
+                metadata[key[len("member_") :]] = to_plain(values[i])
         metadata["member"] = i
         return Results(
             self.time,
@@ -173,24 +175,6 @@ class Results:
             dict(self.trim),
             metadata,
         )
-
-    # -- files ---------------------------------------------------------------------------------
-
-    def to_hdf5(self, path: str | Path, compression: str | None = None) -> None:
-        """Write an HDF5 file (atomically: temporary file, then rename); see docs/hdf5-results.md.
-
-        compression: None (default, fastest), 'gzip' or 'lzf'.
-        """
-        from ..formats.hdf5_results import write_results
-
-        write_results(self, path, compression=compression)
-
-    @classmethod
-    def from_hdf5(cls, path: str | Path) -> Results:
-        """Read a results file written by to_hdf5; InputFileError when it is not one."""
-        from ..formats.hdf5_results import read_results
-
-        return read_results(path)
 
     # -- comparison ----------------------------------------------------------------------------
 
@@ -237,22 +221,22 @@ def _copy_nested(mapping: dict) -> dict:
     return {key: dict(value) for key, value in mapping.items()}
 
 
-def _plain(value: Any) -> Any:
+def to_plain(value: Any) -> Any:
     """numpy scalars and arrays as plain Python values (JSON-able), recursively."""
     if isinstance(value, np.ndarray):
-        return [_plain(v) for v in value.tolist()] if value.ndim else _plain(value.item())
+        return [to_plain(v) for v in value.tolist()] if value.ndim else to_plain(value.item())
     if isinstance(value, np.generic):
         return value.item()
     if isinstance(value, Mapping):
-        return {str(k): _plain(v) for k, v in value.items()}
+        return {str(k): to_plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
+        return [to_plain(v) for v in value]
     return value
 
 
 def _same(a: Any, b: Any) -> bool:
     """Equality of JSON-like values; NaN equals NaN; numpy and Python values compare alike."""
-    a, b = _plain(a), _plain(b)
+    a, b = to_plain(a), to_plain(b)
     if isinstance(a, dict) and isinstance(b, dict):
         return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
     if isinstance(a, list) and isinstance(b, list):

@@ -2,7 +2,8 @@
 
 import os
 
-from fdc_cli.batch.runner import WorkItem, execute, run_local, worst_status
+from fdc_cli.batch.runner import run_local
+from fdc_cli.batch.work import WorkItem, execute, worst_status
 
 from ..conftest import ROOT
 
@@ -42,3 +43,5 @@ def test_execute_reports_instead_of_raising(tmp_path):
     item = WorkItem(id="x", scenario=str(tmp_path / "missing.yaml"), output=str(tmp_path / "x.h5"))
     (record,) = execute(item)
     assert record["status"] == "invalid" and "missing.yaml" in record["message"]
+    # exit status 2 (invalid input, docs/cli.md), stored as a plain int in the JSON-able record
+    assert type(record["exit_code"]) is int and record["exit_code"] == 2

@@ -6,7 +6,7 @@ import h5py
 import numpy as np
 import pytest
 
-from fdc_cli.simulation.results import Results
+from fdc_cli.formats.hdf5_results import read_results
 
 from ..conftest import ROOT
 
@@ -20,7 +20,7 @@ def test_bundled_scenarios_run(fdc, tmp_path, path):
     result = fdc("sim", path, "-o", out, "--set", "time.duration=6")
     assert result.code == 0, result.err
     assert "Stop: completed" in result.out
-    r = Results.from_hdf5(out)
+    r = read_results(out)
     assert r.metadata["complete"] and r.time[-1] == pytest.approx(6.0)
     assert r.metadata["scenario_text"].startswith("#")
     assert "# --set time.duration=6" in r.metadata["scenario_text"]
@@ -69,7 +69,7 @@ def test_envelope_exit_writes_incomplete_file_and_exits_4(fdc, tmp_path):
     assert result.code == 4, result.err
     assert "simulation stopped: model validity: " in result.err
     assert "INCOMPLETE" in result.out
-    r = Results.from_hdf5(out)
+    r = read_results(out)
     assert not r.metadata["complete"] and r.time[-1] < 90
 
 
@@ -160,7 +160,7 @@ amplitude_deg = 2
     out = tmp_path / "s.h5"
     result = fdc("sim", path, "-o", out, "--set", "initial.trim.altitude=1000", "-q")
     assert result.code == 0, result.err
-    r = Results.from_hdf5(out)
+    r = read_results(out)
     assert r["H"][0] == pytest.approx(1000.0)
     assert r.metadata["step"] == 0.02
     bad = fdc("sim", path, "--set", "time.duration=-4")

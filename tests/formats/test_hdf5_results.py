@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from fdc_cli.errors import InputFileError
-from fdc_cli.formats.hdf5_results import FORMAT
+from fdc_cli.formats.hdf5_results import FORMAT, read_results, write_results
 from fdc_cli.model.signals import INPUTS, OUTPUTS, STATES
 from fdc_cli.simulation.results import Results
 
@@ -121,8 +121,8 @@ def test_member_view():
 def test_round_trip(tmp_path, members):
     res = make_results(members)
     path = tmp_path / "run.h5"
-    res.to_hdf5(path)
-    back = Results.from_hdf5(path)
+    write_results(res, path)
+    back = read_results(path)
     assert back == res
     assert back.members == members
     assert back.signal_names() == res.signal_names()
@@ -140,8 +140,8 @@ def test_round_trip(tmp_path, members):
 def test_round_trip_compressed_and_empty_group(tmp_path):
     res = make_results()
     res.groups["autopilot"] = {}
-    res.to_hdf5(tmp_path / "c.h5", compression="gzip")
-    back = Results.from_hdf5(tmp_path / "c.h5")
+    write_results(res, tmp_path / "c.h5", compression="gzip")
+    back = read_results(tmp_path / "c.h5")
     assert back == res and "autopilot" in back.groups
     with h5py.File(tmp_path / "c.h5") as f:
         assert f["states/V"].compression == "gzip"
@@ -149,8 +149,8 @@ def test_round_trip_compressed_and_empty_group(tmp_path):
 
 def test_layout_for_plain_h5py(tmp_path):
     single, ensemble = make_results(), make_results(members=3)
-    single.to_hdf5(tmp_path / "s.h5")
-    ensemble.to_hdf5(tmp_path / "e.h5")
+    write_results(single, tmp_path / "s.h5")
+    write_results(ensemble, tmp_path / "e.h5")
     with h5py.File(tmp_path / "s.h5", "r") as f:
         assert f.attrs["format"] == FORMAT
         assert f.attrs["stop_reason"] == "altitude below 0 m"
@@ -182,18 +182,18 @@ def test_failed_write_leaves_no_file(tmp_path):
     res.groups["outputs"]["bad"] = np.array([object()] * N_SAMPLES, dtype=object)
     path = tmp_path / "run.h5"
     with pytest.raises(TypeError):
-        res.to_hdf5(path)
+        write_results(res, path)
     assert list(tmp_path.iterdir()) == []
 
 
 def test_failed_write_keeps_the_previous_file(tmp_path):
     path = tmp_path / "run.h5"
-    make_results(seed=1).to_hdf5(path)
+    write_results(make_results(seed=1), path)
     before = path.read_bytes()
     res = make_results(seed=2)
     res.groups["outputs"]["bad"] = np.array([object()] * N_SAMPLES, dtype=object)
     with pytest.raises(TypeError):
-        res.to_hdf5(path)
+        write_results(res, path)
     assert path.read_bytes() == before
     assert list(tmp_path.iterdir()) == [path]
 
@@ -202,7 +202,7 @@ def test_reserved_metadata_key_rejected(tmp_path):
     res = make_results()
     res.metadata["format"] = "mine"
     with pytest.raises(ValueError, match="reserved"):
-        res.to_hdf5(tmp_path / "r.h5")
+        write_results(res, tmp_path / "r.h5")
     assert list(tmp_path.iterdir()) == []
 
 
@@ -211,7 +211,7 @@ def test_reserved_metadata_key_rejected(tmp_path):
 
 def _problem(path) -> str:
     with pytest.raises(InputFileError) as info:
-        Results.from_hdf5(path)
+        read_results(path)
     [problem] = info.value.problems
     assert problem.file == str(path)
     return problem.message
@@ -236,7 +236,7 @@ def test_hdf5_but_not_fdc(tmp_path):
 
 def test_other_format_version(tmp_path):
     path = tmp_path / "future.h5"
-    make_results().to_hdf5(path)
+    write_results(make_results(), path)
     with h5py.File(path, "a") as f:
         f.attrs["format"] = "fdc-results/9"
     assert "unsupported results format 'fdc-results/9'" in _problem(path)

@@ -11,6 +11,7 @@ SCENARIOS = ROOT / "scenarios"
 
 
 def simulate_file(scenario: str, path: Path, *overrides: str):
+    from fdc_cli.formats.hdf5_results import write_results
     from fdc_cli.formats.scenario_file import read_scenario
     from fdc_cli.simulation.engine import simulate
 
@@ -18,7 +19,7 @@ def simulate_file(scenario: str, path: Path, *overrides: str):
     results = simulate(
         sf.scenario, base_dir=sf.base_dir, scenario_text=sf.text, scenario_file=str(sf.path)
     )
-    results.to_hdf5(path)
+    write_results(results, path)
     return results
 
 
@@ -47,6 +48,6 @@ def result_files(tmp_path_factory):
 @pytest.fixture(scope="session")
 def loaded(result_files):
     """The result files read back as Results objects."""
-    from fdc_cli.simulation.results import Results
+    from fdc_cli.formats.hdf5_results import read_results
 
-    return {key: Results.from_hdf5(path) for key, path in result_files.items()}
+    return {key: read_results(path) for key, path in result_files.items()}

@@ -1,4 +1,5 @@
-"""Per-member random seeds of an ensemble, derived from the scenario seed."""
+"""Per-member random seeds of an ensemble, derived from the scenario seed (used by the
+engine, the navigation-aid noise and campaign planning alike)."""
 
 from __future__ import annotations
 

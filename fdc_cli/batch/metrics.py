@@ -13,7 +13,9 @@ import math
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from ..fields import Strict
 
 STATS = ("max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range")
 
@@ -27,10 +29,8 @@ KEY_FIGURES = (
 )
 
 
-class Metric(BaseModel):
+class Metric(Strict):
     """A scalar figure of each run, written to the campaign summary."""
-
-    model_config = ConfigDict(extra="forbid")
 
     name: str = Field(min_length=1, description="column name in the summary")
     signal: str = Field(min_length=1, description="signal name (a _deg suffix: in degrees)")

@@ -174,80 +174,117 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
 
       fdc nav --vor 0,0 --course 45 --at 1000,1000,600 --json
     """
-    import numpy as np
-    from pydantic import ValidationError
-
-    from ..formats.scenario_file import parse_override
-    from ..navigation import encode_navaids, navigation_signals, signal_info
-    from ..navigation.layout import DME_NOISE, ILS_NOISE_GS, ILS_NOISE_LOC, VOR_NOISE
-    from ..navigation.navaids import NavaidsSection
-    from ..simulation.overrides import set_path
-
-    given = {k: v for k, v in zip(AID_OPTIONS, (ils, vor, dme, vordme)) if v is not None}
-    if scenario is not None:
-        given["scenario"] = scenario
-    if len(given) != 1:
-        raise UsageError(
-            "give exactly one of --ils, --vor, --dme, --vordme or --scenario"
-            + (f" (got {', '.join('--' + k for k in given)})" if given else "")
-        )
-    if scenario is None and aid_names:
-        raise UsageError("--aid goes with --scenario")
-    if scenario is not None and assignments:
-        raise UsageError("--set changes an aid given on the command line, not a scenario's")
+    _check_sources(ils, vor, dme, vordme, scenario, aid_names, assignments)
     position = parse_numbers("--at", at, 3, 3) if at is not None else None
-
     x0 = None
     if scenario is not None:
-        section, x0, _ = _scenario_navaids(scenario)
-        if aid_names:
-            unknown = [n for n in aid_names if n not in section.root]
-            if unknown:
-                raise UsageError(
-                    f"--aid: no navaid {', '.join(unknown)} in {scenario} "
-                    f"(defined: {', '.join(section.root)})"
-                )
-        names = list(aid_names) or list(section.root)
+        section, x0, names = _scenario_aids(scenario, aid_names)
         if position is None:
-            position = [float(x0[9]), float(x0[10]), float(x0[11])]
-        default_heading = math.degrees(x0[6])
+            position = [float(v) for v in _state_values(x0, "xe", "ye", "H")]
+        default_heading = math.degrees(_state_values(x0, "psi")[0])
     else:
-        (kind, text), = given.items()  # fmt: skip
+        aids = zip(AID_OPTIONS, (ils, vor, dme, vordme))
+        kind, text = next((k, v) for k, v in aids if v is not None)
         if position is None:
             raise UsageError("--at XE,YE,H: the aircraft position is required")
         aid = _inline_aid(
             kind, parse_numbers(f"--{kind}", text, 2, 3), runway_heading, course, glide_path
         )
-        source = f"--{kind}"
-        for item in assignments:
-            try:
-                field, value = parse_override(item)
-                set_path(aid, field, value)
-            except ValueError as exc:
-                raise UsageError(str(exc)) from None
-        try:
-            section = NavaidsSection.model_validate({kind.upper(): aid})
-        except ValidationError as exc:
-            raise InputFileError(_problems(source, exc)) from None
+        section = _command_line_aid(kind, aid, assignments)
         names = [kind.upper()]
         default_heading = (runway_heading if kind == "ils" else course) or 0.0
-
     psi_deg = heading if heading is not None else default_heading
     if initial is not None:
         xe0, ye0, h0, psi0 = parse_numbers("--initial", initial, 4, 4)
-        x0 = np.zeros(12)
-        x0[[9, 10, 11, 6]] = xe0, ye0, h0, math.radians(psi0)
+        x0 = _placement(xe0, ye0, h0, math.radians(psi0))
     if x0 is None:
-        x0 = np.zeros(12)
-        x0[[9, 10, 11, 6]] = *position, math.radians(psi_deg)
-    encoded = encode_navaids(section, x0)
-
-    x = np.zeros(12)
-    x[0] = 45.0
-    x[[9, 10, 11, 6]] = *position, math.radians(psi_deg)
-    t = 0.0 if time is None else float(time)
-    if time is not None and t < 0:
+        x0 = _placement(*position, math.radians(psi_deg))
+    if time is not None and time < 0:
         raise UsageError("--time must not be negative")
+    result, info = _signals_at(section, x0, names, position, psi_deg, time, seed)
+    if as_json:
+        click.echo(json.dumps(result, indent=2))
+        return
+    click.echo(_report(result, info))
+
+
+def _check_sources(ils, vor, dme, vordme, scenario, aid_names, assignments) -> None:
+    """Exactly one source of aids, and only the options that go with it."""
+    given = [f"--{k}" for k, v in zip(AID_OPTIONS, (ils, vor, dme, vordme)) if v is not None]
+    if scenario is not None:
+        given.append("--scenario")
+    if len(given) != 1:
+        raise UsageError(
+            "give exactly one of --ils, --vor, --dme, --vordme or --scenario"
+            + (f" (got {', '.join(given)})" if given else "")
+        )
+    if scenario is None and aid_names:
+        raise UsageError("--aid goes with --scenario")
+    if scenario is not None and assignments:
+        raise UsageError("--set changes an aid given on the command line, not a scenario's")
+
+
+def _scenario_aids(scenario: str, aid_names):
+    """(NavaidsSection, initial state, names of the aids asked for) of a scenario file."""
+    section, x0, _ = _scenario_navaids(scenario)
+    unknown = [n for n in aid_names if n not in section.root]
+    if unknown:
+        raise UsageError(
+            f"--aid: no navaid {', '.join(unknown)} in {scenario} "
+            f"(defined: {', '.join(section.root)})"
+        )
+    return section, x0, list(aid_names) or list(section.root)
+
+
+def _command_line_aid(kind: str, aid: dict, assignments):
+    """The NavaidsSection of one aid given on the command line, with its --set fields."""
+    from pydantic import ValidationError
+
+    from ..formats.scenario_file import parse_override
+    from ..navigation.navaids import NavaidsSection
+    from ..simulation.overrides import set_path
+
+    for item in assignments:
+        try:
+            field, value = parse_override(item)
+            set_path(aid, field, value)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+    try:
+        return NavaidsSection.model_validate({kind.upper(): aid})
+    except ValidationError as exc:
+        raise InputFileError(_problems(f"--{kind}", exc)) from None
+
+
+def _placement(xe: float, ye: float, H: float, psi: float, V: float = 0.0):
+    """An aircraft state vector (12,) with only position [m], heading [rad] and airspeed set."""
+    import numpy as np
+
+    from ..model.signals import STATE_NAMES
+
+    x = np.zeros(len(STATE_NAMES))
+    for name, value in (("xe", xe), ("ye", ye), ("H", H), ("psi", psi), ("V", V)):
+        x[STATE_NAMES.index(name)] = value
+    return x
+
+
+def _state_values(x, *names: str) -> list[float]:
+    from ..model.signals import STATE_NAMES
+
+    return [x[STATE_NAMES.index(name)] for name in names]
+
+
+def _signals_at(section, x0, names, position, psi_deg: float, time, seed: int):
+    """(result dict, signal info) of the aids `names` seen from `position` with heading
+    psi_deg [deg], the aids placed with the initial state x0; noise only at a given time."""
+    import numpy as np
+
+    from ..navigation import encode_navaids, navigation_signals, signal_info
+    from ..navigation.layout import DME_NOISE, ILS_NOISE_GS, ILS_NOISE_LOC, VOR_NOISE
+
+    encoded = encode_navaids(section, x0)
+    x = _placement(*position, math.radians(psi_deg), V=45.0)  # the Beaver's nominal airspeed
+    t = 0.0 if time is None else float(time)
     if time is None:
         noise_columns = [ILS_NOISE_LOC, ILS_NOISE_GS, VOR_NOISE, DME_NOISE]
         encoded.params[:, noise_columns] = -1.0  # every noise channel off
@@ -261,20 +298,16 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
         "aids": {},
     }
     for name in names:
-        kind = encoded.kinds[encoded.names.index(name)]
         values = {}
         for sig in info[name]:
             v = signals[name][sig.name][0]
             values[sig.name] = bool(v) if sig.flag else float(v)
         result["aids"][name] = {
-            "type": kind,
+            "type": encoded.kinds[encoded.names.index(name)],
             "signals": values,
             "units": {s.name: s.units for s in info[name]},
         }
-    if as_json:
-        click.echo(json.dumps(result, indent=2))
-        return
-    click.echo(_report(result, info))
+    return result, info
 
 
 def _report(result: dict, info) -> str:

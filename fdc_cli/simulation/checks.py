@@ -25,17 +25,15 @@ import math
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, Field, model_validator
 
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+from ..fields import NonNegative, Number, Strict
+
 Window = tuple[Number, Number]
 ANGLE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s^2": "deg/s^2"}
 
 
-class _Check(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
+class _Check(Strict):
     name: str = Field(min_length=1, description="name of the check (reported, JUnit test case)")
     description: str = Field("", description="what the check asserts (free text)")
 
@@ -246,133 +244,160 @@ def evaluate_check(check, results) -> CheckOutcome:
     """Evaluate one check on a single run (Results with members None)."""
     base = {"name": check.name, "type": check.type}
     if check.type == "stop_reason":
-        reason = str(results.metadata.get("stop_reason", ""))
-        problems = []
-        if check.expected is not None and check.expected not in reason:
-            problems.append(f"expected {check.expected!r}")
-        problems += [f"forbidden {text!r}" for text in check.forbidden if text in reason]
-        limit = "; ".join(
-            ([f"contains {check.expected!r}"] if check.expected is not None else [])
-            + [f"not {text!r}" for text in check.forbidden]
-        )
-        message = f"stop reason {reason!r}" + (f" ({', '.join(problems)})" if problems else "")
-        return CheckOutcome(**base, passed=not problems, value=reason, limit=limit, message=message)
+        return _stop_reason(check, results, base)
     try:
         t, y, units = _window(results, check)
     except KeyError as exc:
         message = str(exc.args[0]) if exc.args else str(exc)
         return CheckOutcome(**base, passed=False, error=True, message=message)
-    u = f" {units}" if units and units != "1" else ""
-    label = check.signal
     if len(y) == 0:
         return CheckOutcome(
-            **base, passed=False, error=True, message=f"no samples of {label}{_where(check)}"
+            **base, passed=False, error=True, message=f"no samples of {check.signal}{_where(check)}"
         )
-    if check.type == "max_abs":
-        k = int(np.argmax(np.abs(y)))
-        value = float(abs(y[k]))
-        passed = value <= check.limit
-        relation = "<=" if passed else "exceeds"
-        message = (
-            f"max |{label}| = {_fmt(value)}{u} at t = {_fmt(t[k])} s{_where(check)} "
-            f"{relation} the limit {_fmt(check.limit)}{u}"
-        )
-        return CheckOutcome(**base, passed=passed, value=value, limit=f"<= {_fmt(check.limit)}",
-                            message=message)  # fmt: skip
-    if check.type == "bounds":
-        low, high = float(np.min(y)), float(np.max(y))
-        limit = _range_text(check.min, check.max)
-        below = check.min is not None and low < check.min
-        above = check.max is not None and high > check.max
-        if below or above:
-            k = int(np.argmin(y) if below else np.argmax(y))
-            value = float(y[k])
-            message = (
-                f"{label} = {_fmt(value)}{u} at t = {_fmt(t[k])} s is outside {limit}{u}"
-                f"{_where(check)}"
-            )
-            return CheckOutcome(**base, passed=False, value=value, limit=limit, message=message)
-        margins = []
-        if check.min is not None:
-            margins.append((low - check.min, low))
-        if check.max is not None:
-            margins.append((check.max - high, high))
-        value = min(margins)[1]  # the extreme closest to its limit
-        message = f"{label} within [{_fmt(low)}, {_fmt(high)}]{u}{_where(check)}, inside {limit}"
-        return CheckOutcome(**base, passed=True, value=float(value), limit=limit, message=message)
-    if check.type == "final":
-        value = float(y[-1])
-        limit = _range_text(check.min, check.max)
-        passed = _inside(value, check.min, check.max)
-        message = (
-            f"final {label} = {_fmt(value)}{u} at t = {_fmt(t[-1])} s "
-            f"{'inside' if passed else 'outside'} {limit}{u}"
-        )
-        return CheckOutcome(**base, passed=passed, value=value, limit=limit, message=message)
-    if check.type == "settles":
-        target = float(y[-1]) if check.value is None else check.value
-        late = t >= check.by - 1e-9
-        if not late.any():
-            message = f"no samples of {label} after t = {_fmt(check.by)} s"
-            return CheckOutcome(**base, passed=False, error=True, message=message)
-        error = np.abs(y[late] - target)
-        k = int(np.argmax(error))
-        value = float(error[k])
-        passed = value <= check.tolerance
-        limit = f"|{label} - {_fmt(target)}| <= {_fmt(check.tolerance)} from t = {_fmt(check.by)} s"
-        if passed:
-            message = (
-                f"within {_fmt(value)}{u} of {_fmt(target)}{u} from t = {_fmt(check.by)} s "
-                f"(tolerance {_fmt(check.tolerance)}{u})"
-            )
-        else:
-            message = (
-                f"|{label} - {_fmt(target)}| = {_fmt(value)}{u} at t = {_fmt(t[late][k])} s, "
-                f"after t = {_fmt(check.by)} s: exceeds the tolerance {_fmt(check.tolerance)}{u}"
-            )
-        return CheckOutcome(**base, passed=passed, value=value, limit=limit, message=message)
-    if check.type == "overshoot":
-        target = float(y[-1]) if check.target is None else check.target
-        initial = float(y[0]) if check.initial is None else check.initial
-        change = target - initial
-        if change == 0:
-            return CheckOutcome(**base, passed=False, error=True,
-                                message=f"{label}: the target equals the initial value "
-                                f"({_fmt(target)}), no step to overshoot")  # fmt: skip
-        beyond = (y - target) * math.copysign(1.0, change)
-        k = int(np.argmax(beyond))
-        percent = max(0.0, float(beyond[k])) / abs(change) * 100.0
-        passed = percent <= check.max_percent
-        message = (
-            f"overshoot of {label} {_fmt(percent)} % (peak {_fmt(y[k])}{u} at t = {_fmt(t[k])} s, "
-            f"step {_fmt(initial)} -> {_fmt(target)}{u}) "
-            f"{'<=' if passed else 'exceeds'} {_fmt(check.max_percent)} %"
-        )
-        return CheckOutcome(**base, passed=passed, value=percent,
-                            limit=f"<= {_fmt(check.max_percent)} %", message=message)  # fmt: skip
-    # never / always: a flag
-    raised = y != 0
-    if check.type == "never":
-        passed = not raised.any()
-        count = int(raised.sum())
-        message = (
-            f"{label} never raised{_where(check)}"
-            if passed
-            else f"{label} raised at t = {_fmt(t[np.argmax(raised)])} s ({count} samples)"
-            f"{_where(check)}"
-        )
-        return CheckOutcome(**base, passed=passed, value=float(count), limit="never raised",
-                            message=message)  # fmt: skip
-    passed = bool(raised.all())
-    count = int((~raised).sum())
+    u = f" {units}" if units and units != "1" else ""
+    return _SIGNAL_CHECKS[check.type](check, t, y, u, base)
+
+
+def _stop_reason(check, results, base: dict) -> CheckOutcome:
+    reason = str(results.metadata.get("stop_reason", ""))
+    problems = []
+    if check.expected is not None and check.expected not in reason:
+        problems.append(f"expected {check.expected!r}")
+    problems += [f"forbidden {text!r}" for text in check.forbidden if text in reason]
+    limit = "; ".join(
+        ([f"contains {check.expected!r}"] if check.expected is not None else [])
+        + [f"not {text!r}" for text in check.forbidden]
+    )
+    message = f"stop reason {reason!r}" + (f" ({', '.join(problems)})" if problems else "")
+    return CheckOutcome(**base, passed=not problems, value=reason, limit=limit, message=message)
+
+
+# Each evaluator of a signal check takes (check, t, y, u, base): the finite samples of the
+# window (t [s], y in the signal's units), " units" for messages and the outcome's name/type.
+
+
+def _max_abs(check, t, y, u, base) -> CheckOutcome:
+    k = int(np.argmax(np.abs(y)))
+    value = float(abs(y[k]))
+    passed = value <= check.limit
+    relation = "<=" if passed else "exceeds"
     message = (
-        f"{label} always raised{_where(check)}"
+        f"max |{check.signal}| = {_fmt(value)}{u} at t = {_fmt(t[k])} s{_where(check)} "
+        f"{relation} the limit {_fmt(check.limit)}{u}"
+    )
+    return CheckOutcome(**base, passed=passed, value=value, limit=f"<= {_fmt(check.limit)}",
+                        message=message)  # fmt: skip
+
+
+def _within_bounds(check, t, y, u, base) -> CheckOutcome:
+    label = check.signal
+    low, high = float(np.min(y)), float(np.max(y))
+    limit = _range_text(check.min, check.max)
+    below = check.min is not None and low < check.min
+    above = check.max is not None and high > check.max
+    if below or above:
+        k = int(np.argmin(y) if below else np.argmax(y))
+        value = float(y[k])
+        message = (
+            f"{label} = {_fmt(value)}{u} at t = {_fmt(t[k])} s is outside {limit}{u}{_where(check)}"
+        )
+        return CheckOutcome(**base, passed=False, value=value, limit=limit, message=message)
+    margins = []
+    if check.min is not None:
+        margins.append((low - check.min, low))
+    if check.max is not None:
+        margins.append((check.max - high, high))
+    value = min(margins)[1]  # the extreme closest to its limit
+    message = f"{label} within [{_fmt(low)}, {_fmt(high)}]{u}{_where(check)}, inside {limit}"
+    return CheckOutcome(**base, passed=True, value=float(value), limit=limit, message=message)
+
+
+def _final(check, t, y, u, base) -> CheckOutcome:
+    value = float(y[-1])
+    limit = _range_text(check.min, check.max)
+    passed = _inside(value, check.min, check.max)
+    message = (
+        f"final {check.signal} = {_fmt(value)}{u} at t = {_fmt(t[-1])} s "
+        f"{'inside' if passed else 'outside'} {limit}{u}"
+    )
+    return CheckOutcome(**base, passed=passed, value=value, limit=limit, message=message)
+
+
+def _settles(check, t, y, u, base) -> CheckOutcome:
+    label = check.signal
+    target = float(y[-1]) if check.value is None else check.value
+    late = t >= check.by - 1e-9
+    if not late.any():
+        message = f"no samples of {label} after t = {_fmt(check.by)} s"
+        return CheckOutcome(**base, passed=False, error=True, message=message)
+    error = np.abs(y[late] - target)
+    k = int(np.argmax(error))
+    value = float(error[k])
+    passed = value <= check.tolerance
+    limit = f"|{label} - {_fmt(target)}| <= {_fmt(check.tolerance)} from t = {_fmt(check.by)} s"
+    if passed:
+        message = (
+            f"within {_fmt(value)}{u} of {_fmt(target)}{u} from t = {_fmt(check.by)} s "
+            f"(tolerance {_fmt(check.tolerance)}{u})"
+        )
+    else:
+        message = (
+            f"|{label} - {_fmt(target)}| = {_fmt(value)}{u} at t = {_fmt(t[late][k])} s, "
+            f"after t = {_fmt(check.by)} s: exceeds the tolerance {_fmt(check.tolerance)}{u}"
+        )
+    return CheckOutcome(**base, passed=passed, value=value, limit=limit, message=message)
+
+
+def _overshoot(check, t, y, u, base) -> CheckOutcome:
+    label = check.signal
+    target = float(y[-1]) if check.target is None else check.target
+    initial = float(y[0]) if check.initial is None else check.initial
+    change = target - initial
+    if change == 0:
+        return CheckOutcome(**base, passed=False, error=True,
+                            message=f"{label}: the target equals the initial value "
+                            f"({_fmt(target)}), no step to overshoot")  # fmt: skip
+    beyond = (y - target) * math.copysign(1.0, change)
+    k = int(np.argmax(beyond))
+    percent = max(0.0, float(beyond[k])) / abs(change) * 100.0
+    passed = percent <= check.max_percent
+    message = (
+        f"overshoot of {label} {_fmt(percent)} % (peak {_fmt(y[k])}{u} at t = {_fmt(t[k])} s, "
+        f"step {_fmt(initial)} -> {_fmt(target)}{u}) "
+        f"{'<=' if passed else 'exceeds'} {_fmt(check.max_percent)} %"
+    )
+    return CheckOutcome(**base, passed=passed, value=percent,
+                        limit=f"<= {_fmt(check.max_percent)} %", message=message)  # fmt: skip
+
+
+def _flag(check, t, y, u, base) -> CheckOutcome:
+    """never: a flag (true when non-zero) is never raised; always: it is raised throughout."""
+    label = check.signal
+    raised = y != 0
+    wrong = raised if check.type == "never" else ~raised
+    count = int(wrong.sum())
+    passed = count == 0
+    state = "raised" if check.type == "never" else "not raised"
+    message = (
+        f"{label} {check.type} raised{_where(check)}"
         if passed
-        else f"{label} not raised at t = {_fmt(t[np.argmin(raised)])} s ({count} samples)"
+        else f"{label} {state} at t = {_fmt(t[np.argmax(wrong)])} s ({count} samples)"
         f"{_where(check)}"
     )
-    return CheckOutcome(**base, passed=passed, value=float(count), limit="always raised",
+    return CheckOutcome(**base, passed=passed, value=float(count), limit=f"{check.type} raised",
                         message=message)  # fmt: skip
+
+
+#: check type -> evaluator of the signal checks (every type of CHECK_TYPES but stop_reason)
+_SIGNAL_CHECKS = {
+    "max_abs": _max_abs,
+    "bounds": _within_bounds,
+    "final": _final,
+    "settles": _settles,
+    "overshoot": _overshoot,
+    "never": _flag,
+    "always": _flag,
+}
 
 
 def evaluate_checks(checks, results) -> list[CheckOutcome]:

@@ -196,3 +196,18 @@ def test_no_pyplot_state(loaded):
         import matplotlib.pyplot as plt
 
         assert plt.get_fignums() == []
+
+
+def test_display_units_convert_per_radian_and_radians_opposite_ways():
+    # a lift slope of 2 pi per radian is 2 pi / 57.2958 = 0.10966 per degree (thin-airfoil value)
+    units, factor = plots.display_units("1/rad", deg=True)
+    assert units == "1/deg" and 2 * math.pi * factor == pytest.approx(0.109662271, rel=1e-8)
+    units, factor = plots.display_units("rad", deg=True)
+    assert units == "deg" and math.pi * factor == pytest.approx(180.0, rel=1e-15)
+    assert plots.display_units("rad", deg=False) == ("rad", 1.0)
+    assert plots.display_units("m/s", deg=True) == ("m/s", 1.0)
+
+
+def test_preset_figures_documents_every_preset():
+    for name in plots.PRESETS:
+        assert f" {name}" in plots.preset_figures.__doc__, name

@@ -1,3 +1,3 @@
-"""The package version (one definition; fdc_cli re-exports it)."""
+"""The version of fdc (recorded in every file it writes)."""
 
 __version__ = "0.1.0"

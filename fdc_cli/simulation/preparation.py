@@ -10,12 +10,12 @@ import numpy as np
 
 from ..errors import UsageError
 from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..seeds import member_seeds
 from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .resources import Resources
 from .scenario import Scenario
-from .seeds import member_seeds
 
 
 @dataclass

@@ -46,17 +46,7 @@ STATEMENTS = "function over 60 statements"
 GENERATED_TABLES: frozenset[str] = frozenset()
 
 #: known violations being removed by work in progress; delete an entry once it is fixed
-KNOWN_PENDING: frozenset[tuple[str, str]] = frozenset({
-    # the engine reads the aircraft and trim files itself (to be resolved at the edge)
-    (UPWARD, "fdc_cli.simulation.engine -> fdc_cli.formats.aircraft_file"),
-    (UPWARD, "fdc_cli.simulation.engine -> fdc_cli.formats.trim_file"),
-    (UPWARD, "fdc_cli.simulation.closed_loop -> fdc_cli.formats.aircraft_file"),
-    (LINES, "simulation/engine.py"),
-    (LINES, "simulation/pilot_inputs.py"),
-    (LINES, "analysis/trim.py"),
-    (STATEMENTS, "autopilot/encode.py: encode_autopilot"),
-    (STATEMENTS, "model/equations_of_motion.py: evaluate"),
-})  # fmt: skip
+KNOWN_PENDING: frozenset[tuple[str, str]] = frozenset()
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import kernel
+from ._jit import inline_kernel, kernel
 from .aerodynamics import N_COEFFICIENTS, N_VARIABLES, ONE, coefficients
 from .airdata import air_data
 from .atmosphere import atmosphere
@@ -29,6 +29,23 @@ P_GM2 = 4  # 27 values: the 3x9 inertia-coefficient matrix, row-major
 P_ENGINE = P_GM2 + 27
 P_TERMS = P_ENGINE + N_ENGINE  # term values follow
 N_OUTPUTS = len(OUTPUT_NAMES)
+
+
+@inline_kernel
+def _attitude_rates(p, q, r, sth, cth, sph, cph, xdot):
+    """psidot, thetadot, phidot of the 3-2-1 Euler angles into xdot[6:9]."""
+    psidot = (q * sph + r * cph) / cth
+    xdot[6] = psidot
+    xdot[7] = q * cph - r * sph
+    xdot[8] = p + psidot * sth
+
+
+@inline_kernel
+def _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps):
+    """(xedot, yedot, Hdot) [m/s] of the ground-referenced body-axis velocity (us, vs, ws)."""
+    t1 = us * cth + (vs * sph + ws * cph) * sth
+    t2 = vs * cph - ws * sph
+    return t1 * cps - t2 * sps, t1 * sps + t2 * cps, us * sth - (vs * sph + ws * cph) * cth
 
 
 @kernel
@@ -69,9 +86,12 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     mg = m * g
     Xgr, Ygr, Zgr = -mg * sth, mg * cth * sph, mg * cth * cph
-    Xw = -m * (uwdot + q * ww - r * vw)
-    Yw = -m * (vwdot - p * ww + r * uw)
-    Zw = -m * (wwdot + p * vw - q * uw)
+    # the wind correction forces of a non-steady atmosphere (spec 02 §2.3)
+    Xw, Yw, Zw = (
+        -m * (uwdot + q * ww - r * vw),
+        -m * (vwdot - p * ww + r * uw),
+        -m * (wwdot + p * vw - q * uw),
+    )
 
     Fx = Xa + Xp + Xgr + Xw
     Fy = Ya + Yp + Ygr + Yw
@@ -95,21 +115,10 @@ def evaluate(x, u, w, prm, table, xdot, out):
             acc += prm[P_GM2 + 9 * i + j] * rates[j]
         xdot[3 + i] = acc
 
-    # Attitude (3-2-1 Euler angles).
-    psidot = (q * sph + r * cph) / cth
-    xdot[6] = psidot
-    xdot[7] = q * cph - r * sph
-    xdot[8] = p + psidot * sth
-
-    # Position from the ground-referenced velocity (airspeed plus wind).
-    us = V * ca * cb + uw
-    vs = V * sb + vw
-    ws = V * sa * cb + ww
-    t1 = us * cth + (vs * sph + ws * cph) * sth
-    t2 = vs * cph - ws * sph
-    xedot = t1 * cps - t2 * sps
-    yedot = t1 * sps + t2 * cps
-    Hdot = us * sth - (vs * sph + ws * cph) * cth
+    # Attitude (3-2-1 Euler angles); position from the ground-referenced velocity.
+    _attitude_rates(p, q, r, sth, cth, sph, cph, xdot)
+    us, vs, ws = V * ca * cb + uw, V * sb + vw, V * sa * cb + ww
+    xedot, yedot, Hdot = _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps)
 
     xdot[0], xdot[1], xdot[2] = Vdot, alphadot, betadot
     xdot[9], xdot[10], xdot[11] = xedot, yedot, Hdot

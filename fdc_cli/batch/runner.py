@@ -35,9 +35,9 @@ def _preload() -> None:
     from fdc_cli.formats.aircraft_file import load_aircraft
 
     aircraft = load_aircraft("beaver")
-    aircraft.derivatives(
-        np.array([45.0, 0.1, 0, 0, 0, 0, 0, 0.1, 0, 0, 0, 0]), np.array([0, 0, 0, 0, 1800.0, 20.0])
-    )
+    state = np.zeros(12)
+    state[0], state[1], state[7] = aircraft.nominal.airspeed, 0.1, 0.1
+    aircraft.derivatives(state, aircraft.nominal.input_vector())
     from fdc_cli.simulation.engine import preload_kernels
 
     preload_kernels(aircraft)

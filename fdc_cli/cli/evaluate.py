@@ -9,9 +9,6 @@ import click
 
 from ..errors import UsageError
 
-DEFAULT_STATE = {"V": 45.0}
-DEFAULT_INPUTS = {"n": 1800.0, "pz": 20.0}
-
 
 def parse_assignments(assignments, allowed: dict[str, str]) -> dict[str, float]:
     """Parse NAME=VALUE pairs; angle names also accept NAME_deg=VALUE in degrees."""
@@ -59,9 +56,9 @@ def parse_assignments(assignments, allowed: dict[str, str]) -> dict[str, float]:
 def evaluate(aircraft, point_file, assignments, as_json):
     """Evaluate the model's state derivative and outputs at a point.
 
-    Without --at the point is V = 45 m/s, H = 0, n = 1800 rpm, pz = 20 inHg, everything else
-    zero; --set changes any state, input or wind component (for example
-    --set alpha_deg=7 --set deltae=-0.03).
+    Without --at the point is the aircraft's nominal point (the Beaver: V = 45 m/s, n = 1800
+    rpm, pz = 20 inHg), H = 0 and everything else zero; --set changes any state, input or
+    wind component (for example --set alpha_deg=7 --set deltae=-0.03).
     """
     import numpy as np
 
@@ -84,10 +81,8 @@ def evaluate(aircraft, point_file, assignments, as_json):
         trim = read_fdc_trim(point_file)
         x[:], u[:] = trim.x, trim.u
     else:
-        for name, value in DEFAULT_STATE.items():
-            x[STATE_NAMES.index(name)] = value
-        for name, value in DEFAULT_INPUTS.items():
-            u[INPUT_NAMES.index(name)] = value
+        x[STATE_NAMES.index("V")] = model.nominal.airspeed
+        u[:] = model.nominal.input_vector()
     allowed = {n: BY_NAME[n].units for n in (*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES)}
     for name, value in parse_assignments(assignments, allowed).items():
         for names, vector in ((STATE_NAMES, x), (INPUT_NAMES, u), (WIND_NAMES, w)):

@@ -86,7 +86,7 @@ def preload_kernels(aircraft) -> None:
     from . import kernel
 
     scenario = Scenario.model_validate(
-        {"initial": {"state": {"V": 45.0}}, "time": {"duration": 0.01, "step": 0.01}}
+        {"initial": {"state": {}}, "time": {"duration": 0.01, "step": 0.01}}
     )
     run = PreparedRun(scenario, Resources(aircraft))
     kernel.start_members.compile(tuple(numba.typeof(a) for a in run.start_arguments()))

@@ -6,6 +6,7 @@ the state names of the closed-loop analysis are all derived from these descripti
 Signal vector (fixed): the blocks of RECORDED, in order. Recorded group -> blocks:
   states (12), inputs (6), wind (body axes 6, then Earth axes 3), turbulence (6),
   derivatives (12), outputs, autopilot (fdc_cli.autopilot.kernels.SIGNALS).
+The scenario's `record` list names these groups (and `navigation`, recorded apart).
 State vector of a member (per run, see `state_layout`): the aircraft's states, the ground
 distance flown [m], the distance flown through each gust [m], the turbulence filter states,
 the autopilot's continuous states.
@@ -32,14 +33,15 @@ TURBULENCE = (
 )
 AUTOPILOT = tuple(Signal(*row) for row in AUTOPILOT_SIGNAL_ROWS)
 
-#: recorded group -> the blocks of the signal vector it records: (block, signals)
+#: recorded group -> the blocks of the signal vector it records: (block, signals); in the
+#: order of the groups in a results file
 RECORDED: dict[str, tuple[tuple[str, tuple[Signal, ...]], ...]] = {
     "states": (("states", STATES),),
     "inputs": (("inputs", INPUTS),),
     "wind": (("wind", WIND), ("earth_wind", EARTH_WIND)),
+    "turbulence": (("turbulence", TURBULENCE),),
     "derivatives": (("derivatives", DERIVATIVES),),
     "outputs": (("outputs", OUTPUTS),),
-    "turbulence": (("turbulence", TURBULENCE),),
     "autopilot": (("autopilot", AUTOPILOT),),
 }
 #: the signal vector the kernel fills at every recorded sample

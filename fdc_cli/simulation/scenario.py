@@ -19,6 +19,7 @@ from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
 from .disturbances import TurbulenceSection, WindSection
+from .layout import RECORDED
 from .pilot_inputs import InputsSection
 
 #: the inline trim of a scenario (`initial.trim`) is a trim request as `fdc trim` takes it
@@ -146,7 +147,7 @@ class StopSection(Strict):
         return self
 
 
-RECORD_GROUPS = ("states", "inputs", "wind", "turbulence", "derivatives", "outputs", "autopilot")
+RECORD_GROUPS = tuple(RECORDED)  # the groups of the signal vector, in file order
 RECORDABLE = (*RECORD_GROUPS, "navigation")
 
 
@@ -222,10 +223,7 @@ class Scenario(Strict):
         "pilot inputs; fixed-step integrators only",
     )
     record: list[
-        Literal[
-            "states", "inputs", "wind", "turbulence", "derivatives", "outputs", "autopilot",
-            "navigation",
-        ]
+        Literal[RECORDABLE]  # the names of simulation/layout.RECORDED, and navigation
     ] = Field(
         default_factory=lambda: list(RECORDABLE),
         description="signal groups to record (turbulence, autopilot and navigation only when "

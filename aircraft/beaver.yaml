@@ -126,6 +126,14 @@ envelope:
   alpha_guard_deg: [-15.0, 30.0]   # simulations stop outside
   altitude_max: 11000.0            # [m] troposphere model
 
+inputs:                            # the input vector: control surfaces, then the engine's
+  deltae: {units: rad, description: elevator deflection (positive trailing edge down)}
+  deltaa: {units: rad, description: aileron deflection (positive gives a negative rolling moment)}
+  deltar: {units: rad, description: rudder deflection (positive gives a negative yawing moment)}
+  deltaf: {units: rad, description: flap deflection}
+  n: {units: rpm, description: engine speed}           # the piston-dpt engine's inputs
+  pz: {units: inHg, description: manifold pressure}
+
 limits:                            # assumed, not from LR-556
   deltae_deg: [-25.0, 20.0]
   deltaa_deg: [-20.0, 20.0]

@@ -50,7 +50,7 @@ def validate(file):
 @click.option("--force", is_flag=True, help="overwrite an existing output file")
 def import_fdc(mat_file, output, name, force):
     """Convert FDC's MAT-file aircraft model (aircraft.dat) into an fdc data file."""
-    from ..formats.aircraft_file import dump_aircraft_toml, dump_aircraft_yaml
+    from ..formats.aircraft_writer import dump_aircraft_toml, dump_aircraft_yaml
     from ..formats.fdc_files import import_fdc_aircraft
     from ..formats.files import write_text_atomic
 

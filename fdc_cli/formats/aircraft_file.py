@@ -18,11 +18,11 @@ from pydantic import ConfigDict, Field, ValidationError, field_validator, model_
 from ..errors import InputFileError, Problem
 from ..fields import Number, Positive, Strict
 from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
-from ..model.aircraft import Aircraft, Envelope, Nominal, Term
+from ..model.aircraft import Aircraft, Envelope, Nominal, Term, model_inputs
 from ..model.constants import RHO0, TROPOPAUSE
 from ..model.inertia import inertia_tensor
 from ..model.propulsion import ENGINE_PARAMETERS
-from ..model.signals import INPUT_NAMES
+from ..model.signals import INPUT_NAMES, Signal
 from ..units import DEG
 from .documents import Document, problems_from_pydantic, read_document
 
@@ -252,6 +252,13 @@ class Limits(_Strict):
         return result
 
 
+class InputSpec(_Strict):
+    """One input of the aircraft: its units and what it is."""
+
+    units: str = Field(description="units, those the model takes (rad, rpm, inHg)")
+    description: str = Field("", description="what the input is (recorded with the signal)")
+
+
 class NominalSpec(_Strict):
     """The nominal operating point: the airspeed and inputs a trim or an explicit initial state
     takes where the user gives none."""
@@ -285,6 +292,12 @@ class AircraftFile(_Strict):
     propulsion: Propulsion
     envelope: EnvelopeSpec
     limits: Limits
+    inputs: dict[str, InputSpec] | None = Field(
+        None,
+        description="the aircraft's inputs in the order of its input vector: the control "
+        "surfaces deltae, deltaa, deltar, deltaf, then the propulsion model's (piston-dpt: n "
+        "[rpm], pz [inHg]); default: these, with fdc's descriptions",
+    )
     nominal: NominalSpec | None = Field(
         None,
         description="nominal operating point (default: the centre of envelope.airspeed_valid; "
@@ -313,6 +326,21 @@ class AircraftFile(_Strict):
                 "(expect a small negative CY_betadot)"
             )
         return self
+
+    @model_validator(mode="after")
+    def _inputs_of_the_model(self):
+        if self.inputs is not None:
+            try:
+                model_inputs(self.propulsion.engine.type, self.input_signals())
+            except ValueError as exc:
+                raise ValueError(f"inputs: {exc}") from None
+        return self
+
+    def input_signals(self) -> tuple[Signal, ...] | None:
+        """The declared inputs as Signals (None: the model's own)."""
+        if self.inputs is None:
+            return None
+        return tuple(Signal(name, s.units, s.description) for name, s in self.inputs.items())
 
     def nominal_problems(self) -> list[tuple[tuple[str, ...], str]]:
         """(field location, message) for each nominal value outside the envelope or limits."""
@@ -370,6 +398,8 @@ class AircraftFile(_Strict):
                 altitude_max=env.altitude_max,
                 input_limits=self.limits.si(),
             ),
+            propulsion=self.propulsion.engine.type,
+            inputs=self.input_signals(),
             nominal=None
             if self.nominal is None
             else Nominal(airspeed=self.nominal.airspeed, inputs=self.nominal.inputs),
@@ -431,53 +461,3 @@ def load_aircraft(name_or_path: str | Path = "beaver") -> Aircraft:
     return spec.to_model(
         file=str(document.path), file_sha256=hashlib.sha256(document.text.encode()).hexdigest()
     )
-
-
-def _dump_data(spec: AircraftFile, term_type=dict) -> dict:
-    """Plain data of an aircraft file; constant terms as bare numbers."""
-    data = spec.model_dump(mode="python")
-    if data["nominal"] is None:
-        del data["nominal"]
-    for group in (data["aerodynamics"], data["propulsion"]["coefficients"]):
-        for coefficient, terms in group.items():
-            group[coefficient] = {
-                name: t["value"] if t["times"] == "1" else term_type(t) for name, t in terms.items()
-            }
-    return data
-
-
-def _comment(header: str) -> str:
-    return "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines())
-
-
-def dump_aircraft_toml(spec: AircraftFile, header: str = "") -> str:
-    """Serialise an aircraft file as TOML (one inline table per term)."""
-    from . import toml_writer
-
-    def is_term(path, value):
-        return "times" in value
-
-    return _comment(header) + toml_writer.dumps(_dump_data(spec), inline=is_term)
-
-
-def dump_aircraft_yaml(spec: AircraftFile, header: str = "") -> str:
-    """Serialise an aircraft file as YAML (block style, one flow-style term per line)."""
-    import yaml
-
-    class FlowDict(dict):
-        pass
-
-    class Dumper(yaml.SafeDumper):
-        pass
-
-    def flow(dumper, value):
-        return dumper.represent_mapping("tag:yaml.org,2002:map", value, flow_style=True)
-
-    Dumper.add_representer(FlowDict, flow)
-    Dumper.add_representer(
-        tuple, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True)
-    )
-
-    data = _dump_data(spec, FlowDict)
-    text = yaml.dump(data, Dumper=Dumper, sort_keys=False, default_flow_style=False, width=100)
-    return _comment(header) + text

@@ -14,8 +14,8 @@ import numpy as np
 from . import equations_of_motion as eom
 from .aerodynamics import encode_terms
 from .inertia import inertia_coefficients, inertia_tensor
-from .propulsion import ENGINE_PARAMETERS
-from .signals import INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES
+from .propulsion import ENGINE_PARAMETERS, PROPULSION_MODELS
+from .signals import CONTROL_SURFACES, INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES, STATES, Signal
 
 _ZERO_WIND = np.zeros(6)
 
@@ -98,8 +98,14 @@ class Aircraft:
 
     Parameters: mean aerodynamic chord cbar [m], span b [m], wing area S [m^2], mass [kg],
     inertias [kg m^2] (products of inertia Jxy, Jxz, Jyz with the sign convention of
-    `inertia_tensor`), the coefficient terms, the engine parameters (propulsion.py), and the
+    `inertia_tensor`), the coefficient terms, the propulsion model (its type, propulsion.py)
+    and its parameters, the inputs (default: the control surfaces, then the propulsion
+    model's; given, they must be these, with their own units and descriptions), and the
     nominal operating point (default: `default_nominal` of the envelope).
+
+    `inputs` and `states` (Signal tuples) are the aircraft's input and state vectors: the
+    control surfaces and the propulsion model's inputs; the rigid body's twelve states and the
+    propulsion model's own.
     """
 
     def __init__(
@@ -115,6 +121,8 @@ class Aircraft:
         engine: Mapping[str, float],
         envelope: Envelope | None = None,
         nominal: Nominal | None = None,
+        propulsion: str = "piston-dpt",
+        inputs: tuple[Signal, ...] | None = None,
         source: str = "",
         file: str | None = None,
         file_sha256: str | None = None,
@@ -127,6 +135,9 @@ class Aircraft:
         self.inertia = dict(inertia)
         self.terms = list(terms)
         self.engine = dict(engine)
+        self.propulsion = PROPULSION_MODELS[propulsion]
+        self.inputs = model_inputs(self.propulsion.type, inputs)
+        self.states = STATES + self.propulsion.states
         self.envelope = envelope or Envelope()
         self.nominal = nominal or default_nominal(self.envelope)
         self.inertia_matrix = inertia_tensor(**{k: inertia[k] for k in _INERTIA_KEYS})
@@ -137,6 +148,14 @@ class Aircraft:
         parameters = np.concatenate([head, self.gm2.ravel(), engine_vector, values])
         #: what the compiled kernels evaluate (simulation, trim, linearisation)
         self.arrays = ModelArrays(parameters, table)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        return tuple(s.name for s in self.inputs)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        return tuple(s.name for s in self.states)
 
     # --- evaluation -------------------------------------------------------------------------
 
@@ -185,6 +204,31 @@ class Aircraft:
 
 
 _INERTIA_KEYS = ("Ix", "Iy", "Iz", "Jxy", "Jxz", "Jyz")
+
+
+def model_inputs(propulsion: str, inputs: tuple[Signal, ...] | None = None) -> tuple[Signal, ...]:
+    """The input vector of an aircraft with this propulsion model: the control surfaces (the
+    variables of the coefficient terms), then the propulsion model's inputs, in this order
+    (the equations of motion read them so). Given `inputs` may describe them otherwise but
+    must name the same inputs, in this order, with the same units; ValueError if not."""
+    expected = CONTROL_SURFACES + PROPULSION_MODELS[propulsion].inputs
+    if inputs is None:
+        return expected
+    inputs = tuple(inputs)
+    names = [s.name for s in inputs]
+    if names != [s.name for s in expected]:
+        raise ValueError(
+            f"the inputs must be {', '.join(s.name for s in expected)}, in this order: the "
+            f"control surfaces, then those of the {propulsion} propulsion model (got "
+            f"{', '.join(names) or 'none'})"
+        )
+    for given, wanted in zip(inputs, expected):
+        if given.units != wanted.units:
+            raise ValueError(
+                f"input {given.name}: units {wanted.units!r}, as the model takes it "
+                f"(got {given.units!r})"
+            )
+    return inputs
 
 
 def _shape_error(x, u, w):

@@ -10,7 +10,10 @@ the variable dpt (see aerodynamics.py).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from ._jit import kernel
+from .signals import PISTON_ENGINE_INPUTS, Signal
 
 ENGINE_PARAMETERS = {
     "power_unit_kW": "kW per unit of the power bracket (0.7355: metric horsepower)",
@@ -45,6 +48,25 @@ BEAVER_ENGINE = {
     "d0": 0.08696,
     "d1": 191.18,
 }
+
+
+@dataclass(frozen=True)
+class PropulsionModel:
+    """What a propulsion model adds to an aircraft: its inputs (after the control surfaces, in
+    this order) and its own states (after the rigid body's twelve)."""
+
+    type: str  # the aircraft file's propulsion.engine.type
+    inputs: tuple[Signal, ...]
+    states: tuple[Signal, ...] = ()
+    description: str = ""
+
+
+PISTON_PROPELLER = PropulsionModel(
+    "piston-dpt", PISTON_ENGINE_INPUTS, (),
+    "piston engine and propeller of LR-556: power from n and pz, thrust through dpt",
+)  # fmt: skip
+#: the propulsion models by type
+PROPULSION_MODELS = {model.type: model for model in (PISTON_PROPELLER,)}
 
 
 @kernel

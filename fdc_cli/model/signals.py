@@ -31,14 +31,20 @@ STATES = (
     Signal("H", "m", "altitude above the reference (positive up)"),
 )
 
-INPUTS = (
+#: the control-surface deflections: variables of the coefficient terms, the first inputs
+CONTROL_SURFACES = (
     Signal("deltae", "rad", "elevator deflection (positive trailing edge down)"),
     Signal("deltaa", "rad", "aileron deflection (positive gives a negative rolling moment)"),
     Signal("deltar", "rad", "rudder deflection (positive gives a negative yawing moment)"),
     Signal("deltaf", "rad", "flap deflection"),
+)
+#: the inputs of the piston engine and propeller model (model/propulsion.py)
+PISTON_ENGINE_INPUTS = (
     Signal("n", "rpm", "engine speed"),
     Signal("pz", "inHg", "manifold pressure"),
 )
+#: the Beaver's inputs: its control surfaces, then its engine's
+INPUTS = CONTROL_SURFACES + PISTON_ENGINE_INPUTS
 
 WIND = (
     Signal("uw", "m/s", "wind velocity along the X body axis"),

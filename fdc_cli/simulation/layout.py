@@ -15,8 +15,18 @@ the autopilot's continuous states.
 from __future__ import annotations
 
 from ..autopilot.kernels import SIGNALS as AUTOPILOT_SIGNAL_ROWS
+from ..errors import UsageError
 from ..layout import Layout
-from ..model.signals import DERIVATIVES, INPUTS, OUTPUTS, STATE_NAMES, STATES, WIND, Signal
+from ..model.signals import (
+    DERIVATIVES,
+    INPUT_NAMES,
+    INPUTS,
+    OUTPUTS,
+    STATE_NAMES,
+    STATES,
+    WIND,
+    Signal,
+)
 
 EARTH_WIND = (
     Signal("WN", "m/s", "wind velocity toward the north (Earth axes, deterministic wind)"),
@@ -94,3 +104,14 @@ def state_names(layout: Layout, autopilot_states: tuple[str, ...] = ()) -> tuple
     names += [f"ap_{s}" for s in autopilot_states]
     names += [f"state{k}" for k in range(len(names), layout.size)]
     return tuple(names)
+
+
+def check_aircraft(aircraft) -> None:
+    """The compiled loop lays out the rigid body's twelve states and the Beaver's six inputs
+    (the control surfaces and the piston engine's); UsageError for an aircraft with others."""
+    if aircraft.state_names != STATE_NAMES or aircraft.input_names != INPUT_NAMES:
+        raise UsageError(
+            f"{aircraft.name}: the simulation flies aircraft with the states "
+            f"{', '.join(STATE_NAMES)} and the inputs {', '.join(INPUT_NAMES)} (this one has "
+            f"{', '.join(aircraft.state_names)} and {', '.join(aircraft.input_names)})"
+        )

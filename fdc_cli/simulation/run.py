@@ -17,7 +17,7 @@ import numpy as np
 
 from ..layout import Layout
 from . import kernel
-from .layout import RECORDED, group_columns, state_layout, state_names
+from .layout import RECORDED, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
 from .resources import Resources
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
@@ -42,6 +42,7 @@ class PreparedRun:
         self, scenario: Scenario, resources: Resources, members: list[Member] | None = None
     ):
         self.scenario, self.aircraft = scenario, resources.aircraft
+        check_aircraft(self.aircraft)
         self.members = members if members is not None else prepare_members(scenario, resources)
         t = scenario.time
         self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
@@ -81,7 +82,13 @@ class PreparedRun:
             excluded.add("autopilot")
         groups = [g for g in RECORD_GROUPS if g in self.scenario.record and g not in excluded]
         assert set(groups) <= set(RECORDED)
-        return [Column(g, s, c) for g in groups for s, c in group_columns(g)]
+        # the aircraft's own descriptions of its states and inputs (its data file's)
+        own = {s.name: s for s in (*self.aircraft.states, *self.aircraft.inputs)}
+        return [
+            Column(g, own.get(s.name, s) if g in ("states", "inputs") else s, c)
+            for g in groups
+            for s, c in group_columns(g)
+        ]
 
     def _state_layout(self) -> Layout:
         first = self.members[0]

@@ -6,13 +6,8 @@ import numpy as np
 import pytest
 
 from fdc_cli.errors import InputFileError
-from fdc_cli.formats.aircraft_file import (
-    dump_aircraft_toml,
-    dump_aircraft_yaml,
-    load_aircraft,
-    parse_product,
-    read_aircraft_file,
-)
+from fdc_cli.formats.aircraft_file import load_aircraft, parse_product, read_aircraft_file
+from fdc_cli.formats.aircraft_writer import dump_aircraft_toml, dump_aircraft_yaml
 from fdc_cli.formats.fdc_files import import_fdc_aircraft
 
 from ..conftest import FDC_DATA, ROOT

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from fdc_cli.errors import InputFileError
-from fdc_cli.formats.aircraft_file import dump_aircraft_yaml, load_aircraft, read_aircraft_file
+from fdc_cli.formats.aircraft_file import load_aircraft, read_aircraft_file
+from fdc_cli.formats.aircraft_writer import dump_aircraft_yaml
 from fdc_cli.formats.fdc_files import import_fdc_aircraft
 from fdc_cli.model.signals import INPUT_NAMES
 

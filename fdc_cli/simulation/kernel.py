@@ -228,27 +228,12 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
     if autopilot is not None:
         build_measurements(y, ydot, work.meas)
         if config.navaids > 0:
-            all_navaid_signals(
-                t,
-                y,
-                autopilot.nav_prm[i],
-                autopilot.nav_noise[i],
-                autopilot.nav_dt[i],
-                autopilot.nav_count[i],
-                work.nav,
-            )
-        autopilot_derivative(
-            t,
-            y,
-            config.autopilot_offset,
-            autopilot.prm[i],
-            autopilot.disc[i],
-            work.meas,
-            work.nav,
-            work.deflections,
-            ydot,
-            work.autopilot,
-        )
+            a = autopilot
+            all_navaid_signals(t, y, a.nav_prm[i], a.nav_noise[i], a.nav_dt[i], a.nav_count[i],
+                               work.nav)  # fmt: skip
+        ap, offset = autopilot, config.autopilot_offset
+        autopilot_derivative(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
+                             work.deflections, ydot, work.autopilot)  # fmt: skip
 
 
 @inline_kernel
@@ -259,16 +244,9 @@ def step_boundary(t, y, f1, config, model, member, autopilot, i, noise, work, no
     derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
     changed = 0
     if autopilot is not None:
-        changed = autopilot_update(
-            t,
-            y,
-            config.autopilot_offset,
-            autopilot.prm[i],
-            autopilot.disc[i],
-            work.meas,
-            work.nav,
-            work.autopilot,
-        )
+        ap, offset = autopilot, config.autopilot_offset
+        changed = autopilot_update(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
+                                   work.autopilot)  # fmt: skip
         if changed & CHANGED_DERIVATIVE:
             derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
     return changed
@@ -295,17 +273,9 @@ def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
         sig[SIG_EARTH_WIND + j] = work.earth[E_WIND + j]
     ap_sig = sig[SIG_AUTOPILOT:N_SIGNALS]
     if autopilot is not None:
-        autopilot_signals(
-            t,
-            y,
-            config.autopilot_offset,
-            autopilot.prm[i],
-            autopilot.disc[i],
-            work.meas,
-            work.nav,
-            work.autopilot,
-            ap_sig,
-        )
+        ap, offset = autopilot, config.autopilot_offset
+        autopilot_signals(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav, work.autopilot,
+                          ap_sig)  # fmt: skip
     else:
         ap_sig[:] = np.nan
 

@@ -15,9 +15,9 @@ import pytest
 from pydantic import ValidationError
 from scipy.integrate import quad
 
+from fdc_cli import simulate
 from fdc_cli.errors import InputFileError
 from fdc_cli.formats.scenario_file import read_scenario
-from fdc_cli.simulation.engine import simulate
 from fdc_cli.simulation.pilot_inputs import (
     InputsSection,
     encode_inputs,

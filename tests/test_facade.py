@@ -1,0 +1,33 @@
+"""The Python façade: fdc_cli.simulate takes a file, a mapping or a Scenario."""
+
+import numpy as np
+import pytest
+
+from fdc_cli import simulate
+from fdc_cli.errors import InputFileError
+from fdc_cli.simulation.scenario import Scenario
+
+SHORT = {"initial": {"state": {}}, "time": {"duration": 0.5, "step": 0.01}}
+
+
+def test_a_mapping_a_scenario_and_a_file_give_the_same_run(tmp_path):
+    text = "initial: {state: {}}\ntime: {duration: 0.5, step: 0.01}\n"
+    path = tmp_path / "short.yaml"
+    path.write_text(text)
+    runs = [simulate(SHORT), simulate(Scenario.model_validate(SHORT)), simulate(path)]
+    for other in runs[1:]:
+        assert np.array_equal(other["V"], runs[0]["V"])
+    assert runs[2].metadata["scenario_file"] == str(path)
+    assert runs[2].metadata["scenario_text"] == text
+    # the explicit state starts at the aircraft's nominal point and holds no equilibrium
+    assert runs[0]["V"][0] == 45.0 and runs[0]["n"][0] == 1800.0
+
+
+def test_table_files_are_relative_to_base_dir(tmp_path):
+    (tmp_path / "de.csv").write_text("time,deltae\n0,0\n0.2,0.01\n")
+    data = {**SHORT, "inputs": {"deltae": [{"type": "table", "file": "de.csv"}]}}
+    results = simulate(data, base_dir=tmp_path)
+    # deltae = trim value (0 for an explicit state) + the table, held after its last point
+    assert results["deltae"][-1] == pytest.approx(0.01, abs=1e-15)
+    with pytest.raises(InputFileError, match="table file not found"):
+        simulate(data)  # relative to the working directory: not there

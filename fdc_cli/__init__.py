@@ -27,24 +27,23 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
     base_dir: the folder relative file names are relative to (for a file: its folder);
     aircraft: a model to fly instead of the scenario's aircraft file.
     """
+    from dataclasses import replace
     from pathlib import Path
 
     from .formats.resources import resolve_resources
     from .simulation.engine import simulate as run
     from .simulation.scenario import Scenario
 
-    text, source = "", ""
     if isinstance(scenario, (str, Path)):
         from .formats.scenario_file import read_scenario
 
-        loaded = read_scenario(scenario)
-        scenario, base_dir, text, source = (
-            loaded.scenario,
-            loaded.base_dir,
-            loaded.text,
-            str(loaded.path),
-        )
-    elif not isinstance(scenario, Scenario):
+        loaded = read_scenario(scenario)  # also reads the files the scenario names
+        resources = loaded.resources
+        if aircraft is not None:
+            resources = replace(resources, aircraft=aircraft)
+        return run(loaded.scenario, resources, scenario_text=loaded.text,
+                   scenario_file=str(loaded.path), progress=progress)  # fmt: skip
+    if not isinstance(scenario, Scenario):
         scenario = Scenario.model_validate(scenario)
-    resources = resolve_resources(scenario, base_dir, source, aircraft)
-    return run(scenario, resources, scenario_text=text, scenario_file=source, progress=progress)
+    resources = resolve_resources(scenario, base_dir, aircraft=aircraft)
+    return run(scenario, resources, progress=progress)

@@ -79,6 +79,10 @@ class Layout:
     def slice(self, name: str) -> slice:
         return self[name].slice
 
+    def offsets(self) -> tuple[int, ...]:
+        """The offset of every block, in order (to unpack into named index constants)."""
+        return tuple(b.offset for b in self)
+
     @property
     def names(self) -> tuple[str, ...]:
         """The block names, in order."""

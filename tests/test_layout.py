@@ -33,3 +33,9 @@ def test_unknown_and_repeated_names_are_errors():
         Layout("a", "a")
     with pytest.raises(KeyError, match="blocks: a, b"):
         Layout("a", "b")["c"]
+
+
+def test_offsets_unpack_into_index_constants():
+    first, params, on, ramp = Layout("type", ("params", 10), "on", "ramp").offsets()
+    assert (first, params, on, ramp) == (0, 1, 11, 12)
+    assert Layout("a", "b", start=5).offsets() == (5, 6)

@@ -49,8 +49,8 @@ def condition_from_user(values: Mapping[str, object]) -> TrimCondition:
     for name, value in values.items():
         if value is None:
             continue
-        field, degrees = FIELDS[ALIASES.get(name, name)]
-        kwargs[field] = value * DEG if degrees else value
+        user = ALIASES.get(name, name)
+        kwargs[FIELDS[user][0]] = to_si(user, value)
     return TrimCondition(**kwargs)
 
 

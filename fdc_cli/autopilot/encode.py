@@ -38,7 +38,7 @@ from ..navigation.layout import (
 from ..units import DEG
 from . import actuators, delay
 from .asymmetric import vor_deviation
-from .kernels import SIGNALS
+from .kernels import N_SCRATCH, SIGNALS
 from .layout import (
     ALT_AVERAGED,
     ALT_CONTINUOUS,
@@ -415,7 +415,7 @@ def _engage_initial_modes(prm, y0, disc, nav0, x0: np.ndarray, hdot0: float) -> 
     assert len(meas) == N_MEAS
     z = np.zeros(N_Z)
     full = np.concatenate([x0, y0])
-    measured_deviations(full, 12, prm, disc, meas, nav0, z, np.zeros(8))
+    measured_deviations(full, 12, prm, disc, meas, nav0, z, np.zeros(N_SCRATCH))
     engage(0.0, full, 12, prm, disc, prm[P_SYM0], prm[P_ASYM0], meas, z)
     return full[12:].copy()
 

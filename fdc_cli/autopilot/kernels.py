@@ -99,8 +99,9 @@ from .symmetric import symmetric_law
 
 #: the work vector of the kernels: measured deviations z, gains g, law outputs w, scratch,
 #: filter derivatives, the 3 commands before the delay, the 3 actuator inputs (delayed, limited)
-WORK = Layout(("z", N_Z), ("g", N_GAINS), ("w", N_W), ("scratch", 8), ("fdot", N_FILTERS),
-              ("cmd", 3), ("lim", 3))  # fmt: skip
+N_SCRATCH = 8  # scratch of the sensor models (measured_deviations)
+WORK = Layout(("z", N_Z), ("g", N_GAINS), ("w", N_W), ("scratch", N_SCRATCH),
+              ("fdot", N_FILTERS), ("cmd", 3), ("lim", 3))  # fmt: skip
 WK_Z, WK_G, WK_W = WORK.offset("z"), WORK.offset("g"), WORK.offset("w")
 WK_S, WK_FDOT = WORK.offset("scratch"), WORK.offset("fdot")
 WK_CMD, WK_LIM = WORK.offset("cmd"), WORK.offset("lim")
@@ -234,8 +235,8 @@ def _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, derivatives):
 def _views(work):
     """The parts of the work array: (z, g, w, scratch, fdot, cmd, lim)."""
     return (work[WK_Z : WK_Z + N_Z], work[WK_G : WK_G + N_GAINS], work[WK_W : WK_W + N_W],
-            work[WK_S : WK_S + 8], work[WK_FDOT : WK_FDOT + N_FILTERS], work[WK_CMD : WK_CMD + 3],
-            work[WK_LIM : WK_LIM + 3])  # fmt: skip
+            work[WK_S : WK_S + N_SCRATCH], work[WK_FDOT : WK_FDOT + N_FILTERS],
+            work[WK_CMD : WK_CMD + 3], work[WK_LIM : WK_LIM + 3])  # fmt: skip
 
 
 @kernel

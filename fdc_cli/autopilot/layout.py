@@ -23,15 +23,15 @@ GS], ymodA = [on, outer, HH, NAV, LOC] (07 §7.2) are kept in disc (D_YMOD_S, D_
 from __future__ import annotations
 
 from ..layout import Layout
+from ..model.signals import STATE_NAMES, STATES
 from ..units import DEG
 from .mode_table import ASYMMETRIC, SYMMETRIC, codes
 
 VOLT = DEG  # 1 V ≙ 1° = π/180 rad (spec 07 §7.1)
 
 # --- measurement vector (z of spec 07 §7.6) ---------------------------------------------------
-MEAS_NAMES = ("V", "alpha", "beta", "p", "q", "r", "psi", "theta", "phi", "xe", "ye", "H", "Hdot")
-MEAS_UNITS = ("m/s", "rad", "rad", "rad/s", "rad/s", "rad/s", "rad", "rad", "rad", "m", "m", "m",
-              "m/s")  # fmt: skip
+MEAS_NAMES = (*STATE_NAMES, "Hdot")  # the aircraft's states, then the climb rate
+MEAS_UNITS = (*(signal.units for signal in STATES), "m/s")
 MEASUREMENTS = Layout(*MEAS_NAMES)
 M_V = MEASUREMENTS.offset("V")
 M_ALPHA = MEASUREMENTS.offset("alpha")

@@ -100,7 +100,7 @@ class Aircraft:
     inertias [kg m^2] (products of inertia Jxy, Jxz, Jyz with the sign convention of
     `inertia_tensor`), the coefficient terms, the propulsion model (its type, propulsion.py)
     and its parameters, the inputs (default: the control surfaces, then the propulsion
-    model's; given, they must be these, with their own units and descriptions), and the
+    model's; given, the same inputs with the same units, their descriptions free), and the
     nominal operating point (default: `default_nominal` of the envelope).
 
     `inputs` and `states` (Signal tuples) are the aircraft's input and state vectors: the

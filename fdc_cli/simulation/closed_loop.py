@@ -36,7 +36,7 @@ def closed_loop_point(scenario: Scenario, resources: Resources, time: float):
     integrators.integrate_fixed(run)
     if run.status[0, kernel.ST_REASON] != 0:
         raise ValueError(f"the run stopped before t = {time:g} s")
-    noise = run.noise[0, min(steps // run.config.noise_every, run.noise.shape[1] - 1)]
+    noise = run.noise_at_step(0, steps)
     t = steps * dt
 
     def f(state):

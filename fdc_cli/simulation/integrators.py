@@ -57,7 +57,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
     from scipy.integrate import solve_ivp
 
     times = np.arange(run.n_records) * run.every * run.h
-    noise_dt = run.config.noise_every * run.h
+    noise_dt = run.noise_every * run.h
     section = run.scenario.integrator
     for i in range(len(run.members)):
         member = run.member_arrays(i)

@@ -40,7 +40,7 @@ from ..autopilot.sensors import build_measurements
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
-from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..model.signals import INPUT_NAMES, WIND_NAMES
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import all_navaid_signals
 from .layout import (
@@ -56,7 +56,6 @@ from .layout import (
     SIG_STATES,
     SIG_TURBULENCE,
     SIG_WIND,
-    SIGNALS,
 )
 from .pilot_inputs import pilot_inputs
 from .turbulence import turbulence
@@ -69,19 +68,15 @@ STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
 NOT_FINITE = 1  # reason code of a non-finite state; stop table rows have codes from 2
 
 STOP_ROW = Layout("state", "kind", "limit", "code")
-STOP_STATE, STOP_KIND, STOP_LIMIT, STOP_CODE = (b.offset for b in STOP_ROW)
+STOP_STATE, STOP_KIND, STOP_LIMIT, STOP_CODE = STOP_ROW.offsets()
 STATUS = Layout("reason", "step", "history")
-ST_REASON, ST_STEP, ST_HISTORY = (b.offset for b in STATUS)
+ST_REASON, ST_STEP, ST_HISTORY = STATUS.offsets()
 N_INPUTS = len(INPUT_NAMES)
+N_WIND = len(WIND_NAMES)  # the body-axis wind and its rates
 N_AP_DEFLECTIONS = 3  # the autopilot moves deltae, deltaa, deltar
 #: the linear model about (x0, u0): one row per aircraft state, [xdot0 | A | B_u | B_wind]
-LINEAR_ROW = Layout("xdot0", ("A", N_AIRCRAFT), ("B_inputs", N_INPUTS), ("B_wind", 6))
-LIN_A, LIN_B, LIN_W = (
-    LINEAR_ROW.offset("A"),
-    LINEAR_ROW.offset("B_inputs"),
-    LINEAR_ROW.offset("B_wind"),
-)
-assert len(STATE_NAMES) == N_AIRCRAFT and SIGNALS.size == N_SIGNALS
+LINEAR_ROW = Layout("xdot0", ("A", N_AIRCRAFT), ("B_inputs", N_INPUTS), ("B_wind", N_WIND))
+_, LIN_A, LIN_B, LIN_W = LINEAR_ROW.offsets()
 
 
 class LoopConfig(NamedTuple):
@@ -129,7 +124,7 @@ class Work(NamedTuple):
     """Scratch arrays of `derivative`, which also return what it computed on the way."""
 
     u: np.ndarray  # inputs (6)
-    w: np.ndarray  # body-axis wind (6)
+    w: np.ndarray  # body-axis wind and its rates (N_WIND)
     earth: np.ndarray  # Earth wind and body-axis gusts (wind.EARTH)
     gust: np.ndarray  # turbulence velocities and rates (6)
     scratch: np.ndarray  # turbulence scratch (6)
@@ -161,7 +156,7 @@ def new_work(config):
     are sized by config."""
     return Work(
         np.empty(N_INPUTS),
-        np.zeros(6),
+        np.zeros(N_WIND),
         np.zeros(EARTH_SIZE),
         np.zeros(6),
         np.empty(6),
@@ -182,7 +177,7 @@ def _linear_derivative(y, u, w, member, ydot):
             acc += lin[r, LIN_A + c] * (y[c] - x0[c])
         for c in range(N_INPUTS):
             acc += lin[r, LIN_B + c] * (u[c] - u0[c])
-        for c in range(6):
+        for c in range(N_WIND):
             acc += lin[r, LIN_W + c] * w[c]
         ydot[r] = acc
 
@@ -210,13 +205,13 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
         earth_wind(t, y, gusts, member.wind, work.earth)
         body_wind(y, work.earth, w)
     elif config.turbulence != 0:
-        for j in range(6):
+        for j in range(N_WIND):
             w[j] = 0.0
     if config.turbulence != 0:
         turbulence(
             y, config.turbulence_offset, member.turbulence, noise, ydot, work.gust, work.scratch
         )
-        for j in range(6):
+        for j in range(N_WIND):  # the turbulence adds to the wind, component by component
             w[j] += work.gust[j]
     if config.model == MODEL_NONLINEAR:
         evaluate(y, u, w, model.parameters, model.terms, ydot, out)
@@ -264,7 +259,7 @@ def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
         sig[SIG_DERIVATIVES + j] = ydot[j]
     for j in range(N_INPUTS):
         sig[SIG_INPUTS + j] = work.u[j]
-    for j in range(6):
+    for j in range(N_WIND):
         sig[SIG_WIND + j] = work.w[j]
         sig[SIG_TURBULENCE + j] = work.gust[j]
     for j in range(N_OUTPUTS):

@@ -16,8 +16,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..layout import Layout
+from ..model.signals import Signal
 from . import kernel
-from .layout import RECORDED, check_aircraft, group_columns, state_layout, state_names
+from .layout import check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
 from .resources import Resources
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
@@ -31,19 +32,17 @@ class Column:
     in the kernel's signal vector."""
 
     group: str
-    signal: object  # fdc_cli.model.signals.Signal
+    signal: Signal
     index: int
 
 
 class PreparedRun:
     """The arrays, layouts and configuration of one run of a scenario (all members)."""
 
-    def __init__(
-        self, scenario: Scenario, resources: Resources, members: list[Member] | None = None
-    ):
+    def __init__(self, scenario: Scenario, resources: Resources):
         self.scenario, self.aircraft = scenario, resources.aircraft
         check_aircraft(self.aircraft)
-        self.members = members if members is not None else prepare_members(scenario, resources)
+        self.members: list[Member] = prepare_members(scenario, resources)
         t = scenario.time
         self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
         self.n_records = self.n_steps // self.every + 1
@@ -52,6 +51,7 @@ class PreparedRun:
         self.has_autopilot = scenario.autopilot is not None
         self.columns = self._columns()
         self.rec_cols = np.array([c.index for c in self.columns], dtype=np.int64)
+        self.noise_every, self.noise_intensity = self._noise_sampling()
         self.noise = self._noise() if self.turbulent else np.zeros((len(self.members), 1, 3))
         self.ensemble = self._ensemble_arrays()
         self.autopilot = self._autopilot_arrays() if self.has_autopilot else None
@@ -81,7 +81,6 @@ class PreparedRun:
         if not self.has_autopilot:
             excluded.add("autopilot")
         groups = [g for g in RECORD_GROUPS if g in self.scenario.record and g not in excluded]
-        assert set(groups) <= set(RECORDED)
         # the aircraft's own descriptions of its states and inputs (its data file's)
         own = {s.name: s for s in (*self.aircraft.states, *self.aircraft.inputs)}
         return [
@@ -113,7 +112,7 @@ class PreparedRun:
             gusts=self.layout["gusts"].size,
             turbulence=int(self.turbulent),
             turbulence_offset=self.layout.offset("turbulence"),
-            noise_every=self.noise_every if self.turbulent else self.n_steps + 1,
+            noise_every=self.noise_every,
             autopilot_offset=self.layout.offset("autopilot"),
             navaids=self.autopilot.nav_prm.shape[1] if self.autopilot is not None else 0,
         )
@@ -171,19 +170,24 @@ class PreparedRun:
         encoded = [m.autopilot for m in self.members]
         return stack_autopilots(encoded, [m.navaids for m in self.members], tables)
 
+    def _noise_sampling(self) -> tuple[int, float]:
+        """(steps per white-noise sample, intensity of the held noise): a sample every step
+        for FDC's noise, else every noise_sample_time (default: the step); the intensity is 1
+        (unit white noise), or the sample time for FDC's variance 1. Without turbulence one
+        sample holds for the whole run."""
+        section = self.scenario.turbulence
+        if section is None:
+            return self.n_steps + 1, 1.0
+        if section.fdc_noise:
+            return 1, self.h
+        return round((section.noise_sample_time or self.h) / self.h), 1.0
+
     def _noise(self) -> np.ndarray:
         """White-noise samples (N, n_samples, 3) of every member, from its own seed."""
-        section = self.scenario.turbulence
-        if section.fdc_noise:
-            self.noise_every = 1  # FDC: a new sample every solver step
-        else:
-            sample = section.noise_sample_time or self.h
-            self.noise_every = round(sample / self.h)
+        fdc_noise = self.scenario.turbulence.fdc_noise
         samples = self.n_steps // self.noise_every + 2
         dt = self.noise_every * self.h
-        # the intensity of the held noise: 1 (unit white noise), or dt for FDC's variance 1
-        self.noise_intensity = dt if section.fdc_noise else 1.0
-        return np.array([white_noise(m.seed, samples, dt, section.fdc_noise) for m in self.members])
+        return np.array([white_noise(m.seed, samples, dt, fdc_noise) for m in self.members])
 
     def _linear_models(self) -> np.ndarray:
         """(N, 12, LINEAR_ROW.size): [xdot0 | A | B] about each member's trim."""
@@ -220,8 +224,12 @@ class PreparedRun:
 
     def noise_at(self, i: int, t: float) -> np.ndarray:
         """Member i's white-noise sample (3,) held at time t [s]."""
-        dt = self.config.noise_every * self.h
-        return self.noise[i, min(int(t / dt + 1e-9), self.noise.shape[1] - 1)]
+        sample = int(t / (self.noise_every * self.h) + 1e-9)
+        return self.noise[i, min(sample, self.noise.shape[1] - 1)]
+
+    def noise_at_step(self, i: int, k: int) -> np.ndarray:
+        """Member i's white-noise sample (3,) held over step k (the last one past the end)."""
+        return self.noise[i, min(k // self.noise_every, self.noise.shape[1] - 1)]
 
     def derivative(self, i: int, t: float, y: np.ndarray, noise=None) -> np.ndarray:
         """The compiled state derivative of member i at (t, y), the autopilot's discrete

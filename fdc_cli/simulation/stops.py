@@ -19,6 +19,7 @@ from .scenario import StopSection
 
 THETA_GUARD = 85.0 * DEG  # Euler-angle singularity at 90°
 BELOW, ABOVE, ABS_ABOVE = kernel.STOP_BELOW, kernel.STOP_ABOVE, kernel.STOP_ABS_ABOVE
+FIRST_CODE = kernel.NOT_FINITE + 1  # the reason code of the table's first row
 
 
 @dataclass(frozen=True)
@@ -107,7 +108,7 @@ def stop_conditions(stop: StopSection, envelope) -> list[StopCondition]:
 
 
 def stop_table(conditions: list[StopCondition]) -> np.ndarray:
-    """The kernel's table (n, kernel.STOP_ROW.size); row j has reason code j + 2."""
+    """The kernel's table (n, kernel.STOP_ROW.size); row j has reason code j + FIRST_CODE."""
     table = np.zeros((len(conditions), kernel.STOP_ROW.size))
     for j, c in enumerate(conditions):
         table[j, kernel.STOP_STATE] = STATE_NAMES.index(c.state)
@@ -115,6 +116,3 @@ def stop_table(conditions: list[StopCondition]) -> np.ndarray:
         table[j, kernel.STOP_LIMIT] = c.limit
         table[j, kernel.STOP_CODE] = j + FIRST_CODE
     return table
-
-
-FIRST_CODE = kernel.NOT_FINITE + 1  # the reason code of the table's first row

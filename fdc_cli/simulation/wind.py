@@ -29,7 +29,7 @@ from ..units import FT
 CONSTANT, BOUNDARY_LAYER, LOGARITHMIC, POWER_LAW, GUST = 0, 1, 2, 3, 4
 #: a component row: type, parameters (by type, below), switch-on time, ramp time
 ROW = Layout("type", ("params", 10), "on", "ramp")
-COL_TYPE, COL_P, COL_ON, COL_RAMP = (ROW.offset(name) for name in ROW.names)
+COL_TYPE, COL_P, COL_ON, COL_RAMP = ROW.offsets()
 COMPONENT_WIDTH = ROW.size
 #: the parameters of each type (column numbers of the row)
 CONSTANT_ROW = Layout(("vector", 3), start=COL_P)  # Earth-axis wind [north, east, down]
@@ -43,15 +43,15 @@ C_VECTOR = CONSTANT_ROW.offset("vector")
 P_NORTH, P_EAST = PROFILE_TOWARD.offset("toward"), PROFILE_TOWARD.offset("toward") + 1
 BL_SCALE = BOUNDARY_LAYER_ROW.offset("scale")
 LOG_W20, LOG_Z0 = LOGARITHMIC_ROW.offset("speed_20ft"), LOGARITHMIC_ROW.offset("roughness")
-PL_WREF, PL_HREF, PL_EXPONENT = (POWER_LAW_ROW.offset(n) for n in POWER_LAW_ROW.names)
+PL_WREF, PL_HREF, PL_EXPONENT = POWER_LAW_ROW.offsets()
 (G_AXIS, G_BODY, G_AMPLITUDE, G_LENGTH, G_INDEX, G_PULSE, G_START_TIME,
- G_START_DISTANCE) = (GUST_ROW.offset(n) for n in GUST_ROW.names)  # fmt: skip
+ G_START_DISTANCE) = GUST_ROW.offsets()  # fmt: skip
 for _params in (CONSTANT_ROW, BOUNDARY_LAYER_ROW, LOGARITHMIC_ROW, POWER_LAW_ROW, GUST_ROW):
     assert _params.stop <= ROW["params"].stop, "a component's parameters overflow the row"
 #: what earth_wind returns: the Earth-axis wind, its rate along the flight path, and the
 #: body-axis gusts (added to the body-axis wind directly) with their rates
 EARTH = Layout(("wind", 3), ("rate", 3), ("body_gust", 3), ("body_gust_rate", 3))
-E_WIND, E_RATE, E_BODY, E_BODY_RATE = (EARTH.offset(n) for n in EARTH.names)
+E_WIND, E_RATE, E_BODY, E_BODY_RATE = EARTH.offsets()
 EARTH_SIZE = EARTH.size
 BL_TOP = 300.0  # FDC's boundary-layer profile is constant above 300 m
 

@@ -35,19 +35,11 @@ RATE_LIMITED_STEP = KIND_CODES["rate_limited_step"]
 TABLE = KIND_CODES["table"]
 SINE_SWEEP = KIND_CODES["sine_sweep"]
 
-SINE_FREQUENCY = PARAMETER_COLUMNS["sine"].offset("frequency_hz")
-SINE_PHASE = PARAMETER_COLUMNS["sine"].offset("phase")
-CHIRP_F0 = PARAMETER_COLUMNS["chirp"].offset("f0_hz")
-CHIRP_F1 = PARAMETER_COLUMNS["chirp"].offset("f1_hz")
-CHIRP_LOGARITHMIC = PARAMETER_COLUMNS["chirp"].offset("logarithmic")
-RATE = PARAMETER_COLUMNS["rate_limited_step"].offset("rate")
-TABLE_OFFSET = PARAMETER_COLUMNS["table"].offset("offset")
-TABLE_LENGTH = PARAMETER_COLUMNS["table"].offset("length")
-TABLE_HOLD = PARAMETER_COLUMNS["table"].offset("hold")
-SWEEP_F_MIN = PARAMETER_COLUMNS["sine_sweep"].offset("f_min_hz")
-SWEEP_F_MAX = PARAMETER_COLUMNS["sine_sweep"].offset("f_max_hz")
-SWEEP_FADE_IN = PARAMETER_COLUMNS["sine_sweep"].offset("fade_in")
-SWEEP_FADE_OUT = PARAMETER_COLUMNS["sine_sweep"].offset("fade_out")
+SINE_FREQUENCY, SINE_PHASE = PARAMETER_COLUMNS["sine"].offsets()
+CHIRP_F0, CHIRP_F1, CHIRP_LOGARITHMIC = PARAMETER_COLUMNS["chirp"].offsets()
+(RATE,) = PARAMETER_COLUMNS["rate_limited_step"].offsets()
+TABLE_OFFSET, TABLE_LENGTH, TABLE_HOLD = PARAMETER_COLUMNS["table"].offsets()
+SWEEP_F_MIN, SWEEP_F_MAX, SWEEP_FADE_IN, SWEEP_FADE_OUT = PARAMETER_COLUMNS["sine_sweep"].offsets()
 
 # The exponential sweep's constants (Tischler & Remple, Aircraft and Rotorcraft System
 # Identification, 2nd ed. 2012, ch. 5): K = C2 (exp(C1 t/T) - 1).

@@ -19,11 +19,11 @@ OPTION_FIELDS = {
     "pitch_rate": "pitch_rate_deg_s", "roll_rate": "roll_rate_deg_s", "roll_axis": "roll_axis",
     "flaps": "flaps_deg", "rpm": "rpm", "heading": "heading_deg",
 }  # fmt: skip
+#: --sweep NAME (the option's name, `pull-up` that of `--pitch-rate` too) -> trim-request field
 SWEEPABLE = {
-    "speed": "speed", "altitude": "altitude", "flaps": "flaps_deg", "rpm": "rpm",
-    "gamma": "gamma_deg", "climb-rate": "climb_rate", "pz": "pz", "heading": "heading_deg",
-    "turn-rate": "turn_rate_deg_s", "bank": "bank_deg", "pitch-rate": "pitch_rate_deg_s",
-    "pull-up": "pitch_rate_deg_s", "roll-rate": "roll_rate_deg_s",
+    name.replace("_", "-"): OPTION_FIELDS["pitch_rate" if name == "pull_up" else name]
+    for name in ("speed", "altitude", "flaps", "rpm", "gamma", "climb_rate", "pz", "heading",
+                 "turn_rate", "bank", "pitch_rate", "pull_up", "roll_rate")
 }  # fmt: skip
 _ANGLES = {
     "alpha",

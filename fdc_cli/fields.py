@@ -30,3 +30,14 @@ def one_of(model: BaseModel, names: tuple[str, ...], what: str, required: bool =
     if required and not given:
         raise ValueError(f"give one of {', '.join(names)} for {what}")
     return given[0] if given else None
+
+
+class FieldProblems(ValueError):
+    """Several problems of one schema section, each at its own field (a path relative to the
+    section): raised by model validators; the file readers give each its own line."""
+
+    def __init__(self, problems: list[tuple[tuple, str]]):
+        self.problems = list(problems)
+        super().__init__(
+            "; ".join(f"{'.'.join(str(p) for p in loc)}: {message}" for loc, message in problems)
+        )

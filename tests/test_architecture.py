@@ -29,6 +29,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("analysis", ("fdc_cli.analysis",)),
     ("navigation", ("fdc_cli.navigation",)),
     ("autopilot", ("fdc_cli.autopilot",)),
+    ("pilot inputs", ("fdc_cli.simulation.pilot_inputs",)),
+    ("control", ("fdc_cli.control",)),
     ("simulation", ("fdc_cli.simulation",)),
     ("formats", ("fdc_cli.formats",)),
     ("batch, postprocessing", ("fdc_cli.batch", "fdc_cli.postprocessing")),

@@ -64,7 +64,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
 
         def rhs(t, y, i=i, member=member):
             return kernel.derivative_one(
-                t, y, run.config, run.model, member, None, 0, run.noise_at(i, t)
+                t, y, run.config, run.model, member, None, None, 0, run.noise_at(i, t)
             )
 
         solution = solve_ivp(
@@ -81,7 +81,15 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         )
         for row, t in enumerate(solution.t):
             sig = kernel.signals_one(
-                t, solution.y[:, row], run.config, run.model, member, None, 0, run.noise_at(i, t)
+                t,
+                solution.y[:, row],
+                run.config,
+                run.model,
+                member,
+                None,
+                None,
+                0,
+                run.noise_at(i, t),
             )
             run.records[i, row] = sig[run.rec_cols]
         run.state[i] = solution.y[:, -1]

@@ -37,6 +37,13 @@ from ..autopilot.kernels import (
 from ..autopilot.kernels import new_work as new_autopilot_work
 from ..autopilot.layout import CHANGED_DERIVATIVE, CHANGED_MODE, N_MEAS
 from ..autopilot.sensors import build_measurements
+from ..control.kernels import (
+    control_early,
+    control_late,
+    control_signals,
+    control_start,
+    control_update,
+)
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
@@ -92,6 +99,9 @@ class LoopConfig(NamedTuple):
     noise_every: int  # steps per white-noise sample
     autopilot_offset: int  # state index of the first autopilot state
     navaids: int  # navigation aids the autopilot reads
+    control_offset: int = 0  # state index of the first control-law state
+    control_bus: int = 0  # length of the controller's signal bus (control/signals.py)
+    control_signals: int = 0  # recorded control signals, after the SIGNALS vector
 
 
 class EnsembleArrays(NamedTuple):
@@ -132,6 +142,8 @@ class Work(NamedTuple):
     meas: np.ndarray  # autopilot measurements (N_MEAS)
     nav: np.ndarray  # navigation signals (n_aids, N_NAV_OUT)
     autopilot: np.ndarray  # the autopilot's own scratch
+    bus: np.ndarray  # the controller's signal bus (control/signals.py)
+    model_out: np.ndarray  # the model outputs a controller reads (N_OUTPUTS)
 
 
 @kernel
@@ -164,6 +176,8 @@ def new_work(config):
         np.zeros(N_MEAS),
         np.zeros((config.navaids, N_NAV_OUT)),
         new_autopilot_work(),
+        np.zeros(config.control_bus),
+        np.zeros(N_OUTPUTS),
     )
 
 
@@ -183,7 +197,7 @@ def _linear_derivative(y, u, w, member, ydot):
 
 
 @inline_kernel
-def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out):
+def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out):
     """State derivative ydot of one member at time t.
 
     noise (3,): white-noise samples of this step; work (Work) returns the inputs, the wind
@@ -213,8 +227,13 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
         )
         for j in range(N_WIND):  # the turbulence adds to the wind, component by component
             w[j] += work.gust[j]
+    model_out = out
+    if control is not None:  # the control laws add to the inputs
+        control_early(t, y, w, config.control_offset, control, i, work.bus, u)
+        if control.late != 0 and out.shape[0] == 0:
+            model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
-        evaluate(y, u, w, model.parameters, model.terms, ydot, out)
+        evaluate(y, u, w, model.parameters, model.terms, ydot, model_out)
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
@@ -229,31 +248,37 @@ def derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out
         ap, offset = autopilot, config.autopilot_offset
         autopilot_derivative(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
                              work.deflections, ydot, work.autopilot)  # fmt: skip
+    if control is not None:
+        control_late(y, ydot, model_out, config.control_offset, control, i, work.bus, u)
 
 
 @inline_kernel
-def step_boundary(t, y, f1, config, model, member, autopilot, i, noise, work, no_out):
-    """The autopilot's discrete logic at the step boundary t (events, captures, samples),
-    then f1 = the derivative at (t, y) for the step that starts there. Returns the
-    autopilot's CHANGED_* bits (0 without an autopilot)."""
-    derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
+def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out):
+    """The discrete logic at the step boundary t (the autopilot's events, captures and
+    samples; the control laws' samples), then f1 = the derivative at (t, y) for the step
+    that starts there. Returns the autopilot's CHANGED_* bits (0 without an autopilot)."""
+    derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)
     changed = 0
+    again = False
     if autopilot is not None:
         ap, offset = autopilot, config.autopilot_offset
         changed = autopilot_update(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
                                    work.autopilot)  # fmt: skip
-        if changed & CHANGED_DERIVATIVE:
-            derivative(t, y, f1, config, model, member, autopilot, i, noise, work, no_out)
+        again = (changed & CHANGED_DERIVATIVE) != 0
+    if control is not None:
+        again = control_update(t, y, config.control_offset, control, i, work.bus) != 0 or again
+    if again:
+        derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)
     return changed
 
 
 @kernel
-def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
-    """Fill sig (layout.SIGNALS) with the recorded signals at time t."""
+def signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig):
+    """Fill sig (layout.SIGNALS, then the control signals) with the recorded signals at t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
     work = new_work(config)
-    derivative(t, y, ydot, config, model, member, autopilot, i, noise, work, out)
+    derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out)
     for j in range(N_AIRCRAFT):
         sig[SIG_STATES + j] = y[j]
         sig[SIG_DERIVATIVES + j] = ydot[j]
@@ -273,6 +298,8 @@ def signal_vector(t, y, config, model, member, autopilot, i, noise, sig):
                           ap_sig)  # fmt: skip
     else:
         ap_sig[:] = np.nan
+    if control is not None:
+        control_signals(y, config.control_offset, control, i, work.bus, sig[N_SIGNALS:])
 
 
 @kernel
@@ -326,6 +353,7 @@ def run_chunk(
     model,
     ensemble,
     autopilot,
+    control,
     noise,
     stops,
     status,
@@ -344,7 +372,7 @@ def run_chunk(
         if status[i, ST_REASON] != 0:
             continue
         member = member_arrays(ensemble, i)
-        sig = np.empty(N_SIGNALS)
+        sig = np.empty(N_SIGNALS + config.control_signals)
         no_out = np.empty(0)
         work = new_work(config)
         y = Y[i]
@@ -360,6 +388,7 @@ def run_chunk(
             model,
             member,
             autopilot,
+            control,
             i,
             noise_row(noise, i, k0, noise_every),
             work,
@@ -371,17 +400,16 @@ def run_chunk(
             if _starting(method, status[i, ST_HISTORY]):
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f1[j]
-                derivative(
-                    t + 0.5 * h, tmp, f2, config, model, member, autopilot, i, n_k, work, no_out
-                )
+                derivative(t + 0.5 * h, tmp, f2, config, model, member, autopilot, control, i,
+                           n_k, work, no_out)  # fmt: skip
                 for j in range(ny):
                     tmp[j] = y[j] + 0.5 * h * f2[j]
-                derivative(
-                    t + 0.5 * h, tmp, f3, config, model, member, autopilot, i, n_k, work, no_out
-                )
+                derivative(t + 0.5 * h, tmp, f3, config, model, member, autopilot, control, i,
+                           n_k, work, no_out)  # fmt: skip
                 for j in range(ny):
                     tmp[j] = y[j] + h * f3[j]
-                derivative(t + h, tmp, f4, config, model, member, autopilot, i, n_k, work, no_out)
+                derivative(t + h, tmp, f4, config, model, member, autopilot, control, i, n_k,
+                           work, no_out)  # fmt: skip
                 if method != RK4:  # keep f(t_k) for the multistep methods
                     _push(hist, f1)
                     status[i, ST_HISTORY] += 1
@@ -407,14 +435,14 @@ def run_chunk(
             if reason == 0:
                 # the discrete logic at t_k+1 before the sample is recorded, so that a sample
                 # shows the modes in force from that instant on; f1 of the next step
-                changed = step_boundary(
-                    (k + 1) * h, y, f1, config, model, member, autopilot, i, n_next, work, no_out
-                )
+                changed = step_boundary((k + 1) * h, y, f1, config, model, member, autopilot,
+                                        control, i, n_next, work, no_out)  # fmt: skip
                 if changed & CHANGED_MODE and method >= AB2:
                     status[i, ST_HISTORY] = 0  # states were reset: restart the history
             if reason != NOT_FINITE and (k + 1) % every == 0:
                 # also the sample where a stop condition was met
-                signal_vector((k + 1) * h, y, config, model, member, autopilot, i, n_next, sig)
+                signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
+                              n_next, sig)  # fmt: skip
                 row = (k + 1) // every
                 for c in range(rec_cols.shape[0]):
                     records[i, row, c] = sig[rec_cols[c]]
@@ -425,35 +453,40 @@ def run_chunk(
 
 
 @kernel
-def start_members(Y, config, model, ensemble, autopilot, noise, rec_cols, records):
-    """Run the discrete logic at t = 0 (modes engaged at the start, events at t = 0) and
-    record sample 0 of every member."""
-    sig = np.empty(N_SIGNALS)
+def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_cols, records):
+    """Start the control laws' filters in equilibrium (when asked), run the discrete logic
+    at t = 0 (modes engaged at the start, events at t = 0) and record sample 0 of every
+    member."""
+    sig = np.empty(N_SIGNALS + config.control_signals)
     f = np.empty(Y.shape[1])
     work = new_work(config)
+    no_out = np.empty(0)
     for i in range(Y.shape[0]):
         member = member_arrays(ensemble, i)
-        step_boundary(
-            0.0, Y[i], f, config, model, member, autopilot, i, noise[i, 0], work, np.empty(0)
-        )
-        signal_vector(0.0, Y[i], config, model, member, autopilot, i, noise[i, 0], sig)
+        if control is not None and control.steady != 0:
+            for _ in range(control.blocks.shape[1] + 2):  # through chains of blocks
+                derivative(0.0, Y[i], f, config, model, member, autopilot, control, i,
+                           noise[i, 0], work, no_out)  # fmt: skip
+                control_start(Y[i], config.control_offset, control, i, work.bus)
+        step_boundary(0.0, Y[i], f, config, model, member, autopilot, control, i, noise[i, 0],
+                      work, no_out)  # fmt: skip
+        signal_vector(0.0, Y[i], config, model, member, autopilot, control, i, noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
 
 
 @kernel
-def derivative_one(t, y, config, model, member, autopilot, i, noise):
+def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
     """State derivative of member i (scipy's adaptive integrators, linearisation)."""
     ydot = np.empty(y.shape[0])
-    derivative(
-        t, y, ydot, config, model, member, autopilot, i, noise, new_work(config), np.empty(0)
-    )
+    derivative(t, y, ydot, config, model, member, autopilot, control, i, noise,
+               new_work(config), np.empty(0))  # fmt: skip
     return ydot
 
 
 @kernel
-def signals_one(t, y, config, model, member, autopilot, i, noise):
+def signals_one(t, y, config, model, member, autopilot, control, i, noise):
     """The signal vector of member i (for scipy's adaptive integrators)."""
-    sig = np.empty(N_SIGNALS)
-    signal_vector(t, y, config, model, member, autopilot, i, noise, sig)
+    sig = np.empty(N_SIGNALS + config.control_signals)
+    signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig)
     return sig

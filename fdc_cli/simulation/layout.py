@@ -85,23 +85,27 @@ GROUND = AIRCRAFT.offset("ground")  # ground distance flown [m]
 FIRST_GUST = AIRCRAFT.stop  # the gust distances follow
 
 
-def state_layout(gusts: int, turbulence: int, autopilot: int) -> Layout:
+def state_layout(gusts: int, turbulence: int, autopilot: int, control: int = 0) -> Layout:
     """The state vector of a member: aircraft, ground, gust distances, turbulence filters,
-    autopilot states (block sizes: the numbers given)."""
+    autopilot states, control-law states (block sizes: the numbers given)."""
     return Layout(
         *((b.name, b.size) for b in AIRCRAFT),
         ("gusts", gusts),
         ("turbulence", turbulence),
         ("autopilot", autopilot),
+        ("control", control),
     )
 
 
-def state_names(layout: Layout, autopilot_states: tuple[str, ...] = ()) -> tuple[str, ...]:
+def state_names(
+    layout: Layout, autopilot_states: tuple[str, ...] = (), control_states: tuple[str, ...] = ()
+) -> tuple[str, ...]:
     """A name for every element of a member's state vector (closed-loop analysis)."""
     names = [*STATE_NAMES, "ground"]
     names += [f"gust{k}" for k in range(layout["gusts"].size)]
     names += [f"turbulence{k}" for k in range(layout["turbulence"].size)]
     names += [f"ap_{s}" for s in autopilot_states]
+    names += [f"control_{s}" for s in control_states]
     names += [f"state{k}" for k in range(len(names), layout.size)]
     return tuple(names)
 

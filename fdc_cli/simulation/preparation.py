@@ -36,6 +36,7 @@ class Member:
     warnings: list[str] = field(default_factory=list)
     autopilot: object | None = None  # fdc_cli.autopilot.EncodedAutopilot (prepare_autopilot)
     navaids: object | None = None  # fdc_cli.navigation.signals.EncodedNavaids, with autopilot
+    control: object | None = None  # fdc_cli.control.encode.EncodedControl (prepare_control)
 
 
 def member_scenarios(scenario: Scenario) -> tuple[list[Scenario], dict[str, np.ndarray]]:
@@ -133,6 +134,8 @@ def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
         )
         if member_scenario.autopilot is not None:
             prepare_autopilot(member, resources.aircraft)
+        if member_scenario.control is not None:
+            prepare_control(member, resources.aircraft)
         members.append(member)
     _check_shared_structure(members)
     return members
@@ -151,6 +154,36 @@ def _check_shared_structure(members: list[Member]) -> None:
             raise UsageError(
                 "ensemble members must share the structure of their autopilot and navaids"
             )
+    if members[0].control is not None:
+        shapes = {
+            (m.control.state_names, m.control.disc.shape, m.control.params.shape,
+             m.control.ref_pieces.shape, m.control.ref_time.tobytes())
+            for m in members
+        }  # fmt: skip
+        if len(shapes) > 1:
+            raise UsageError("ensemble members must share the structure of their controller")
+
+
+def initial_signals(aircraft, x0: np.ndarray, u0: np.ndarray) -> dict[str, float]:
+    """Every aircraft signal's value at (x0, u0) in still air: states, inputs, derivatives,
+    outputs, time and wind (zero)."""
+    from ..model.signals import DERIVATIVE_NAMES, WIND_NAMES
+
+    values = {"t": 0.0, **dict.fromkeys(WIND_NAMES, 0.0)}
+    values.update(aircraft.outputs(x0, u0))
+    values.update(zip(DERIVATIVE_NAMES, np.asarray(aircraft.derivatives(x0, u0), float)))
+    values.update(zip(INPUT_NAMES, u0))
+    values.update(zip(STATE_NAMES, x0))
+    return {name: float(v) for name, v in values.items()}
+
+
+def prepare_control(member: Member, aircraft) -> None:
+    """Encode the member's control section about its initial condition."""
+    from ..control.encode import encode_control
+
+    scenario = member.scenario
+    signals = initial_signals(aircraft, member.x0, member.u0)
+    member.control = encode_control(scenario.control, signals, scenario.time.step, member.seed)
 
 
 def prepare_autopilot(member: Member, aircraft) -> None:

@@ -18,7 +18,7 @@ import numpy as np
 from ..layout import Layout
 from ..model.signals import Signal
 from . import kernel
-from .layout import check_aircraft, group_columns, state_layout, state_names
+from .layout import N_SIGNALS, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
 from .resources import Resources
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
@@ -49,12 +49,14 @@ class PreparedRun:
         self.linear = scenario.model == "linear"
         self.turbulent = scenario.turbulence is not None
         self.has_autopilot = scenario.autopilot is not None
+        self.has_control = scenario.control is not None
         self.columns = self._columns()
         self.rec_cols = np.array([c.index for c in self.columns], dtype=np.int64)
         self.noise_every, self.noise_intensity = self._noise_sampling()
         self.noise = self._noise() if self.turbulent else np.zeros((len(self.members), 1, 3))
         self.ensemble = self._ensemble_arrays()
         self.autopilot = self._autopilot_arrays() if self.has_autopilot else None
+        self.control = self._control_arrays() if self.has_control else None
         self.model = self.aircraft.arrays
         self.layout = self._state_layout()
         self.state = self._initial_state()
@@ -83,24 +85,40 @@ class PreparedRun:
         groups = [g for g in RECORD_GROUPS if g in self.scenario.record and g not in excluded]
         # the aircraft's own descriptions of its states and inputs (its data file's)
         own = {s.name: s for s in (*self.aircraft.states, *self.aircraft.inputs)}
-        return [
+        columns = [
             Column(g, own.get(s.name, s) if g in ("states", "inputs") else s, c)
             for g in groups
             for s, c in group_columns(g)
         ]
+        if self.has_control and "control" in self.scenario.record:
+            columns += [
+                Column("control", signal, N_SIGNALS + k)
+                for k, signal in enumerate(self._control_signals())
+            ]
+        return columns
+
+    def _control_signals(self) -> list[Signal]:
+        """The recorded control signals (kernels.control_signals order)."""
+        encoded = self.members[0].control
+        from ..control.encode import descriptions
+
+        described = descriptions(self.scenario.control)
+        return [Signal(n, u, described.get(n, "")) for n, u in encoded.recorded()]
 
     def _state_layout(self) -> Layout:
         first = self.members[0]
         filters = int(first.turbulence[:, 0].sum())
         autopilot = 0 if first.autopilot is None else len(first.autopilot.y0)
-        return state_layout(first.gusts, filters, autopilot)
+        control = 0 if first.control is None else len(first.control.y0)
+        return state_layout(first.gusts, filters, autopilot, control)
 
     @property
     def state_names(self) -> tuple[str, ...]:
         """A name for every element of a member's state vector."""
         first = self.members[0]
         autopilot = () if first.autopilot is None else tuple(first.autopilot.state_names)
-        return state_names(self.layout, autopilot)
+        control = () if first.control is None else first.control.state_names
+        return state_names(self.layout, autopilot, control)
 
     def _config(self) -> kernel.LoopConfig:
         method = self.scenario.integrator.method
@@ -115,6 +133,9 @@ class PreparedRun:
             noise_every=self.noise_every,
             autopilot_offset=self.layout.offset("autopilot"),
             navaids=self.autopilot.nav_prm.shape[1] if self.autopilot is not None else 0,
+            control_offset=self.layout.offset("control"),
+            control_bus=self.members[0].control.bus_size if self.has_control else 0,
+            control_signals=len(self._control_signals()) if self.has_control else 0,
         )
 
     # --- arrays ------------------------------------------------------------------------------
@@ -151,7 +172,8 @@ class PreparedRun:
                 f = np.zeros(self.layout["turbulence"].size)
             distances = np.zeros(self.layout["ground"].size + self.layout["gusts"].size)
             autopilot = np.zeros(0) if m.autopilot is None else m.autopilot.y0
-            rows.append(np.concatenate([m.x0, distances, f, autopilot]))
+            control = np.zeros(0) if m.control is None else m.control.y0
+            rows.append(np.concatenate([m.x0, distances, f, autopilot, control]))
         state = np.array(rows)
         assert state.shape[1] == self.layout.size
         return state
@@ -169,6 +191,11 @@ class PreparedRun:
         ]
         encoded = [m.autopilot for m in self.members]
         return stack_autopilots(encoded, [m.navaids for m in self.members], tables)
+
+    def _control_arrays(self):
+        from ..control.arrays import stack_controls
+
+        return stack_controls([m.control for m in self.members])
 
     def _noise_sampling(self) -> tuple[int, float]:
         """(steps per white-noise sample, intensity of the held noise): a sample every step
@@ -212,8 +239,9 @@ class PreparedRun:
 
     @property
     def loop_arrays(self) -> tuple:
-        """(config, model, ensemble, autopilot, noise): what every loop kernel reads."""
-        return self.config, self.model, self.ensemble, self.autopilot, self.noise
+        """(config, model, ensemble, autopilot, control, noise): what every loop kernel
+        reads."""
+        return self.config, self.model, self.ensemble, self.autopilot, self.control, self.noise
 
     def start_arguments(self) -> tuple:
         """The arguments of kernel.start_members."""
@@ -242,6 +270,7 @@ class PreparedRun:
             self.model,
             self.member_arrays(i),
             self.autopilot,
+            self.control,
             i,
             noise,
         )

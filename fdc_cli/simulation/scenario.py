@@ -14,6 +14,7 @@ from pydantic import Field, model_validator
 
 from ..analysis.trim_request import TrimRequest
 from ..autopilot.schema import AutopilotSection, check_navaids
+from ..control.schema import ControlSection
 from ..fields import NonNegative, Number, Positive, Strict, one_of
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
@@ -148,7 +149,7 @@ class StopSection(Strict):
 
 
 RECORD_GROUPS = tuple(RECORDED)  # the groups of the signal vector, in file order
-RECORDABLE = (*RECORD_GROUPS, "navigation")
+RECORDABLE = (*RECORD_GROUPS, "control", "navigation")
 
 
 class Distribution(Strict):
@@ -222,6 +223,12 @@ class Scenario(Strict):
         "modes, references, events and hardware options; its deflections add to the trim and "
         "pilot inputs; fixed-step integrators only",
     )
+    control: ControlSection | None = Field(
+        None,
+        description="your own flight-control laws (docs/control-laws.md): references, blocks "
+        "wired by signal names, outputs added to the aircraft's inputs, actuators; recorded "
+        "under control/<name>; fixed-step integrators only",
+    )
     record: list[
         Literal[RECORDABLE]  # the names of simulation/layout.RECORDED, and navigation
     ] = Field(
@@ -247,7 +254,39 @@ class Scenario(Strict):
             )
         if self.autopilot is not None:
             self._check_autopilot()
+        if self.control is not None:
+            self._check_control()
         return self
+
+    def _check_control(self) -> None:
+        section = self.control
+        if self.integrator.method in ADAPTIVE:
+            raise ValueError(
+                f"control: needs a fixed-step integrator ({', '.join(FIXED_STEP)}); sampled "
+                f"blocks run at the step boundaries (got {self.integrator.method})"
+            )
+        if section.sample_rate_hz is not None:
+            sample = 1.0 / section.sample_rate_hz
+            if not _whole_multiple(sample, self.time.step):
+                raise ValueError(
+                    f"control.sample_rate_hz: the sample time 1/{section.sample_rate_hz:g} Hz = "
+                    f"{sample:g} s must be a whole multiple of the step {self.time.step:g} s"
+                )
+        if self.autopilot is not None:
+            both = sorted(set(section.outputs) & {"deltae", "deltaa", "deltar"})
+            if both:
+                raise ValueError(
+                    f"control.outputs: the autopilot drives {', '.join(both)} already; "
+                    "give each input one controller"
+                )
+        for name, block in section.blocks.items():
+            for field in ("period", "sample_time"):
+                value = getattr(block, field, None)
+                if value is not None and not _whole_multiple(value, self.time.step):
+                    raise ValueError(
+                        f"control.blocks.{name}.{field}: {value:g} s must be a whole multiple "
+                        f"of the step {self.time.step:g} s"
+                    )
 
     def _check_autopilot(self) -> None:
         section = self.autopilot

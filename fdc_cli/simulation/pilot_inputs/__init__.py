@@ -26,6 +26,7 @@ from .encoding import (
     Tables,
     column,
     encode_inputs,
+    encode_pieces,
 )
 from .kernel import inputs_at, piece_value, pilot_inputs
 from .schema import (
@@ -65,6 +66,7 @@ __all__ = [
     "Tables",
     "column",
     "encode_inputs",
+    "encode_pieces",
     "evaluate_inputs",
     "inputs_at",
     "piece_value",

@@ -173,6 +173,15 @@ def encode_inputs(section: InputsSection, tables: Tables | None = None) -> Encod
     degrees (`file_value_deg`) are converted here. A file missing from `tables` is a
     UsageError.
     """
+    channels = [(channel, getattr(section, channel)) for channel in CHANNELS]
+    return encode_pieces(channels, tables, "inputs")
+
+
+def encode_pieces(
+    channels: list[tuple[str, list]], tables: Tables | None = None, section: str = "inputs"
+) -> EncodedInputs:
+    """Compile named lists of pieces into rows; a row's channel is its list's place in
+    `channels` (the inputs' CHANNELS, or a controller's references)."""
     tables = {} if tables is None else tables
     rows: list[np.ndarray] = []
     labels: list[tuple[str, int]] = []
@@ -180,10 +189,10 @@ def encode_inputs(section: InputsSection, tables: Tables | None = None) -> Encod
     times: list[np.ndarray] = []
     values: list[np.ndarray] = []
     offset = 0
-    for channel_index, channel in enumerate(CHANNELS):
-        for index, piece in enumerate(getattr(section, channel)):
+    for channel_index, (channel, channel_pieces) in enumerate(channels):
+        for index, piece in enumerate(channel_pieces):
             if isinstance(piece, TableInput):
-                t, v = _table_points(piece, tables, f"inputs.{channel}[{index}]")
+                t, v = _table_points(piece, tables, f"{section}.{channel}[{index}]")
                 named = {"start": 0.0, "amplitude": 1.0, "offset": offset, "length": len(t)}
                 named["hold"] = 1.0 if piece.interpolation == "hold" else 0.0
                 times.append(t)

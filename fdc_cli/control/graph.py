@@ -1,0 +1,214 @@
+"""The wiring of a control section: names, the order of evaluation, and its checks.
+
+A block's output depends *directly* on an input when there is no state in between
+(`feedthrough`); those dependencies must form no loop (an algebraic loop), and give the order
+in which the outputs are computed. Continuous controllers evaluate the blocks that depend
+directly on an input-dependent signal (`LATE_GROUPS`) only after the aircraft model, so what
+they drive must reach the aircraft through a state (an actuator, a filter) or a sampled
+(discrete) controller.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+
+import numpy as np
+
+from ..fields import FieldProblems
+from ..model.signals import INPUT_NAMES
+from .signals import AIRCRAFT_SIGNALS, split_sign
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+def wired(block) -> list[tuple[tuple, str]]:
+    """(field location within the block, signal name as written) of every input it reads."""
+    found: list[tuple[tuple, str]] = []
+    for field in ("input", "inputs", "condition", "on", "off", "schedule"):
+        if field not in type(block).model_fields:
+            continue
+        value = getattr(block, field)
+        if field == "condition":
+            found.append((("condition", "signal"), value.signal))
+        elif isinstance(value, list):
+            found += [((field, k), name) for k, name in enumerate(value)]
+        else:
+            found.append(((field,), value))
+    return found
+
+
+def feedthrough(block, discrete: bool = False) -> bool:
+    """Whether the block's output depends on its inputs at the same instant."""
+    kind = block.type
+    if kind == "pid":
+        return block.kp != 0.0 or block.kd != 0.0
+    if kind == "transfer_function":
+        num, den = np.trim_zeros(block.num, "f"), np.trim_zeros(block.den, "f")
+        return len(num) >= len(den)
+    if kind == "state_space":
+        return block.D is not None and any(d != 0.0 for d in block.D)
+    if kind == "lead_lag":
+        return block.lead_time_constant > 0.0
+    if kind in ("first_order", "lag", "low_pass", "second_order"):
+        return False
+    if kind == "transport_delay":
+        return not discrete
+    return type(block).feedthrough
+
+
+def direct_inputs(section, name: str, discrete: bool) -> list[str]:
+    """The signal names block `name` depends on directly (without signs)."""
+    block = section.blocks[name]
+    if not feedthrough(block, discrete):
+        return []
+    return [split_sign(signal)[0] for _, signal in wired(block)]
+
+
+def evaluation_order(section) -> list[str]:
+    """The block names in an order that computes every direct input first (ValueError on an
+    algebraic loop)."""
+    discrete = section.sample_rate_hz is not None
+    order: list[str] = []
+    state: dict[str, int] = {}  # 1: on the path, 2: done
+
+    def visit(name: str, path: list[str]) -> None:
+        if state.get(name) == 2:
+            return
+        if state.get(name) == 1:
+            loop = [*path[path.index(name) :], name]
+            raise ValueError(f"algebraic loop: {' -> '.join(loop)} (put a state in it)")
+        state[name] = 1
+        for signal in direct_inputs(section, name, discrete):
+            if signal in section.blocks:
+                visit(signal, [*path, name])
+        state[name] = 2
+        order.append(name)
+
+    for name in section.blocks:
+        visit(name, [])
+    return order
+
+
+def late_chain(section, name: str) -> list[str] | None:
+    """For a continuous controller: the chain from `name` (a block or reference) to an
+    input-dependent aircraft signal it depends on directly, or None."""
+    discrete = section.sample_rate_hz is not None
+    if name in AIRCRAFT_SIGNALS:
+        return [name] if AIRCRAFT_SIGNALS[name][2] else None
+    if name not in section.blocks:
+        return None
+    for signal in direct_inputs(section, name, discrete):
+        chain = late_chain(section, signal)
+        if chain is not None:
+            return [name, *chain]
+    return None
+
+
+def check_control(section) -> None:
+    """Every problem of the wiring as FieldProblems (locations within the section)."""
+    problems: list[tuple[tuple, str]] = []
+    known = set(AIRCRAFT_SIGNALS) | set(section.references) | set(section.blocks)
+    for group in ("references", "blocks"):
+        for name in getattr(section, group):
+            if not _NAME.match(name):
+                problems.append(((group, name), "a name of letters, digits and _ (not first)"))
+            elif name in AIRCRAFT_SIGNALS:
+                problems.append(((group, name), f"{name!r} is an aircraft signal; rename it"))
+    for name in set(section.references) & set(section.blocks):
+        problems.append((("blocks", name), f"{name!r} names a reference too"))
+    for name, reference in section.references.items():
+        trim = reference.trim_signal
+        if trim is not None and trim not in AIRCRAFT_SIGNALS:
+            problems.append((("references", name, "initial"), _unknown(trim, AIRCRAFT_SIGNALS)))
+    for name, block in section.blocks.items():
+        for loc, signal in wired(block):
+            base, _ = split_sign(signal)
+            if base not in known:
+                problems.append((("blocks", name, *loc), _unknown(base, known)))
+        problems += [(("blocks", name, *loc), m) for loc, m in _block_problems(block)]
+    problems += _output_problems(section, known)
+    if not problems:
+        try:
+            evaluation_order(section)
+        except ValueError as exc:
+            problems.append((("blocks",), str(exc)))
+        else:
+            problems += _aircraft_loops(section)
+    if problems:
+        raise FieldProblems(problems)
+
+
+def _output_problems(section, known) -> list[tuple[tuple, str]]:
+    problems = []
+    sources = set(section.references) | set(section.blocks)
+    for input_name, source in section.outputs.items():
+        if input_name not in INPUT_NAMES:
+            problems.append((("outputs", input_name), _unknown(input_name, INPUT_NAMES, "input")))
+        base, _ = split_sign(source)
+        if base not in sources:
+            what = "an aircraft signal" if base in known else _unknown(base, sources, "block")
+            problems.append(
+                (("outputs", input_name), f"{what}: outputs name a block or a reference")
+            )
+    for input_name in section.actuators:
+        if input_name not in section.outputs:
+            problems.append((("actuators", input_name), f"no control output drives {input_name!r}"))
+    return problems
+
+
+def _aircraft_loops(section) -> list[tuple[tuple, str]]:
+    if section.sample_rate_hz is not None:
+        return []
+    problems = []
+    for input_name, source in section.outputs.items():
+        if input_name in section.actuators:
+            continue
+        chain = late_chain(section, split_sign(source)[0])
+        if chain is not None:
+            path = " <- ".join([input_name, *chain])
+            problems.append(
+                (
+                    ("outputs", input_name),
+                    f"algebraic loop through the aircraft: {path} (computed from the inputs); "
+                    f"give {input_name} an actuator, put a filter in the chain, or run the "
+                    "controller discretely (sample_rate_hz)",
+                )
+            )
+    return problems
+
+
+def _unknown(name: str, choices, what: str = "signal") -> str:
+    close = difflib.get_close_matches(name, list(choices), n=3, cutoff=0.6)
+    hint = f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
+    if what == "input":
+        hint += f"; the aircraft's inputs: {', '.join(INPUT_NAMES)}"
+    elif not close:
+        hint = " (see `fdc signals` for the aircraft's signal names)" if what == "signal" else ""
+    return f"unknown {what} {name!r}{hint}"
+
+
+def _block_problems(block) -> list[tuple[tuple, str]]:
+    """Problems of one block's parameters: (location within the block, message)."""
+    from .linear import linear_problems
+
+    problems = linear_problems(block)
+    if block.type in ("lookup", "gain_schedule"):
+        problems += _table_problems(block)
+    return problems
+
+
+def _table_problems(block) -> list[tuple[tuple, str]]:
+    table = np.asarray(block.values if block.type == "lookup" else block.gains, dtype=float)
+    variables = block.inputs if block.type == "lookup" else block.schedule
+    field = "values" if block.type == "lookup" else "gains"
+    if len(block.breakpoints) != len(variables):
+        return [(("breakpoints",), f"one list per signal ({len(variables)})")]
+    problems = []
+    for k, points in enumerate(block.breakpoints):
+        if len(points) < 2 or np.any(np.diff(points) <= 0):
+            problems.append((("breakpoints", k), "at least two strictly increasing values"))
+    shape = tuple(len(p) for p in block.breakpoints)
+    if table.shape != shape:
+        problems.append(((field,), f"shape {table.shape} does not match the breakpoints {shape}"))
+    return problems

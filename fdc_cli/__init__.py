@@ -44,6 +44,12 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
         return run(loaded.scenario, resources, scenario_text=loaded.text,
                    scenario_file=str(loaded.path), progress=progress)  # fmt: skip
     if not isinstance(scenario, Scenario):
+        from copy import deepcopy
+
+        from .formats.controller_file import include_controller
+
+        scenario = deepcopy(dict(scenario))
+        include_controller(scenario, Path(base_dir))  # a control.file, read
         scenario = Scenario.model_validate(scenario)
     resources = resolve_resources(scenario, base_dir, aircraft=aircraft)
     return run(scenario, resources, progress=progress)

@@ -284,7 +284,7 @@ def plan_campaign(path: str | Path, outdir: str | Path | None = None,
     first = _base_scenario(base, common, problem).scenario
     pts = points(campaign)
     runs = _runs(campaign, pts, first.seed, problem)
-    _validate_points(campaign, pts, first, problem)
+    _validate_points(campaign, pts, first, problem, Path(base).parent)
     plan = Plan(campaign, cpath, text, outdir, runs)
     extra = dict(checks=list(campaign.checks), metrics=list(campaign.metrics), resume=resume)
     for item_id, folder, overrides, group in _groups(campaign, pts, runs, first, common):
@@ -336,20 +336,28 @@ def _runs(campaign: CampaignFile, pts: list[dict], base_seed: int, problem) -> l
     return runs
 
 
-def _validate_points(campaign: CampaignFile, pts: list[dict], scenario, problem) -> None:
+def _validate_points(
+    campaign: CampaignFile, pts: list[dict], scenario, problem, base_dir: Path
+) -> None:
     """Validate the scenario of every point before anything runs."""
-    from ..errors import InputFileError
+    from ..errors import FdcError, InputFileError
     from ..simulation.overrides import set_path
     from ..simulation.scenario import Scenario
+
+    from ..formats.controller_file import include_controller
 
     data = scenario.model_dump(exclude_none=True)
     for p, point in enumerate(pts):
         trial = copy.deepcopy(data)
         try:
             for key, value in point.items():
-                set_path(trial, key, value)
+                if key == "control.file":  # another design: the file's section, not merged
+                    trial["control"] = {"file": value}
+                    include_controller(trial, base_dir)
+                else:
+                    set_path(trial, key, value)
             Scenario.model_validate(trial)
-        except (ValueError, ValidationError) as exc:
+        except (ValueError, ValidationError, FdcError) as exc:
             where = ", ".join(f"{k}={_yaml_value(v)}" for k, v in point.items())
             detail = "; ".join(line.strip() for line in str(exc).splitlines()[:4])
             message = f"point {p + 1} ({where}): {detail}"

@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from ..errors import InputFileError, Problem
+from ..fields import FieldProblems
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -162,7 +163,11 @@ def problems_from_pydantic(
             if not _is_internal(part)
             and not (part in tags and k > 0 and isinstance(loc[k - 1], int))
         )
-        problems.append(document.problem(location, _message(item)))
+        error = (item.get("ctx") or {}).get("error")
+        if isinstance(error, FieldProblems):  # several problems, each at its own field
+            problems += [document.problem((*location, *at), text) for at, text in error.problems]
+        else:
+            problems.append(document.problem(location, _message(item)))
     return problems
 
 

@@ -18,6 +18,7 @@ from ..simulation.pilot_inputs import PIECE_TYPES
 from ..simulation.resources import Resources
 from ..simulation.scenario import Scenario
 from .aircraft_file import BUNDLED_DIR, _is_bundled_name
+from .controller_file import WithController, include_controller
 from .documents import Document, problems_from_pydantic, read_document
 from .resources import resolve_resources
 
@@ -57,9 +58,23 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
     data = document.data
     problems = []
     overridden = []
+    parsed = []
     for item in overrides:
         try:
-            field, value = parse_override(item)
+            parsed.append(parse_override(item))
+        except ValueError as exc:
+            problems.append(Problem(str(document.path), "", f"--set: {exc}"))
+    for field, value in parsed:  # another controller file first: the others may refine it
+        if field == "control.file":
+            control = data.get("control")
+            data["control"] = {**(control if isinstance(control, dict) else {}), "file": value}
+    controller = include_controller(data, document.path.parent, str(document.path))
+    if controller is not None:
+        document = WithController(document, controller)
+    for field, value in parsed:
+        if field == "control.file":
+            continue
+        try:
             set_path(data, field, value)
             overridden.append(field)
         except ValueError as exc:
@@ -73,6 +88,9 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
         raise InputFileError([_mark_override(p, overridden) for p in found]) from None
     _check_files(scenario, document)
     text = document.text
+    if controller is not None:  # the design flown, kept with the scenario
+        text += f"\n# control.file {controller.path.name}:\n"
+        text += "".join(f"#   {line}\n" for line in controller.text.splitlines())
     if overrides:
         text += "".join(f"\n# --set {item}" for item in overrides) + "\n"
     resources = resolve_resources(scenario, document.path.parent, str(document.path))

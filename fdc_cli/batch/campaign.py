@@ -341,10 +341,9 @@ def _validate_points(
 ) -> None:
     """Validate the scenario of every point before anything runs."""
     from ..errors import FdcError, InputFileError
+    from ..formats.controller_file import include_controller
     from ..simulation.overrides import set_path
     from ..simulation.scenario import Scenario
-
-    from ..formats.controller_file import include_controller
 
     data = scenario.model_dump(exclude_none=True)
     for p, point in enumerate(pts):

@@ -37,6 +37,7 @@ demo: install
 docs: install
 	$(BIN)/fdc signals --markdown > docs/signals.md
 	$(BIN)/python -m fdc_cli.postprocessing.schema_doc > docs/scenario-file.md
+	$(BIN)/python -m fdc_cli.postprocessing.schema_doc control > docs/control-blocks.md
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

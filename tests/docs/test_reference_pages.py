@@ -17,6 +17,18 @@ def test_scenario_reference_is_generated_from_the_schema():
     )
 
 
+def test_control_block_reference_is_generated_from_the_schema():
+    from fdc_cli.control.schema import BLOCK_MODELS
+    from fdc_cli.postprocessing.schema_doc import control_markdown
+
+    page = ROOT / "docs" / "control-blocks.md"
+    assert page.read_text() == control_markdown(), (
+        "docs/control-blocks.md is out of date: run `make docs`"
+    )
+    for model in BLOCK_MODELS:  # every block type has its section
+        assert f"### {model.__name__}" in page.read_text()
+
+
 def test_scenario_reference_covers_every_field():
     from fdc_cli.formats.scenario_file import scenario_json_schema
 

@@ -22,6 +22,7 @@ from ..simulation.pilot_inputs import N_COLUMNS, encode_pieces
 from . import layout as lay
 from .graph import evaluation_order, late_chain, wired
 from .linear import LINEAR_TYPES, discretised, realisation
+from .schema import FUNCTIONS
 from .signals import AIRCRAFT_SIGNALS, BUS_REFERENCES, bus_layout, split_sign
 
 _KIND_OF = {"first_order": "linear", "lag": "linear", "low_pass": "linear"}
@@ -67,7 +68,7 @@ class EncodedControl:
         for name in self.outputs:
             unit = BY_NAME[name].units
             rows += [(f"{name}_command", unit), (f"{name}_applied", unit)]
-        rows += [(n, "1") for n in (*self.state_names, *self.disc_names)]
+        rows += [(n, self.units.get(n, "1")) for n in (*self.state_names, *self.disc_names)]
         return rows
 
 
@@ -219,6 +220,10 @@ def _parameters(block, builder) -> tuple[list[float], list[tuple[str, float]], l
         return [block.bias], [], []
     if kind == "product":
         return [], [], []
+    if kind == "polynomial":
+        return [float(len(block.coefficients)), *block.coefficients], [], []
+    if kind == "function":
+        return [float(FUNCTIONS.index(block.function))], [], []
     if kind == "integrator":
         low, high = block.bounds or (-inf, inf)
         return [block.gain, low, high, block.initial], [("x", block.initial)], []
@@ -296,6 +301,19 @@ def _units(section, initial_signals) -> dict[str, str]:
 
     for name in section.blocks:
         units[name] = of(name)
+    for name in section.blocks:  # what feeds a same-units block has its units
+        for reader, other in section.blocks.items():
+            feeds = name in [split_sign(s)[0] for _, s in wired(other)]
+            if feeds and other.type in _SAME_UNITS and units[name] == "1" and other.units is None:
+                units[name] = units[reader]
+    for name, block in section.blocks.items():  # the states that carry the output's units
+        for state in ("integral", "x", "held"):
+            units[f"{name}.{state}"] = units[name]
+        if block.type == "pid":
+            units[f"{name}.derivative_filter"] = of(split_sign(block.input)[0])
+    for name in section.actuators:
+        units[f"actuator_{name}.position"] = BY_NAME[name].units
+        units[f"actuator_{name}.rate"] = f"{BY_NAME[name].units}/s"
     return units
 
 

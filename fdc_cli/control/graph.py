@@ -25,7 +25,7 @@ _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 def wired(block) -> list[tuple[tuple, str]]:
     """(field location within the block, signal name as written) of every input it reads."""
     found: list[tuple[tuple, str]] = []
-    for field in ("input", "inputs", "condition", "on", "off", "schedule"):
+    for field in ("input", "inputs", "condition", "when_true", "when_false", "schedule"):
         if field not in type(block).model_fields:
             continue
         value = getattr(block, field)

@@ -55,12 +55,14 @@ from .layout import (
     DEAD_ZONE,
     DELAY_SAMPLES,
     DIRECT,
+    FUNCTION,
     GAIN,
     INTEGRATOR,
     LINEAR,
     LOOKUP,
     NOISE,
     PID,
+    POLYNOMIAL,
     PRODUCT,
     QUANTIZER,
     RATE_LIMIT,
@@ -237,7 +239,56 @@ def block_output(c, i, row, bus, xs, xo, disc, t, period):
         return p[0] * math.floor(_in(c, i, bus, row, 0) / p[0] + 0.5)
     if kind == NOISE:
         return _in(c, i, bus, row, 0) + p[0] * disc[d0]
+    if kind == POLYNOMIAL:
+        u = _in(c, i, bus, row, 0)
+        n = int(p[0])
+        acc = p[n]
+        for k in range(n - 1, 0, -1):
+            acc = acc * u + p[k]
+        return acc
+    if kind == FUNCTION:
+        return unary(int(p[0]), _in(c, i, bus, row, 0))
     return math.nan
+
+
+@kernel
+def unary(code, u):
+    """The function of schema.FUNCTIONS[code] at u (NaN outside its domain)."""
+    if code == 0:
+        return math.sin(u)
+    if code == 1:
+        return math.cos(u)
+    if code == 2:
+        return math.tan(u)
+    if code in (3, 4) and abs(u) > 1.0:
+        return math.nan
+    if code == 3:
+        return math.asin(u)
+    if code == 4:
+        return math.acos(u)
+    if code == 5:
+        return math.atan(u)
+    if code == 6:
+        return math.sinh(u)
+    if code == 7:
+        return math.cosh(u)
+    if code == 8:
+        return math.tanh(u)
+    if code == 9:
+        return math.exp(u)
+    if code in (10, 11) and u < 0.0:
+        return math.nan
+    if code == 10:
+        return math.log(u) if u > 0.0 else -math.inf
+    if code == 11:
+        return math.sqrt(u)
+    if code == 12:
+        return abs(u)
+    if code == 13:
+        return 0.0 if u == 0.0 else math.copysign(1.0, u)
+    if code == 14:
+        return u * u
+    return 1.0 / u if u != 0.0 else math.copysign(math.inf, u)
 
 
 @inline_kernel

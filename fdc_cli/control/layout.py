@@ -23,10 +23,11 @@ from ..layout import Layout
 KINDS = (
     "gain", "sum", "product", "integrator", "pid", "linear", "saturation", "rate_limit",
     "dead_zone", "switch", "lookup", "gain_schedule", "delay_samples", "sample_hold",
-    "quantizer", "noise",
+    "quantizer", "noise", "polynomial", "function",
 )  # fmt: skip
 (GAIN, SUM, PRODUCT, INTEGRATOR, PID, LINEAR, SATURATION, RATE_LIMIT, DEAD_ZONE, SWITCH,
- LOOKUP, SCHEDULE, DELAY_SAMPLES, SAMPLE_HOLD, QUANTIZER, NOISE) = range(len(KINDS))  # fmt: skip
+ LOOKUP, SCHEDULE, DELAY_SAMPLES, SAMPLE_HOLD, QUANTIZER, NOISE, POLYNOMIAL,
+ FUNCTION) = range(len(KINDS))  # fmt: skip
 
 BLOCK_ROW = Layout("kind", "phase", "wire", "n_wires", "param", "n_params", "state",
                    "n_states", "disc", "n_disc", "out")  # fmt: skip
@@ -36,7 +37,7 @@ WIRE_ROW = Layout("bus", "factor")
 W_BUS, W_FACTOR = WIRE_ROW.offsets()
 
 #: kind-specific parameters, in order (LINEAR: n, m, then A, B, C, D row by row; the tables:
-#: dims, n1, n2, breakpoints, values)
+#: dims, n1, n2, breakpoints, values; POLYNOMIAL: n, then c0 … c(n-1))
 PARAMETERS = {
     "gain": ("gain",),
     "sum": ("bias",),
@@ -50,6 +51,7 @@ PARAMETERS = {
     "sample_hold": ("period",),
     "quantizer": ("resolution",),
     "noise": ("sigma", "sample_time", "stream"),
+    "function": ("function",),  # its place in schema.FUNCTIONS
 }
 AW_NONE, AW_CLAMPING, AW_BACK_CALCULATION = 0, 1, 2
 ANTI_WINDUP = {"none": AW_NONE, "clamping": AW_CLAMPING, "back_calculation": AW_BACK_CALCULATION}

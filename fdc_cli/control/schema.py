@@ -94,6 +94,27 @@ class ProductBlock(_Block):
         return list(self.inputs)
 
 
+class PolynomialBlock(_Block):
+    """y = c0 + c1·u + c2·u² + … (e.g. a gain scheduled as a polynomial in V)."""
+
+    type: Literal["polynomial"]
+    input: SignalName
+    coefficients: list[Number] = Field(min_length=1, description="c0, c1, c2, … (ascending)")
+
+
+#: the functions of the `function` block
+FUNCTIONS = ("sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "log",
+             "sqrt", "abs", "sign", "square", "reciprocal")  # fmt: skip
+
+
+class FunctionBlock(_Block):
+    """y = f(u) for a function of FUNCTIONS (reciprocal: 1/u, square: u²)."""
+
+    type: Literal["function"]
+    input: SignalName
+    function: Literal[FUNCTIONS] = Field(description="the function applied")
+
+
 class IntegratorBlock(_Block):
     """ẏ = gain · u, held within the limits (a clamped integrator)."""
 
@@ -319,16 +340,17 @@ class Condition(Strict):
 
 
 class SwitchBlock(_Block):
-    """y = on while the condition holds, else off; latched: on from the first time it holds."""
+    """y = when_true while the condition holds, else when_false; latched: when_true from the
+    first time it holds."""
 
     type: Literal["switch"]
     condition: Condition
-    on: SignalName = Field(description="the signal passed while the condition holds")
-    off: SignalName = Field(description="the signal passed otherwise")
+    when_true: SignalName = Field(description="the signal passed while the condition holds")
+    when_false: SignalName = Field(description="the signal passed otherwise")
     latch: bool = Field(False, description="once true, stays true (a capture)")
 
     def signal_inputs(self):
-        return [self.condition.signal, self.on, self.off]
+        return [self.condition.signal, self.when_true, self.when_false]
 
 
 class LookupBlock(_Block):
@@ -416,10 +438,10 @@ class NoiseBlock(_Block):
 
 
 BLOCK_MODELS = (
-    GainBlock, SumBlock, ProductBlock, IntegratorBlock, PIDBlock, TransferFunctionBlock,
-    StateSpaceBlock, LeadLagBlock, WashoutBlock, FirstOrderBlock, SecondOrderBlock,
-    SaturationBlock, RateLimitBlock, DeadZoneBlock, SwitchBlock, LookupBlock, GainScheduleBlock,
-    TransportDelayBlock, SampleHoldBlock, QuantizerBlock, NoiseBlock,
+    GainBlock, SumBlock, ProductBlock, PolynomialBlock, FunctionBlock, IntegratorBlock, PIDBlock,
+    TransferFunctionBlock, StateSpaceBlock, LeadLagBlock, WashoutBlock, FirstOrderBlock,
+    SecondOrderBlock, SaturationBlock, RateLimitBlock, DeadZoneBlock, SwitchBlock, LookupBlock,
+    GainScheduleBlock, TransportDelayBlock, SampleHoldBlock, QuantizerBlock, NoiseBlock,
 )  # fmt: skip
 #: every accepted block `type` (aliases included)
 BLOCK_TYPES = tuple(

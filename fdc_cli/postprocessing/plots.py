@@ -233,7 +233,7 @@ def preset_figures(
     """One figure per FigureSpec of a preset (figures without any signal present are left out).
 
     Presets (PRESETS): fdc (FDC's four RESPLOT figures), longitudinal, lateral, controls,
-    airdata, wind, navigation, autopilot, approach. options: as for time_history.
+    airdata, wind, navigation, autopilot, control, approach. options: as for time_history.
     """
     runs = as_runs(runs)
     figures = []

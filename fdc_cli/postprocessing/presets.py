@@ -82,6 +82,15 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
              "autopilot/cmd_r", "autopilot/act_in_r", "autopilot/ddeltar_ap"),
         ),
     ),
+    "control": (
+        FigureSpec(
+            "control laws: references and responses",
+            ("control/*_ref", "theta", "H", "phi", "psi", "V"),
+        ),
+        FigureSpec("control laws: commands and applied increments",
+                   ("control/*_command", "control/*_applied")),
+        FigureSpec("control laws: block outputs", ("control/*",)),
+    ),
     "approach": (
         FigureSpec(
             "approach: beams, modes, flight path",

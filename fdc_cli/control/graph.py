@@ -54,6 +54,9 @@ def feedthrough(block, discrete: bool = False) -> bool:
         return False
     if kind == "transport_delay":
         return not discrete
+    if kind in ("rate_limit", "sample_hold"):
+        # sampled, the output moves towards (takes) the input of the same sample instant
+        return discrete
     return type(block).feedthrough
 
 

@@ -20,9 +20,9 @@ from ..errors import UsageError
 from ..model.signals import BY_NAME, INPUT_NAMES
 from ..simulation.pilot_inputs import N_COLUMNS, encode_pieces
 from . import layout as lay
+from .blocks import FUNCTIONS
 from .graph import evaluation_order, late_chain, wired
 from .linear import LINEAR_TYPES, discretised, realisation
-from .schema import FUNCTIONS
 from .signals import AIRCRAFT_SIGNALS, BUS_REFERENCES, bus_layout, split_sign
 
 _KIND_OF = {"first_order": "linear", "lag": "linear", "low_pass": "linear"}
@@ -237,7 +237,7 @@ def _parameters(block, builder) -> tuple[list[float], list[tuple[str, float]], l
     if kind == "saturation":
         return list(block.bounds), [], []
     if kind == "rate_limit":
-        return [block.rate_si, block.time_constant], [("x", 0.0)], []
+        return [block.rate_si, block.time_constant or builder.step], [("x", 0.0)], []
     if kind == "dead_zone":
         return [block.width_si], [], []
     if kind == "switch":

@@ -51,7 +51,7 @@ PARAMETERS = {
     "sample_hold": ("period",),
     "quantizer": ("resolution",),
     "noise": ("sigma", "sample_time", "stream"),
-    "function": ("function",),  # its place in schema.FUNCTIONS
+    "function": ("function",),  # its place in blocks.FUNCTIONS
 }
 AW_NONE, AW_CLAMPING, AW_BACK_CALCULATION = 0, 1, 2
 ANTI_WINDUP = {"none": AW_NONE, "clamping": AW_CLAMPING, "back_calculation": AW_BACK_CALCULATION}

@@ -11,10 +11,11 @@ import pytest
 from pydantic import TypeAdapter
 from scipy import stats
 
+from fdc_cli.control.blocks import Block
 from fdc_cli.control.graph import evaluation_order, feedthrough
 from fdc_cli.control.kernels import gaussian
 from fdc_cli.control.linear import discretised, realisation
-from fdc_cli.control.schema import Block, ControlSection
+from fdc_cli.control.schema import ControlSection
 
 BLOCK = TypeAdapter(Block)
 OMEGAS = np.array([0.0, 0.1, 1.0, 3.0, 10.0, 100.0])  # rad/s

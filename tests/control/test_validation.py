@@ -33,7 +33,7 @@ CASES = {
     ),
     "unknown signal in a condition": (
         control({"sw": {"type": "switch", "condition": {"signal": "alpah", "above": 0},
-                        "on": "one", "off": "one"}}),
+                        "when_true": "one", "when_false": "one"}}),
         "blocks.sw.condition.signal: unknown signal 'alpah' (did you mean 'alpha'",
     ),
     "unknown trim signal of a reference": (
@@ -141,8 +141,8 @@ CASES = {
         "initial 2 lies outside the limits [-1.0, 1.0]",
     ),
     "switch condition without a threshold": (
-        control({"sw": {"type": "switch", "condition": {"signal": "one"}, "on": "one",
-                        "off": "one"}}),
+        control({"sw": {"type": "switch", "condition": {"signal": "one"}, "when_true": "one",
+                        "when_false": "one"}}),
         "give one of above, below, above_deg, below_deg for the condition",
     ),
     "lookup breakpoints not increasing": (
@@ -258,11 +258,6 @@ def test_fdc_sim_rejects_a_bad_controller_with_exit_status_2(fdc, tmp_path):
     assert not (tmp_path / "r.h5").exists()
 
 
-@pytest.mark.xfail(
-    reason="the formats layer reports a control section's problems (fields.FieldProblems) as "
-    "one message at the line of `control:`, not one file:line: field: message each",
-    strict=True,
-)
 def test_fdc_sim_gives_each_control_problem_its_own_line(fdc, tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text(BAD_FILE)

@@ -18,7 +18,7 @@ def test_scenario_reference_is_generated_from_the_schema():
 
 
 def test_control_block_reference_is_generated_from_the_schema():
-    from fdc_cli.control.schema import BLOCK_MODELS
+    from fdc_cli.control.blocks import BLOCK_MODELS
     from fdc_cli.postprocessing.schema_doc import control_markdown
 
     page = ROOT / "docs" / "control-blocks.md"

@@ -124,18 +124,6 @@ def block_output(c, i, row, bus, xs, xo, disc, t, period):
     kind = int(row[B_KIND])
     p = c.params[i, int(row[B_PARAM]) :]
     d0 = int(row[B_DISC])
-    if kind == GAIN:
-        return p[0] * block_input(c, i, bus, row, 0)
-    if kind == SUM:
-        acc = p[0]
-        for k in range(int(row[B_N_WIRES])):
-            acc += block_input(c, i, bus, row, k)
-        return acc
-    if kind == PRODUCT:
-        acc = 1.0
-        for k in range(int(row[B_N_WIRES])):
-            acc *= block_input(c, i, bus, row, k)
-        return acc
     if kind == INTEGRATOR:
         return clip(xs[xo], p[1], p[2])
     if kind == PID:
@@ -150,37 +138,55 @@ def block_output(c, i, row, bus, xs, xo, disc, t, period):
         for k in range(m):
             acc += D[k] * block_input(c, i, bus, row, k)
         return acc
-    if kind == SATURATION:
-        return clip(block_input(c, i, bus, row, 0), p[0], p[1])
     if kind == RATE_LIMIT:
         if period > 0.0:
             step = p[0] * period
             return xs[xo] + clip(block_input(c, i, bus, row, 0) - xs[xo], -step, step)
         return xs[xo]
-    if kind == DEAD_ZONE:
-        u = block_input(c, i, bus, row, 0)
-        return u - p[0] if u > p[0] else (u + p[0] if u < -p[0] else 0.0)
-    if kind == SWITCH:
-        on = condition_holds(p, block_input(c, i, bus, row, 0)) or (p[2] > 0.5 and disc[d0] > 0.5)
-        return block_input(c, i, bus, row, 1) if on else block_input(c, i, bus, row, 2)
-    if kind == LOOKUP:
-        second = block_input(c, i, bus, row, 1) if int(row[B_N_WIRES]) > 1 else 0.0
-        return table_value(p, block_input(c, i, bus, row, 0), second)
-    if kind == SCHEDULE:
-        second = block_input(c, i, bus, row, 2) if int(row[B_N_WIRES]) > 2 else 0.0
-        return block_input(c, i, bus, row, 0) * table_value(
-            p, block_input(c, i, bus, row, 1), second
-        )
     if kind == DELAY_SAMPLES:
         return xs[xo + int(p[0]) - 1]
     if kind == SAMPLE_HOLD:
         if period > 0.0 and t >= disc[d0 + 1] - 1e-9 * period:
             return block_input(c, i, bus, row, 0)  # a sample instant of the hold
         return disc[d0]
+    return static_output(c, i, row, bus, disc, kind, p)
+
+
+@kernel
+def static_output(c, i, row, bus, disc, kind, p):
+    """The output of a block without states of its own (a latch or a noise sample aside)."""
+    if kind == GAIN:
+        return p[0] * block_input(c, i, bus, row, 0)
+    if kind == SUM:
+        acc = p[0]
+        for k in range(int(row[B_N_WIRES])):
+            acc += block_input(c, i, bus, row, k)
+        return acc
+    if kind == PRODUCT:
+        acc = 1.0
+        for k in range(int(row[B_N_WIRES])):
+            acc *= block_input(c, i, bus, row, k)
+        return acc
+    if kind == SATURATION:
+        return clip(block_input(c, i, bus, row, 0), p[0], p[1])
+    if kind == DEAD_ZONE:
+        u = block_input(c, i, bus, row, 0)
+        return u - p[0] if u > p[0] else (u + p[0] if u < -p[0] else 0.0)
+    if kind == SWITCH:
+        latched = p[2] > 0.5 and disc[int(row[B_DISC])] > 0.5
+        on = condition_holds(p, block_input(c, i, bus, row, 0)) or latched
+        return block_input(c, i, bus, row, 1) if on else block_input(c, i, bus, row, 2)
+    if kind == LOOKUP:
+        second = block_input(c, i, bus, row, 1) if int(row[B_N_WIRES]) > 1 else 0.0
+        return table_value(p, block_input(c, i, bus, row, 0), second)
+    if kind == SCHEDULE:
+        second = block_input(c, i, bus, row, 2) if int(row[B_N_WIRES]) > 2 else 0.0
+        gain = table_value(p, block_input(c, i, bus, row, 1), second)
+        return block_input(c, i, bus, row, 0) * gain
     if kind == QUANTIZER:
         return p[0] * math.floor(block_input(c, i, bus, row, 0) / p[0] + 0.5)
     if kind == NOISE:
-        return block_input(c, i, bus, row, 0) + p[0] * disc[d0]
+        return block_input(c, i, bus, row, 0) + p[0] * disc[int(row[B_DISC])]
     if kind == POLYNOMIAL:
         u = block_input(c, i, bus, row, 0)
         n = int(p[0])

@@ -137,6 +137,53 @@ class LinearModel:
     def controls(self) -> tuple[str, ...]:
         return tuple(n for n in self.inputs if n in INPUT_NAMES)
 
+    def to_statespace(self, name: str | None = None):
+        """The model as a python-control `control.StateSpace` (continuous time) whose states,
+        inputs and outputs carry this model's names. python-control has no systems without
+        inputs or outputs: ValueError for those (e.g. a closed-loop state matrix alone)."""
+        import control
+
+        if not self.inputs or not self.outputs:
+            raise ValueError(
+                "a python-control StateSpace needs at least one input and one output "
+                f"(this model has {len(self.inputs)} inputs and {len(self.outputs)} outputs)"
+            )
+        return control.ss(
+            np.asarray(self.A, float),
+            np.asarray(self.B, float),
+            np.asarray(self.C, float),
+            np.asarray(self.D, float),
+            states=list(self.states),
+            inputs=list(self.inputs),
+            outputs=list(self.outputs),
+            name=name,
+        )
+
+    @classmethod
+    def from_statespace(
+        cls, sys, *, point: dict[str, float] | None = None, info: dict | None = None
+    ) -> LinearModel:
+        """A LinearModel of a continuous-time python-control system (a StateSpace, or anything
+        `control.ss` converts, such as a TransferFunction), with its signal names."""
+        import control
+
+        if not isinstance(sys, control.StateSpace):
+            sys = control.ss(sys)
+        if not sys.isctime():
+            raise ValueError(f"a continuous-time system is needed (this one has dt = {sys.dt})")
+        return cls(
+            np.array(sys.A, dtype=float),
+            np.array(sys.B, dtype=float),
+            np.array(sys.C, dtype=float),
+            np.array(sys.D, dtype=float),
+            tuple(sys.state_labels),
+            tuple(sys.input_labels),
+            tuple(sys.output_labels),
+            dict(point or {}),
+            None,
+            dict(info or {}),
+        )
+
     def to_dict(self) -> dict:
         """JSON-ready dict (matrices as nested lists, names and units)."""
         return {

@@ -20,8 +20,9 @@ def _num(value, fmt="{:.4f}", width=10) -> str:
 def format_modes(analysis, title: str) -> str:
     """The mode table: eigenvalue, ω0, ζ, period, T½ (or T2), τ per mode."""
     lines = [title, ""]
+    width = max([22, *(len(m.name) + 2 for m in analysis.modes)])  # e.g. "control: pid.integral"
     head = (
-        f"{'mode':<22}{'eigenvalue [1/s]':>26}{'wn [rad/s]':>11}{'zeta':>10}"
+        f"{'mode':<{width}}{'eigenvalue [1/s]':>26}{'wn [rad/s]':>11}{'zeta':>10}"
         f"{'P [s]':>10}{'T1/2 [s]':>10}{'T2 [s]':>10}{'tau [s]':>11}"
     )
     lines.append(head)
@@ -30,7 +31,7 @@ def format_modes(analysis, title: str) -> str:
         text = f"{lam.real:.5f} ± {lam.imag:.5f}j" if m.pair else f"{lam.real:.5f}"
         oscillatory = m.pair
         lines.append(
-            f"{m.name:<22}{text:>26}{_num(m.wn if oscillatory else None, width=11)}"
+            f"{m.name:<{width}}{text:>26}{_num(m.wn if oscillatory else None, width=11)}"
             f"{_num(m.zeta if oscillatory else None)}{_num(m.period, '{:.3f}')}"
             f"{_num(m.t_half, '{:.3f}')}{_num(m.t_double, '{:.3f}')}"
             f"{_num(m.tau, '{:.3f}', width=11)}"
@@ -67,7 +68,7 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     "--scenario",
     "scenario_file",
     type=click.Path(dir_okay=False),
-    help="closed loop: linearise this scenario (autopilot engaged) at --at TIME",
+    help="closed loop: linearise this scenario (autopilot, control laws) at --at TIME",
 )
 @click.option(
     "--at",
@@ -319,6 +320,6 @@ def _closed_loop(scenario_file, at_time, as_json) -> None:
         return
     title = (
         f"closed-loop modes of {scenario_file} at t = {at_time:g} s "
-        f"({len(model.states)} states; autopilot discrete state frozen)"
+        f"({len(model.states)} states; discrete states frozen)"
     )
     click.echo("\n".join(format_modes(analysis, title).splitlines()[:-2]))

@@ -83,26 +83,25 @@ def closed_loop_modes(model: LinearModel) -> list:
 
     Modes dominated by the aircraft's states keep the flight-mechanics names (short period,
     phugoid, ...); modes dominated by a component's states are named after that state
-    (e.g. "autopilot: actuator_e0"). Returns fdc_cli.analysis.modes.Mode objects.
+    (e.g. "autopilot: actuator_e0", "control: pitch_pid.integral",
+    "control: actuator_deltae.position"). Returns fdc_cli.analysis.modes.Mode objects.
     """
     from dataclasses import replace
 
     from ..analysis.modes import modes as named_modes
     from ..model.signals import STATE_NAMES
 
-    A = model.A
-    values, right = np.linalg.eig(A)
-    left = np.linalg.inv(right).T
-    participation = np.abs(right * left)
-    aircraft = np.array([s in STATE_NAMES for s in model.states])
+    aircraft = set(STATE_NAMES)
     result = []
-    for mode in named_modes(A, model.states):
-        k = int(np.argmin(np.abs(values - mode.eigenvalue)))
-        share = participation[:, k] / max(participation[:, k].sum(), 1e-300)
-        if share[aircraft].sum() >= 0.5:
+    for mode in named_modes(model.A, model.states):
+        # the mode's own participation factors (a match by eigenvalue would confuse the
+        # repeated zero eigenvalues of integrators: heading, a PID's unused filter, ...)
+        share = mode.participation
+        total = max(sum(share.values()), 1e-300)
+        if sum(v for n, v in share.items() if n in aircraft) >= 0.5 * total:
             result.append(mode)
             continue
-        dominant = model.states[int(np.argmax(np.where(aircraft, 0.0, share)))]
+        dominant = max((n for n in share if n not in aircraft), key=share.__getitem__)
         group, _, state = dominant.partition("_")
         label = {"ap": "autopilot"}.get(group, group)
         result.append(replace(mode, name=f"{label}: {state}" if state else dominant))

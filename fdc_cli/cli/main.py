@@ -27,6 +27,8 @@ COMMANDS = {
              "Trim the aircraft in steady flight (and sweeps of trims)."),
     "linearize": ("fdc_cli.cli.linearize", "linearize",
                   "Linear model and modes about a trim point."),
+    "margins": ("fdc_cli.cli.margins", "margins",
+                "Gain, phase and delay margins of a scenario's control loops."),
     "sim": ("fdc_cli.cli.sim", "sim",
             "Simulate a scenario file and write an HDF5 results file."),
     "schema": ("fdc_cli.cli.sim", "schema", "Print the JSON Schema of scenario files."),

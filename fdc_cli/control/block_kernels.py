@@ -128,7 +128,7 @@ def block_output(c, i, row, bus, xs, xo, disc, t, period):
         return clip(xs[xo], p[1], p[2])
     if kind == PID:
         e = block_input(c, i, bus, row, 0)
-        return clip(_pid_unlimited(p, e, xs[xo], xs[xo + 1]), p[4], p[5])
+        return clip(_pid_unlimited(p, e, xs[xo], _filtered(p, xs, xo)), p[4], p[5])
     if kind == LINEAR:
         n, m = int(p[0]), int(p[1])
         C, D = p[2 + n * n + n * m :], p[2 + n * n + n * m + n :]
@@ -245,6 +245,12 @@ def _pid_unlimited(p, e, integral, filtered):
     return p[0] * e + integral + p[2] * derivative
 
 
+@inline_kernel
+def _filtered(p, xs, xo):
+    """The PID's derivative-filter state (it has one only with a derivative: τ > 0)."""
+    return xs[xo + 1] if p[3] > 0.0 else 0.0
+
+
 @kernel
 def _pid_integral_rate(p, e, integral, filtered):
     """dI/dt of the PID with its anti-windup (I: the integral term, output units)."""
@@ -270,8 +276,9 @@ def block_derivative(c, i, row, bus, y, xo, ydot):
         ydot[xo] = 0.0 if (x >= p[2] and v > 0.0) or (x <= p[1] and v < 0.0) else v
     elif kind == PID:
         e = block_input(c, i, bus, row, 0)
-        ydot[xo] = _pid_integral_rate(p, e, y[xo], y[xo + 1])
-        ydot[xo + 1] = (e - y[xo + 1]) / p[3] if p[3] > 0.0 else 0.0
+        ydot[xo] = _pid_integral_rate(p, e, y[xo], _filtered(p, y, xo))
+        if p[3] > 0.0:
+            ydot[xo + 1] = (e - y[xo + 1]) / p[3]
     elif kind == LINEAR:
         n, m = int(p[0]), int(p[1])
         A, B = p[2:], p[2 + n * n :]
@@ -295,7 +302,7 @@ def discrete_update(c, i, row, bus, disc, xo, output, period):
         disc[xo] = clip(disc[xo] + period * p[0] * block_input(c, i, bus, row, 0), p[1], p[2])
     elif kind == PID:
         e = block_input(c, i, bus, row, 0)
-        rate = _pid_integral_rate(p, e, disc[xo], disc[xo + 1])
+        rate = _pid_integral_rate(p, e, disc[xo], _filtered(p, disc, xo))
         if p[3] > 0.0:
             disc[xo + 1] += (1.0 - math.exp(-period / p[3])) * (e - disc[xo + 1])
         disc[xo] += period * rate

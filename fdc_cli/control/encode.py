@@ -233,7 +233,8 @@ def _parameters(block, builder) -> tuple[list[float], list[tuple[str, float]], l
         low, high = block.bounds or (-inf, inf)
         params = [block.kp, block.ki, block.kd, tau, low, high, lay.ANTI_WINDUP[block.anti_windup],
                   block.tracking]  # fmt: skip
-        return params, [("integral", 0.0), ("derivative_filter", 0.0)], []
+        states = [("integral", 0.0)] + ([("derivative_filter", 0.0)] if tau > 0.0 else [])
+        return params, states, []
     if kind == "saturation":
         return list(block.bounds), [], []
     if kind == "rate_limit":

@@ -248,7 +248,7 @@ def control_start(y, offset, c, i, bus):
         p = c.params[i, int(row[B_PARAM]) :]
         if kind == LINEAR:
             _steady_linear(c, i, row, bus, xs, xo, p, discrete)
-        elif kind == PID:
+        elif kind == PID and p[3] > 0.0:
             xs[xo + 1] = block_input(c, i, bus, row, 0)
         elif kind == RATE_LIMIT:
             xs[xo] = block_input(c, i, bus, row, 0)

@@ -50,46 +50,47 @@ def clip(x, low, high):
 
 
 @inline_kernel
-def block_input(c, i, bus, row, k):
-    """Value of input k of a block row (factor times the bus value)."""
-    w = int(row[B_WIRE]) + k
-    return c.wires[i, w, W_FACTOR] * bus[int(c.wires[i, w, W_BUS])]
+def block_input(blocks, b, wires, bus, k):
+    """Value of input k of block b (factor times the bus value)."""
+    w = int(blocks[b, B_WIRE]) + k
+    return wires[w, W_FACTOR] * bus[int(wires[w, W_BUS])]
 
 
-@kernel
-def _interval(points, x):
-    """(index j, fraction f) with points[j] <= x <= points[j + 1], clamped to the ends."""
-    n = points.shape[0]
-    if x <= points[0]:
+@inline_kernel
+def _interval(values, start, n, x):
+    """(index j, fraction f) with values[start + j] <= x <= values[start + j + 1] among the n
+    breakpoints from `start`, clamped to the ends."""
+    if x <= values[start]:
         return 0, 0.0
-    if x >= points[n - 1]:
+    if x >= values[start + n - 1]:
         return n - 2, 1.0
     lo, hi = 0, n - 1
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        if points[mid] <= x:
+        if values[start + mid] <= x:
             lo = mid
         else:
             hi = mid
-    return lo, (x - points[lo]) / (points[lo + 1] - points[lo])
+    x0 = values[start + lo]
+    return lo, (x - x0) / (values[start + lo + 1] - x0)
 
 
-@kernel
-def table_value(p, x1, x2):
+@inline_kernel
+def table_value(params, p0, x1, x2):
     """Linear (1-D) or bilinear (2-D) interpolation in a table [dims, n1, n2, bp1, bp2,
-    values]; the end values outside."""
-    dims, n1, n2 = int(p[0]), int(p[1]), int(p[2])
-    bp1 = p[3 : 3 + n1]
-    j, f = _interval(bp1, x1)
+    values] from params[p0]; the end values outside."""
+    dims, n1, n2 = int(params[p0]), int(params[p0 + 1]), int(params[p0 + 2])
+    j, f = _interval(params, p0 + 3, n1, x1)
     if dims == 1:
-        v = p[3 + n1 :]
-        return v[j] + f * (v[j + 1] - v[j])
-    bp2 = p[3 + n1 : 3 + n1 + n2]
-    v = p[3 + n1 + n2 :]
-    k, g = _interval(bp2, x2)
-    a = v[j * n2 + k] + g * (v[j * n2 + k + 1] - v[j * n2 + k])
-    b = v[(j + 1) * n2 + k] + g * (v[(j + 1) * n2 + k + 1] - v[(j + 1) * n2 + k])
-    return a + f * (b - a)
+        v = p0 + 3 + n1
+        return params[v + j] + f * (params[v + j + 1] - params[v + j])
+    k, g = _interval(params, p0 + 3 + n1, n2, x2)
+    v = p0 + 3 + n1 + n2
+    lo = v + j * n2 + k
+    hi = v + (j + 1) * n2 + k
+    a = params[lo] + g * (params[lo + 1] - params[lo])
+    c = params[hi] + g * (params[hi + 1] - params[hi])
+    return a + f * (c - a)
 
 
 @kernel
@@ -112,94 +113,101 @@ def _mix(z):
     return z ^ (z >> np.uint64(31))
 
 
-@kernel
-def condition_holds(p, value):
-    return value > p[0] if p[1] > 0.5 else value < p[0]
+@inline_kernel
+def condition_holds(params, p0, value):
+    return value > params[p0] if params[p0 + 1] > 0.5 else value < params[p0]
 
 
-@kernel
-def block_output(c, i, row, bus, xs, xo, disc, t, period):
+@inline_kernel
+def block_output(blocks, b, params, wires, bus, xs, xo, disc, t, period):
     """The output of one block. xs[xo:] holds its states (the member's state vector for a
     continuous controller, its discrete states for a discrete one: period > 0)."""
-    kind = int(row[B_KIND])
-    p = c.params[i, int(row[B_PARAM]) :]
-    d0 = int(row[B_DISC])
+    kind = int(blocks[b, B_KIND])
+    p0 = int(blocks[b, B_PARAM])
+    d0 = int(blocks[b, B_DISC])
     if kind == INTEGRATOR:
-        return clip(xs[xo], p[1], p[2])
+        return clip(xs[xo], params[p0 + 1], params[p0 + 2])
     if kind == PID:
-        e = block_input(c, i, bus, row, 0)
-        return clip(_pid_unlimited(p, e, xs[xo], _filtered(p, xs, xo)), p[4], p[5])
+        e = block_input(blocks, b, wires, bus, 0)
+        return clip(
+            _pid_unlimited(params, p0, e, xs[xo], _filtered(params, p0, xs, xo)),
+            params[p0 + 4],
+            params[p0 + 5],
+        )
     if kind == LINEAR:
-        n, m = int(p[0]), int(p[1])
-        C, D = p[2 + n * n + n * m :], p[2 + n * n + n * m + n :]
+        n, m = int(params[p0]), int(params[p0 + 1])
+        C = p0 + 2 + n * n + n * m
+        D = C + n
         acc = 0.0
         for j in range(n):
-            acc += C[j] * xs[xo + j]
+            acc += params[C + j] * xs[xo + j]
         for k in range(m):
-            acc += D[k] * block_input(c, i, bus, row, k)
+            acc += params[D + k] * block_input(blocks, b, wires, bus, k)
         return acc
     if kind == RATE_LIMIT:
         if period > 0.0:
-            step = p[0] * period
-            return xs[xo] + clip(block_input(c, i, bus, row, 0) - xs[xo], -step, step)
+            step = params[p0] * period
+            return xs[xo] + clip(block_input(blocks, b, wires, bus, 0) - xs[xo], -step, step)
         return xs[xo]
     if kind == DELAY_SAMPLES:
-        return xs[xo + int(p[0]) - 1]
+        return xs[xo + int(params[p0]) - 1]
     if kind == SAMPLE_HOLD:
         if period > 0.0 and t >= disc[d0 + 1] - 1e-9 * period:
-            return block_input(c, i, bus, row, 0)  # a sample instant of the hold
+            return block_input(blocks, b, wires, bus, 0)  # a sample instant of the hold
         return disc[d0]
-    return static_output(c, i, row, bus, disc, kind, p)
+    return static_output(blocks, b, params, wires, bus, disc, kind, p0)
 
 
-@kernel
-def static_output(c, i, row, bus, disc, kind, p):
+@inline_kernel
+def static_output(blocks, b, params, wires, bus, disc, kind, p0):
     """The output of a block without states of its own (a latch or a noise sample aside)."""
     if kind == GAIN:
-        return p[0] * block_input(c, i, bus, row, 0)
+        return params[p0] * block_input(blocks, b, wires, bus, 0)
     if kind == SUM:
-        acc = p[0]
-        for k in range(int(row[B_N_WIRES])):
-            acc += block_input(c, i, bus, row, k)
+        acc = params[p0]
+        for k in range(int(blocks[b, B_N_WIRES])):
+            acc += block_input(blocks, b, wires, bus, k)
         return acc
     if kind == PRODUCT:
         acc = 1.0
-        for k in range(int(row[B_N_WIRES])):
-            acc *= block_input(c, i, bus, row, k)
+        for k in range(int(blocks[b, B_N_WIRES])):
+            acc *= block_input(blocks, b, wires, bus, k)
         return acc
     if kind == SATURATION:
-        return clip(block_input(c, i, bus, row, 0), p[0], p[1])
+        return clip(block_input(blocks, b, wires, bus, 0), params[p0], params[p0 + 1])
     if kind == DEAD_ZONE:
-        u = block_input(c, i, bus, row, 0)
-        return u - p[0] if u > p[0] else (u + p[0] if u < -p[0] else 0.0)
+        u = block_input(blocks, b, wires, bus, 0)
+        return u - params[p0] if u > params[p0] else (u + params[p0] if u < -params[p0] else 0.0)
     if kind == SWITCH:
-        latched = p[2] > 0.5 and disc[int(row[B_DISC])] > 0.5
-        on = condition_holds(p, block_input(c, i, bus, row, 0)) or latched
-        return block_input(c, i, bus, row, 1) if on else block_input(c, i, bus, row, 2)
+        latched = params[p0 + 2] > 0.5 and disc[int(blocks[b, B_DISC])] > 0.5
+        on = condition_holds(params, p0, block_input(blocks, b, wires, bus, 0)) or latched
+        return (
+            block_input(blocks, b, wires, bus, 1) if on else block_input(blocks, b, wires, bus, 2)
+        )
     if kind == LOOKUP:
-        second = block_input(c, i, bus, row, 1) if int(row[B_N_WIRES]) > 1 else 0.0
-        return table_value(p, block_input(c, i, bus, row, 0), second)
+        second = block_input(blocks, b, wires, bus, 1) if int(blocks[b, B_N_WIRES]) > 1 else 0.0
+        return table_value(params, p0, block_input(blocks, b, wires, bus, 0), second)
     if kind == SCHEDULE:
-        second = block_input(c, i, bus, row, 2) if int(row[B_N_WIRES]) > 2 else 0.0
-        gain = table_value(p, block_input(c, i, bus, row, 1), second)
-        return block_input(c, i, bus, row, 0) * gain
+        second = block_input(blocks, b, wires, bus, 2) if int(blocks[b, B_N_WIRES]) > 2 else 0.0
+        gain = table_value(params, p0, block_input(blocks, b, wires, bus, 1), second)
+        return block_input(blocks, b, wires, bus, 0) * gain
     if kind == QUANTIZER:
-        return p[0] * math.floor(block_input(c, i, bus, row, 0) / p[0] + 0.5)
+        return params[p0] * math.floor(block_input(blocks, b, wires, bus, 0) / params[p0] + 0.5)
     if kind == NOISE:
-        return block_input(c, i, bus, row, 0) + p[0] * disc[int(row[B_DISC])]
+        return block_input(blocks, b, wires, bus, 0) + params[p0] * disc[int(blocks[b, B_DISC])]
     if kind == POLYNOMIAL:
-        u = block_input(c, i, bus, row, 0)
-        n = int(p[0])
-        acc = p[n]
+        u = block_input(blocks, b, wires, bus, 0)
+        n = int(params[p0])
+        acc = params[p0 + n]
         for k in range(n - 1, 0, -1):
-            acc = acc * u + p[k]
+            acc = acc * u + params[p0 + k]
         return acc
     if kind == FUNCTION:
-        return unary(int(p[0]), block_input(c, i, bus, row, 0))
+        return unary(int(params[p0]), block_input(blocks, b, wires, bus, 0))
     return math.nan
 
 
-@kernel
+@inline_kernel
 def unary(code, u):
     """The function of blocks.FUNCTIONS[code] at u (NaN outside its domain)."""
     if code == 0:
@@ -240,87 +248,99 @@ def unary(code, u):
 
 
 @inline_kernel
-def _pid_unlimited(p, e, integral, filtered):
-    derivative = (e - filtered) / p[3] if p[3] > 0.0 else 0.0
-    return p[0] * e + integral + p[2] * derivative
+def _pid_unlimited(params, p0, e, integral, filtered):
+    derivative = (e - filtered) / params[p0 + 3] if params[p0 + 3] > 0.0 else 0.0
+    return params[p0] * e + integral + params[p0 + 2] * derivative
 
 
 @inline_kernel
-def _filtered(p, xs, xo):
+def _filtered(params, p0, xs, xo):
     """The PID's derivative-filter state (it has one only with a derivative: τ > 0)."""
-    return xs[xo + 1] if p[3] > 0.0 else 0.0
+    return xs[xo + 1] if params[p0 + 3] > 0.0 else 0.0
 
 
-@kernel
-def _pid_integral_rate(p, e, integral, filtered):
+@inline_kernel
+def _pid_integral_rate(params, p0, e, integral, filtered):
     """dI/dt of the PID with its anti-windup (I: the integral term, output units)."""
-    unlimited = _pid_unlimited(p, e, integral, filtered)
-    limited = clip(unlimited, p[4], p[5])
-    rate = p[1] * e
-    mode = int(p[6])
+    unlimited = _pid_unlimited(params, p0, e, integral, filtered)
+    limited = clip(unlimited, params[p0 + 4], params[p0 + 5])
+    rate = params[p0 + 1] * e
+    mode = int(params[p0 + 6])
     if mode == AW_CLAMPING and limited != unlimited and rate * (unlimited - limited) > 0.0:
         rate = 0.0
     elif mode == AW_BACK_CALCULATION:
-        rate += (limited - unlimited) / p[7]
+        rate += (limited - unlimited) / params[p0 + 7]
     return rate
 
 
-@kernel
-def block_derivative(c, i, row, bus, y, xo, ydot):
+@inline_kernel
+def block_derivative(blocks, b, params, wires, bus, y, xo, ydot):
     """The derivatives of a continuous block's states into ydot[xo:]."""
-    kind = int(row[B_KIND])
-    p = c.params[i, int(row[B_PARAM]) :]
+    kind = int(blocks[b, B_KIND])
+    p0 = int(blocks[b, B_PARAM])
     if kind == INTEGRATOR:
-        v = p[0] * block_input(c, i, bus, row, 0)
+        v = params[p0] * block_input(blocks, b, wires, bus, 0)
         x = y[xo]
-        ydot[xo] = 0.0 if (x >= p[2] and v > 0.0) or (x <= p[1] and v < 0.0) else v
+        ydot[xo] = (
+            0.0 if (x >= params[p0 + 2] and v > 0.0) or (x <= params[p0 + 1] and v < 0.0) else v
+        )
     elif kind == PID:
-        e = block_input(c, i, bus, row, 0)
-        ydot[xo] = _pid_integral_rate(p, e, y[xo], _filtered(p, y, xo))
-        if p[3] > 0.0:
-            ydot[xo + 1] = (e - y[xo + 1]) / p[3]
+        e = block_input(blocks, b, wires, bus, 0)
+        ydot[xo] = _pid_integral_rate(params, p0, e, y[xo], _filtered(params, p0, y, xo))
+        if params[p0 + 3] > 0.0:
+            ydot[xo + 1] = (e - y[xo + 1]) / params[p0 + 3]
     elif kind == LINEAR:
-        n, m = int(p[0]), int(p[1])
-        A, B = p[2:], p[2 + n * n :]
+        n, m = int(params[p0]), int(params[p0 + 1])
+        A = p0 + 2
+        B = A + n * n
         for r in range(n):
             acc = 0.0
             for j in range(n):
-                acc += A[r * n + j] * y[xo + j]
+                acc += params[A + r * n + j] * y[xo + j]
             for k in range(m):
-                acc += B[r * m + k] * block_input(c, i, bus, row, k)
+                acc += params[B + r * m + k] * block_input(blocks, b, wires, bus, k)
             ydot[xo + r] = acc
     elif kind == RATE_LIMIT:
-        ydot[xo] = clip((block_input(c, i, bus, row, 0) - y[xo]) / p[1], -p[0], p[0])
+        ydot[xo] = clip(
+            (block_input(blocks, b, wires, bus, 0) - y[xo]) / params[p0 + 1],
+            -params[p0],
+            params[p0],
+        )
 
 
-@kernel
-def discrete_update(c, i, row, bus, disc, xo, output, period):
+@inline_kernel
+def discrete_update(blocks, b, params, wires, bus, disc, xo, output, period):
     """A discrete controller's block states after the sample (x[k] -> x[k+1])."""
-    kind = int(row[B_KIND])
-    p = c.params[i, int(row[B_PARAM]) :]
+    kind = int(blocks[b, B_KIND])
+    p0 = int(blocks[b, B_PARAM])
     if kind == INTEGRATOR:
-        disc[xo] = clip(disc[xo] + period * p[0] * block_input(c, i, bus, row, 0), p[1], p[2])
+        disc[xo] = clip(
+            disc[xo] + period * params[p0] * block_input(blocks, b, wires, bus, 0),
+            params[p0 + 1],
+            params[p0 + 2],
+        )
     elif kind == PID:
-        e = block_input(c, i, bus, row, 0)
-        rate = _pid_integral_rate(p, e, disc[xo], _filtered(p, disc, xo))
-        if p[3] > 0.0:
-            disc[xo + 1] += (1.0 - math.exp(-period / p[3])) * (e - disc[xo + 1])
+        e = block_input(blocks, b, wires, bus, 0)
+        rate = _pid_integral_rate(params, p0, e, disc[xo], _filtered(params, p0, disc, xo))
+        if params[p0 + 3] > 0.0:
+            disc[xo + 1] += (1.0 - math.exp(-period / params[p0 + 3])) * (e - disc[xo + 1])
         disc[xo] += period * rate
     elif kind == LINEAR:
-        n, m = int(p[0]), int(p[1])
-        A, B = p[2:], p[2 + n * n :]
+        n, m = int(params[p0]), int(params[p0 + 1])
+        A = p0 + 2
+        B = A + n * n
         x = disc[xo : xo + n].copy()
         for r in range(n):
             acc = 0.0
             for j in range(n):
-                acc += A[r * n + j] * x[j]
+                acc += params[A + r * n + j] * x[j]
             for k in range(m):
-                acc += B[r * m + k] * block_input(c, i, bus, row, k)
+                acc += params[B + r * m + k] * block_input(blocks, b, wires, bus, k)
             disc[xo + r] = acc
     elif kind == RATE_LIMIT:
         disc[xo] = output
     elif kind == DELAY_SAMPLES:
-        n = int(p[0])
+        n = int(params[p0])
         for j in range(n - 1, 0, -1):
             disc[xo + j] = disc[xo + j - 1]
-        disc[xo] = block_input(c, i, bus, row, 0)
+        disc[xo] = block_input(blocks, b, wires, bus, 0)

@@ -50,6 +50,7 @@ from .layout import (
     B_DISC,
     B_KIND,
     B_N_STATES,
+    B_N_WIRES,
     B_OUT,
     B_PARAM,
     B_PHASE,
@@ -96,25 +97,21 @@ class ControlArrays(NamedTuple):
 
 
 @kernel
-def _boundary_samples(c, i, row, bus, disc, t):
+def _boundary_samples(blocks, b, params, wires, bus, disc, t):
     """Sample-holds, noise samples and latches due at t; returns 1 if one was taken."""
-    kind = int(row[B_KIND])
-    p = c.params[i, int(row[B_PARAM]) :]
-    d0 = int(row[B_DISC])
+    kind = int(blocks[b, B_KIND])
+    p0 = int(blocks[b, B_PARAM])
+    d0 = int(blocks[b, B_DISC])
     if kind == SAMPLE_HOLD and t >= disc[d0 + 1] - 1e-9:
-        disc[d0] = block_input(c, i, bus, row, 0)
-        disc[d0 + 1] += p[0]
+        disc[d0] = block_input(blocks, b, wires, bus, 0)
+        disc[d0 + 1] += params[p0]
         return 1
     if kind == NOISE and t >= disc[d0 + 1] - 1e-9:
-        disc[d0] = gaussian(p[2], round(t / p[1]))
-        disc[d0 + 1] += p[1]
+        disc[d0] = gaussian(params[p0 + 2], round(t / params[p0 + 1]))
+        disc[d0 + 1] += params[p0 + 1]
         return 1
-    if (
-        kind == SWITCH
-        and p[2] > 0.5
-        and disc[d0] < 0.5
-        and condition_holds(p, block_input(c, i, bus, row, 0))
-    ):
+    latch = kind == SWITCH and params[p0 + 2] > 0.5 and disc[d0] < 0.5
+    if latch and condition_holds(params, p0, block_input(blocks, b, wires, bus, 0)):
         disc[d0] = 1.0
         return 1
     return 0
@@ -126,7 +123,8 @@ def _references(t, c, i, bus):
     refs = bus[BUS_REFERENCES : BUS_REFERENCES + nr]
     for j in range(nr):
         refs[j] = c.ref_init[i, j]
-    pilot_inputs(t, c.ref_pieces[i], c.ref_time, c.ref_value, refs)
+    if c.ref_pieces.shape[1] > 0:
+        pilot_inputs(t, c.ref_pieces[i], c.ref_time, c.ref_value, refs)
 
 
 @kernel
@@ -138,24 +136,24 @@ def control_early(t, y, w, offset, c, i, bus, u):
     for j in range(6):
         bus[BUS_WIND + j] = w[j]
     disc = c.disc[i]
-    n_blocks = c.blocks.shape[1]
     if c.period > 0.0:  # the values held since the last sample
-        held = bus.shape[0] - BUS_REFERENCES
-        for j in range(held):
+        for j in range(bus.shape[0] - BUS_REFERENCES):
             bus[BUS_REFERENCES + j] = disc[D_HELD + j]
     else:
         _references(t, c, i, bus)
-        for b in range(n_blocks):
-            row = c.blocks[i, b]
-            if row[B_PHASE] == 0.0:
-                bus[int(row[B_OUT])] = block_output(c, i, row, bus, y, offset + int(row[B_STATE]),
-                                                    disc, t, 0.0)  # fmt: skip
-    for a in range(c.actuators.shape[1]):
-        act = c.actuators[i, a]
-        if int(act[A_TYPE]) == DIRECT:
-            u[int(act[A_INPUT])] += act[A_FACTOR] * bus[int(act[A_BUS])]
+        blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
+        for b in range(blocks.shape[0]):
+            if blocks[b, B_PHASE] == 0.0:
+                xo = offset + int(blocks[b, B_STATE])
+                bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, y, xo,
+                                                          disc, t, 0.0)  # fmt: skip
+    acts = c.actuators[i]
+    for a in range(acts.shape[0]):
+        if int(acts[a, A_TYPE]) == DIRECT:
+            u[int(acts[a, A_INPUT])] += acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
         else:
-            u[int(act[A_INPUT])] += clip(y[offset + int(act[A_STATE])], act[A_LOW], act[A_HIGH])
+            x = y[offset + int(acts[a, A_STATE])]
+            u[int(acts[a, A_INPUT])] += clip(x, acts[a, A_LOW], acts[a, A_HIGH])
 
 
 @kernel
@@ -167,34 +165,35 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
         bus[BUS_DERIVATIVES + j] = ydot[j]
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
-    disc = c.disc[i]
     if c.period == 0.0:
+        disc = c.disc[i]
+        blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
         t = bus[BUS_T]
-        for b in range(c.blocks.shape[1]):
-            row = c.blocks[i, b]
-            if row[B_PHASE] == 1.0:
-                bus[int(row[B_OUT])] = block_output(c, i, row, bus, y, offset + int(row[B_STATE]),
-                                                    disc, t, 0.0)  # fmt: skip
-        for b in range(c.blocks.shape[1]):
-            row = c.blocks[i, b]
-            if row[B_N_STATES] > 0:
-                block_derivative(c, i, row, bus, y, offset + int(row[B_STATE]), ydot)
-    for a in range(c.actuators.shape[1]):
-        act = c.actuators[i, a]
-        kind = int(act[A_TYPE])
+        for b in range(blocks.shape[0]):
+            if blocks[b, B_PHASE] == 1.0:
+                xo = offset + int(blocks[b, B_STATE])
+                bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, y, xo,
+                                                          disc, t, 0.0)  # fmt: skip
+        for b in range(blocks.shape[0]):
+            if blocks[b, B_N_STATES] > 0:
+                xo = offset + int(blocks[b, B_STATE])
+                block_derivative(blocks, b, params, wires, bus, y, xo, ydot)
+    acts = c.actuators[i]
+    for a in range(acts.shape[0]):
+        kind = int(acts[a, A_TYPE])
         if kind == DIRECT:
             continue
-        k = offset + int(act[A_STATE])
-        command = act[A_FACTOR] * bus[int(act[A_BUS])]
-        x, rate, low, high = y[k], act[A_RATE], act[A_LOW], act[A_HIGH]
+        k = offset + int(acts[a, A_STATE])
+        command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
+        x, rate = y[k], acts[a, A_RATE]
         if kind == SECOND_ORDER:
             v = y[k + 1]
-            w = act[A_OMEGA]
+            omega = acts[a, A_OMEGA]
             xdot = clip(v, -rate, rate)
-            ydot[k + 1] = w * w * (command - x) - 2.0 * act[A_ZETA] * w * v
+            ydot[k + 1] = omega * omega * (command - x) - 2.0 * acts[a, A_ZETA] * omega * v
         else:
-            xdot = clip((command - x) / act[A_TAU], -rate, rate)
-        if (x >= high and xdot > 0.0) or (x <= low and xdot < 0.0):
+            xdot = clip((command - x) / acts[a, A_TAU], -rate, rate)
+        if (x >= acts[a, A_HIGH] and xdot > 0.0) or (x <= acts[a, A_LOW] and xdot < 0.0):
             xdot = 0.0
         ydot[k] = xdot
 
@@ -203,34 +202,32 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
 def control_update(t, y, offset, c, i, bus):
     """At a step boundary, with the bus of the derivative at (t, y) (module docstring)."""
     disc = c.disc[i]
-    changed = 0
-    n_blocks = c.blocks.shape[1]
-    if c.period > 0.0:
-        if t < disc[D_NEXT_SAMPLE] - 1e-9:
-            return 0
-        disc[D_NEXT_SAMPLE] += c.period
-        for b in range(n_blocks):  # noise samples of this instant
-            row = c.blocks[i, b]
-            if int(row[B_KIND]) == NOISE:
-                _boundary_samples(c, i, row, bus, disc, t)
-        _references(t, c, i, bus)
+    blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
+    n_blocks = blocks.shape[0]
+    if c.period == 0.0:
+        changed = 0
         for b in range(n_blocks):
-            row = c.blocks[i, b]
-            xo = int(row[B_DISC])
-            bus[int(row[B_OUT])] = block_output(c, i, row, bus, disc, xo, disc, t, c.period)
-        for b in range(n_blocks):
-            row = c.blocks[i, b]
-            kind = int(row[B_KIND])
-            if kind != NOISE:
-                _boundary_samples(c, i, row, bus, disc, t)
-            discrete_update(c, i, row, bus, disc, int(row[B_DISC]), bus[int(row[B_OUT])],
-                             c.period)  # fmt: skip
-        for j in range(bus.shape[0] - BUS_REFERENCES):
-            disc[D_HELD + j] = bus[BUS_REFERENCES + j]
-        return 1
+            changed |= _boundary_samples(blocks, b, params, wires, bus, disc, t)
+        return changed
+    if t < disc[D_NEXT_SAMPLE] - 1e-9:
+        return 0
+    disc[D_NEXT_SAMPLE] += c.period
+    for b in range(n_blocks):  # noise samples of this instant
+        if int(blocks[b, B_KIND]) == NOISE:
+            _boundary_samples(blocks, b, params, wires, bus, disc, t)
+    _references(t, c, i, bus)
     for b in range(n_blocks):
-        changed |= _boundary_samples(c, i, c.blocks[i, b], bus, disc, t)
-    return changed
+        xo = int(blocks[b, B_DISC])
+        bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, disc, xo, disc,
+                                                  t, c.period)  # fmt: skip
+    for b in range(n_blocks):
+        if int(blocks[b, B_KIND]) != NOISE:
+            _boundary_samples(blocks, b, params, wires, bus, disc, t)
+        discrete_update(blocks, b, params, wires, bus, disc, int(blocks[b, B_DISC]),
+                        bus[int(blocks[b, B_OUT])], c.period)  # fmt: skip
+    for j in range(bus.shape[0] - BUS_REFERENCES):
+        disc[D_HELD + j] = bus[BUS_REFERENCES + j]
+    return 1
 
 
 @kernel
@@ -239,49 +236,53 @@ def control_start(y, offset, c, i, bus):
     the bus holds them (integrators and the PID's integral keep theirs), the actuators at
     their commands."""
     disc = c.disc[i]
+    blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
     discrete = c.period > 0.0
-    for b in range(c.blocks.shape[1]):
-        row = c.blocks[i, b]
-        kind = int(row[B_KIND])
-        xs = disc if discrete else y
-        xo = int(row[B_DISC]) if discrete else offset + int(row[B_STATE])
-        p = c.params[i, int(row[B_PARAM]) :]
+    xs = disc if discrete else y
+    for b in range(blocks.shape[0]):
+        kind = int(blocks[b, B_KIND])
+        xo = int(blocks[b, B_DISC]) if discrete else offset + int(blocks[b, B_STATE])
+        p0 = int(blocks[b, B_PARAM])
+        u = block_input(blocks, b, wires, bus, 0) if blocks[b, B_N_WIRES] > 0 else 0.0
         if kind == LINEAR:
-            _steady_linear(c, i, row, bus, xs, xo, p, discrete)
-        elif kind == PID and p[3] > 0.0:
-            xs[xo + 1] = block_input(c, i, bus, row, 0)
+            _steady_linear(blocks, b, params, wires, bus, xs, xo, discrete)
+        elif kind == PID and params[p0 + 3] > 0.0:
+            xs[xo + 1] = u
         elif kind == RATE_LIMIT:
-            xs[xo] = block_input(c, i, bus, row, 0)
+            xs[xo] = u
         elif kind == DELAY_SAMPLES:
-            for j in range(int(p[0])):
-                xs[xo + j] = block_input(c, i, bus, row, 0)
+            for j in range(int(params[p0])):
+                xs[xo + j] = u
         elif kind == SAMPLE_HOLD:
-            disc[int(row[B_DISC])] = block_input(c, i, bus, row, 0)
-        bus[int(row[B_OUT])] = block_output(c, i, row, bus, xs, xo, disc, bus[BUS_T], 0.0)
+            disc[int(blocks[b, B_DISC])] = u
+        bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, xs, xo, disc,
+                                                  bus[BUS_T], 0.0)  # fmt: skip
     if discrete:
         for j in range(bus.shape[0] - BUS_REFERENCES):
             disc[D_HELD + j] = bus[BUS_REFERENCES + j]
-    for a in range(c.actuators.shape[1]):
-        act = c.actuators[i, a]
-        if int(act[A_TYPE]) != DIRECT:
-            k = offset + int(act[A_STATE])
-            y[k] = clip(act[A_FACTOR] * bus[int(act[A_BUS])], act[A_LOW], act[A_HIGH])
-            if int(act[A_TYPE]) == SECOND_ORDER:
+    acts = c.actuators[i]
+    for a in range(acts.shape[0]):
+        if int(acts[a, A_TYPE]) != DIRECT:
+            k = offset + int(acts[a, A_STATE])
+            command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
+            y[k] = clip(command, acts[a, A_LOW], acts[a, A_HIGH])
+            if int(acts[a, A_TYPE]) == SECOND_ORDER:
                 y[k + 1] = 0.0
 
 
 @kernel
-def _steady_linear(c, i, row, bus, xs, xo, p, discrete):
+def _steady_linear(blocks, b, params, wires, bus, xs, xo, discrete):
     """x with A x + B u = 0 (continuous) or x = Ad x + Bd u (discrete), when it is unique."""
-    n, m = int(p[0]), int(p[1])
+    p0 = int(blocks[b, B_PARAM])
+    n, m = int(params[p0]), int(params[p0 + 1])
     if n == 0:
         return
-    A = p[2 : 2 + n * n].copy().reshape(n, n)
-    B = p[2 + n * n : 2 + n * n + n * m].copy().reshape(n, m)
+    A = params[p0 + 2 : p0 + 2 + n * n].copy().reshape(n, n)
+    B = params[p0 + 2 + n * n : p0 + 2 + n * n + n * m].copy().reshape(n, m)
     A = np.eye(n) - A if discrete else -A
     rhs = np.zeros(n)
     for k in range(m):
-        uk = block_input(c, i, bus, row, k)
+        uk = block_input(blocks, b, wires, bus, k)
         for r in range(n):
             rhs[r] += B[r, k] * uk
     if abs(np.linalg.det(A)) < 1e-12:
@@ -300,14 +301,15 @@ def control_signals(y, offset, c, i, bus, sig):
     for j in range(held):
         sig[k] = bus[BUS_REFERENCES + j]
         k += 1
-    for a in range(c.actuators.shape[1]):
-        act = c.actuators[i, a]
-        command = act[A_FACTOR] * bus[int(act[A_BUS])]
+    acts = c.actuators[i]
+    for a in range(acts.shape[0]):
+        command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
         sig[k] = command
-        if int(act[A_TYPE]) == DIRECT:
+        if int(acts[a, A_TYPE]) == DIRECT:
             sig[k + 1] = command
         else:
-            sig[k + 1] = clip(y[offset + int(act[A_STATE])], act[A_LOW], act[A_HIGH])
+            x = y[offset + int(acts[a, A_STATE])]
+            sig[k + 1] = clip(x, acts[a, A_LOW], acts[a, A_HIGH])
         k += 2
     for j in range(c.n_states):
         sig[k] = y[offset + j]

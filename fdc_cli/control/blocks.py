@@ -53,6 +53,22 @@ class _Block(Strict):
     feedthrough: ClassVar[bool] = True
 
 
+class _WithScalar(_Block):
+    """A block with one required value given in SI or in degrees (`SCALAR`: the SI field,
+    its degree twin and what the value is, for messages); `value_si` is it in SI."""
+
+    SCALAR: ClassVar[tuple[str, str, str]] = ("", "", "")
+
+    @model_validator(mode="after")
+    def _check_scalar(self):
+        scalar_si(self, *self.SCALAR)
+        return self
+
+    @property
+    def value_si(self) -> float:
+        return scalar_si(self, *self.SCALAR)
+
+
 class GainBlock(_Block):
     """y = gain · u."""
 
@@ -258,10 +274,11 @@ class SaturationBlock(_Block):
         return pair_si("limits", "limits_deg", "the saturation's limits", self)
 
 
-class RateLimitBlock(_Block):
+class RateLimitBlock(_WithScalar):
     """y follows u at most at the given rate (continuous: ẏ = clip((u - y)/T, ±rate))."""
 
     type: Literal["rate_limit"]
+    SCALAR: ClassVar[tuple[str, str, str]] = ("rate", "rate_deg_s", "the rate limit")
     input: SignalName
     rate: Positive | None = Field(None, description="the largest rate [units/s]")
     rate_deg_s: Positive | None = Field(None, description="the largest rate [deg/s]")
@@ -272,32 +289,15 @@ class RateLimitBlock(_Block):
     )
     feedthrough: ClassVar[bool] = False
 
-    @model_validator(mode="after")
-    def _check(self):
-        scalar_si(self, "rate", "rate_deg_s", "the rate limit")
-        return self
 
-    @property
-    def rate_si(self) -> float:
-        return scalar_si(self, "rate", "rate_deg_s", "the rate limit")
-
-
-class DeadZoneBlock(_Block):
+class DeadZoneBlock(_WithScalar):
     """y = 0 within ±width, u ∓ width outside."""
 
     type: Literal["dead_zone"]
+    SCALAR: ClassVar[tuple[str, str, str]] = ("width", "width_deg", "the dead zone")
     input: SignalName
     width: NonNegative | None = Field(None, description="half-width of the dead zone")
     width_deg: NonNegative | None = Field(None, description="half-width [deg]")
-
-    @model_validator(mode="after")
-    def _check(self):
-        scalar_si(self, "width", "width_deg", "the dead zone")
-        return self
-
-    @property
-    def width_si(self) -> float:
-        return scalar_si(self, "width", "width_deg", "the dead zone")
 
 
 class Condition(Strict):
@@ -390,41 +390,29 @@ class SampleHoldBlock(_Block):
     feedthrough: ClassVar[bool] = False
 
 
-class QuantizerBlock(_Block):
+class QuantizerBlock(_WithScalar):
     """y = resolution · round(u / resolution)."""
 
     type: Literal["quantizer"]
+    SCALAR: ClassVar[tuple[str, str, str]] = ("resolution", "resolution_deg", "the quantizer")
     input: SignalName
     resolution: Positive | None = Field(None, description="the quantum")
     resolution_deg: Positive | None = Field(None, description="the quantum [deg]")
 
-    @model_validator(mode="after")
-    def _check(self):
-        scalar_si(self, "resolution", "resolution_deg", "the quantizer")
-        return self
 
-    @property
-    def resolution_si(self) -> float:
-        return scalar_si(self, "resolution", "resolution_deg", "the quantizer")
-
-
-class NoiseBlock(_Block):
+class NoiseBlock(_WithScalar):
     """y = u + σ n: band-limited white noise n, a new sample every sample_time (held)."""
 
     type: Literal["noise"]
+    SCALAR: ClassVar[tuple[str, str, str]] = (
+        "standard_deviation",
+        "standard_deviation_deg",
+        "the noise",
+    )
     input: SignalName
     standard_deviation: NonNegative | None = Field(None, description="σ of the noise")
     standard_deviation_deg: NonNegative | None = Field(None, description="σ [deg]")
     sample_time: Positive | None = Field(None, description="[s] (default: the step)")
-
-    @model_validator(mode="after")
-    def _check(self):
-        scalar_si(self, "standard_deviation", "standard_deviation_deg", "the noise")
-        return self
-
-    @property
-    def sigma(self) -> float:
-        return scalar_si(self, "standard_deviation", "standard_deviation_deg", "the noise")
 
 
 BLOCK_MODELS = (

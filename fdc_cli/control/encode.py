@@ -238,9 +238,9 @@ def _parameters(block, builder) -> tuple[list[float], list[tuple[str, float]], l
     if kind == "saturation":
         return list(block.bounds), [], []
     if kind == "rate_limit":
-        return [block.rate_si, block.time_constant or builder.step], [("x", 0.0)], []
+        return [block.value_si, block.time_constant or builder.step], [("x", 0.0)], []
     if kind == "dead_zone":
-        return [block.width_si], [], []
+        return [block.value_si], [], []
     if kind == "switch":
         threshold, above = block.condition.threshold
         return [threshold, float(above), float(block.latch)], [], [("latched", 0.0)]
@@ -249,10 +249,10 @@ def _parameters(block, builder) -> tuple[list[float], list[tuple[str, float]], l
     if kind == "sample_hold":
         return [block.period], [], [("held", 0.0), ("next", 0.0)]
     if kind == "quantizer":
-        return [block.resolution_si], [], []
+        return [block.value_si], [], []
     if kind == "noise":
         stream = float(zlib.crc32(f"{builder.seed}:{builder.current}".encode()))
-        return [block.sigma, block.sample_time or builder.step, stream], [], [("sample", 0.0),
+        return [block.value_si, block.sample_time or builder.step, stream], [], [("sample", 0.0),
                                                                      ("next", 0.0)]  # fmt: skip
     if kind == "transport_delay" and builder.discrete:
         samples = max(1, round(block.delay / builder.period))

@@ -258,20 +258,26 @@ class Scenario(Strict):
             self._check_control()
         return self
 
-    def _check_control(self) -> None:
-        section = self.control
+    def _fixed_step_only(self, section: str, why: str) -> None:
         if self.integrator.method in ADAPTIVE:
             raise ValueError(
-                f"control: needs a fixed-step integrator ({', '.join(FIXED_STEP)}); sampled "
-                f"blocks run at the step boundaries (got {self.integrator.method})"
+                f"{section}: needs a fixed-step integrator ({', '.join(FIXED_STEP)}); {why} "
+                f"(got {self.integrator.method})"
             )
+
+    def _whole_samples(self, field: str, rate_hz: float) -> None:
+        sample = 1.0 / rate_hz
+        if not _whole_multiple(sample, self.time.step):
+            raise ValueError(
+                f"{field}: the sample time 1/{rate_hz:g} Hz = {sample:g} s must be a whole "
+                f"multiple of the step {self.time.step:g} s"
+            )
+
+    def _check_control(self) -> None:
+        section = self.control
+        self._fixed_step_only("control", "sampled blocks run at the step boundaries")
         if section.sample_rate_hz is not None:
-            sample = 1.0 / section.sample_rate_hz
-            if not _whole_multiple(sample, self.time.step):
-                raise ValueError(
-                    f"control.sample_rate_hz: the sample time 1/{section.sample_rate_hz:g} Hz = "
-                    f"{sample:g} s must be a whole multiple of the step {self.time.step:g} s"
-                )
+            self._whole_samples("control.sample_rate_hz", section.sample_rate_hz)
         if self.autopilot is not None:
             both = sorted(set(section.outputs) & {"deltae", "deltaa", "deltar"})
             if both:
@@ -290,20 +296,11 @@ class Scenario(Strict):
 
     def _check_autopilot(self) -> None:
         section = self.autopilot
-        if self.integrator.method in ADAPTIVE:
-            raise ValueError(
-                f"autopilot: needs a fixed-step integrator ({', '.join(FIXED_STEP)}); the "
-                f"autopilot's discrete logic runs once per step (got {self.integrator.method})"
-            )
+        self._fixed_step_only("autopilot", "the autopilot's discrete logic runs once per step")
         kinds = {name: aid.type for name, aid in self.navaids.root.items()}
         try:
             check_navaids(section, kinds)
         except ValueError as exc:
             raise ValueError(f"autopilot: {exc}") from None
         if section.fcc.type == "discrete":
-            sample = 1.0 / section.fcc.sample_rate
-            if not _whole_multiple(sample, self.time.step):
-                raise ValueError(
-                    f"autopilot.fcc: the sample time 1/{section.fcc.sample_rate:g} Hz = "
-                    f"{sample:g} s must be a whole multiple of the step {self.time.step:g} s"
-                )
+            self._whole_samples("autopilot.fcc", section.fcc.sample_rate)

@@ -64,7 +64,7 @@ def _show(figures) -> bool:
     "--preset",
     metavar="NAME",
     help="fdc (default: FDC's four figures), longitudinal, lateral, controls, airdata, wind, "
-    "navigation",
+    "navigation, autopilot, approach, control (your control laws)",
 )
 @click.option(
     "-o",

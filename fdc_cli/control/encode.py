@@ -21,7 +21,7 @@ from ..model.signals import BY_NAME, INPUT_NAMES
 from ..simulation.pilot_inputs import N_COLUMNS, encode_pieces
 from . import layout as lay
 from .blocks import FUNCTIONS
-from .graph import evaluation_order, late_chain, wired
+from .graph import evaluation_order, late_blocks, wired
 from .linear import LINEAR_TYPES, discretised, realisation
 from .signals import AIRCRAFT_SIGNALS, BUS_REFERENCES, bus_layout, split_sign
 
@@ -145,6 +145,7 @@ class _Builder:
     def __init__(self, section, bus, discrete, period, seed, step):
         self.section, self.bus, self.discrete, self.period = section, bus, discrete, period
         self.seed, self.step = seed, step
+        self.late = set() if discrete else late_blocks(section)
         self.rows: list[list[float]] = []
         self.wires: list[tuple[float, float]] = []
         self.params: list[float] = []
@@ -162,7 +163,7 @@ class _Builder:
         kind = _KIND_OF.get(block.type, block.type)
         row = np.zeros(lay.BLOCK_ROW.size)
         row[lay.B_OUT] = self.bus[name]
-        row[lay.B_PHASE] = 0.0 if self.discrete or late_chain(self.section, name) is None else 1.0
+        row[lay.B_PHASE] = 1.0 if name in self.late else 0.0
         row[lay.B_WIRE], row[lay.B_N_WIRES] = len(self.wires), len(wired(block))
         for _, signal in wired(block):
             base, sign = split_sign(signal)

@@ -93,6 +93,19 @@ def evaluation_order(section) -> list[str]:
     return order
 
 
+def late_blocks(section) -> set[str]:
+    """The blocks a continuous controller computes after the aircraft model: those that
+    depend directly on an input-dependent aircraft signal, or on such a block."""
+    discrete = section.sample_rate_hz is not None
+    late: set[str] = set()
+    for name in evaluation_order(section):  # direct inputs come first
+        for signal in direct_inputs(section, name, discrete):
+            if signal in late or (signal in AIRCRAFT_SIGNALS and AIRCRAFT_SIGNALS[signal][2]):
+                late.add(name)
+                break
+    return late
+
+
 def late_chain(section, name: str) -> list[str] | None:
     """For a continuous controller: the chain from `name` (a block or reference) to an
     input-dependent aircraft signal it depends on directly, or None."""

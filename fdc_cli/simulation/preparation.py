@@ -106,6 +106,7 @@ def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
     seeds = member_seeds(scenario.seed, len(scenarios))
     trims: dict[str, tuple] = {}
     encoded: dict[str, object] = {}
+    controls: dict[tuple, object] = {}
     members = []
     for member_scenario, seed in zip(scenarios, seeds):
         key = member_scenario.initial.model_dump_json()
@@ -135,7 +136,7 @@ def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
         if member_scenario.autopilot is not None:
             prepare_autopilot(member, resources.aircraft)
         if member_scenario.control is not None:
-            prepare_control(member, resources.aircraft)
+            prepare_control(member, resources.aircraft, controls)
         members.append(member)
     _check_shared_structure(members)
     return members
@@ -177,13 +178,24 @@ def initial_signals(aircraft, x0: np.ndarray, u0: np.ndarray) -> dict[str, float
     return {name: float(v) for name, v in values.items()}
 
 
-def prepare_control(member: Member, aircraft) -> None:
-    """Encode the member's control section about its initial condition."""
+def prepare_control(member: Member, aircraft, cache: dict | None = None) -> None:
+    """Encode the member's control section about its initial condition. Members with the
+    same section and initial condition share one encoding (`cache`); the seed enters only
+    through the noise blocks, so it is part of the key only for sections that have one."""
     from ..control.encode import encode_control
 
     scenario = member.scenario
+    section = scenario.control
+    noisy = any(block.type == "noise" for block in section.blocks.values())
+    key = (section.model_dump_json(), scenario.time.step, member.x0.tobytes(),
+           member.u0.tobytes(), member.seed if noisy else None)  # fmt: skip
+    if cache is not None and key in cache:
+        member.control = cache[key]
+        return
     signals = initial_signals(aircraft, member.x0, member.u0)
-    member.control = encode_control(scenario.control, signals, scenario.time.step, member.seed)
+    member.control = encode_control(section, signals, scenario.time.step, member.seed)
+    if cache is not None:
+        cache[key] = member.control
 
 
 def prepare_autopilot(member: Member, aircraft) -> None:

@@ -19,20 +19,34 @@ KEEP_CACHES = 3  # compiled-kernel caches of other source versions kept on disk
 USED = "last-used"  # stamp file touched whenever a cache directory is used
 
 
+#: the subpackages whose modules are compiled or feed compiled code (constants, layouts);
+#: with the package's top-level modules, the sources the kernel cache is keyed on. Editing
+#: the file formats, the CLI or the batch tools recompiles nothing. A test checks that every
+#: kernel module's imports stay inside (tests/model/test_kernel_cache.py).
+KERNEL_PACKAGES = ("model", "autopilot", "control", "navigation", "simulation")
+
+
+def kernel_sources() -> list[Path]:
+    """The package's top-level modules and those of KERNEL_PACKAGES, sorted."""
+    package = Path(__file__).resolve().parents[1]
+    paths = list(package.glob("*.py"))
+    for name in KERNEL_PACKAGES:
+        paths.extend((package / name).rglob("*.py"))
+    return sorted(p for p in paths if not p.name.startswith("."))  # no editor lock files
+
+
 def source_digest() -> str:
-    """A digest of the package's source files (path, size, modification time).
+    """A digest of the kernel sources (kernel_sources: path, size, modification time).
 
     numba invalidates a cached kernel only when its own file changes, not when a kernel it
     calls or a constant it reads in another module does; a stale kernel then runs silently
-    (or crashes on a changed array layout). Keying the cache directory on all sources makes
-    any edit of the package recompile everything once. Hidden files (editor lock files) and
-    files that vanish while being listed are skipped.
+    (or crashes on a changed array layout). Keying the cache directory on all the sources
+    compiled code can depend on makes any edit of them recompile everything once. Files that
+    vanish while being listed are skipped.
     """
     package = Path(__file__).resolve().parents[1]
     digest = hashlib.sha1()
-    for path in sorted(package.rglob("*.py")):
-        if path.name.startswith("."):
-            continue
+    for path in kernel_sources():
         try:
             stat = path.stat()
         except OSError:

@@ -45,3 +45,49 @@ def test_prune_keeps_recent_and_in_use_caches(tmp_path):
     left = sorted(d.name for d in tmp_path.iterdir())
     # the three most recently used others survive, and the current one
     assert left == ["current", "old4", "old5", "recent"]
+
+
+def _in_package_imports(module: str, path: Path) -> set[str]:
+    """The fdc_cli modules and packages `path` (module `module`) imports."""
+    import ast
+
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                parts = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join(parts + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            if base.startswith("fdc_cli"):
+                found.add(base)
+                found.update(f"{base}.{alias.name}" for alias in node.names)
+        elif isinstance(node, ast.Import):
+            found.update(a.name for a in node.names if a.name.startswith("fdc_cli"))
+    return found
+
+
+def test_the_cache_key_covers_everything_compiled_code_imports():
+    """A kernel module importing a module outside kernel_sources() would let a stale cached
+    kernel run after that module changed: every in-package import, transitively, of every
+    module that compiles kernels must be among the digested sources."""
+    package = Path(_jit.__file__).resolve().parents[1]
+    modules = {}
+    for path in package.rglob("*.py"):
+        parts = path.relative_to(package.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        modules[name] = path
+    kernels = [m for m, p in modules.items() if "_jit import" in p.read_text()]
+    assert "fdc_cli.simulation.kernel" in kernels and "fdc_cli.control.kernels" in kernels
+    seen, todo = set(), list(kernels)
+    while todo:
+        name = todo.pop()
+        if name in seen or name not in modules:
+            continue
+        seen.add(name)
+        todo.extend(_in_package_imports(name, modules[name]))
+    digested = set(_jit.kernel_sources())
+    outside = sorted(m for m in seen if modules[m] not in digested)
+    assert not outside, f"add their package to _jit.KERNEL_PACKAGES: {outside}"
+    assert modules["fdc_cli.formats.documents"] not in digested  # formats do not recompile

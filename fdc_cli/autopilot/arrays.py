@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..navigation.layout import N_PARAMS
+from ..navigation.signals import stack_navaids
 from .encode import EncodedAutopilot
 
 
@@ -42,12 +42,5 @@ def stack_autopilots(
     for i, e in enumerate(encoded):
         prm[i, : len(e.params)] = e.params
     disc = np.array([e.discrete for e in encoded])
-    nav_prm = np.array([aids.params for aids in navaids]).reshape(n, -1, N_PARAMS)
-    samples = max(t.values.shape[1] for t in noise_tables)
-    channels = noise_tables[0].values.shape[0]
-    nav_noise = np.zeros((n, channels, samples))
-    for i, t in enumerate(noise_tables):
-        nav_noise[i, :, : t.values.shape[1]] = t.values
-    nav_dt = np.array([t.dt for t in noise_tables]).reshape(n, channels)
-    nav_count = np.array([t.count for t in noise_tables], dtype=np.int64).reshape(n, channels)
+    nav_prm, nav_noise, nav_dt, nav_count = stack_navaids(navaids, noise_tables)
     return AutopilotArrays(prm, disc, nav_prm, nav_noise, nav_dt, nav_count)

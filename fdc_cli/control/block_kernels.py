@@ -1,9 +1,17 @@
-"""The compiled evaluation of one control block: its output, the derivatives of its continuous
-states, and the update of its discrete states at a sample (rows and parameters: layout.py).
+"""The compiled evaluation of the control blocks: their outputs, the derivatives of their
+continuous states, and the update of their discrete states at a sample (rows and parameters:
+layout.py).
 
-`c` is a kernels.ControlArrays (member i), `row` the block's row, `bus` the signal bus;
-`xs[xo:]` holds the block's states (the member's state vector for a continuous controller,
-the discrete states for a discrete one).
+The arrays are the ensemble's (kernels.ControlArrays, member i first): `blocks[i, b]` is
+block b's row, `params[i]` the parameter vector, `wires[i]` the wire table, `disc[i]` the
+discrete states; `bus` is the signal bus. `xs[xo:]` holds a block's states (the member's
+state vector for a continuous controller, its discrete states for a discrete one).
+
+Written for speed: one loop over the blocks per kernel with the kind dispatch in its body,
+helpers that take scalars or named tuples, arrays indexed in place (`params[i, k]`) and not
+bound to names. numba counts references to arrays: an array passed to a compiled function,
+or held in a name whose last use differs between branches, costs atomic reference counting
+on every call (some 40 ns a block with the first design; now a few ns).
 """
 
 from __future__ import annotations
@@ -18,8 +26,12 @@ from .layout import (
     AW_CLAMPING,
     B_DISC,
     B_KIND,
+    B_N_STATES,
     B_N_WIRES,
+    B_OUT,
     B_PARAM,
+    B_PHASE,
+    B_STATE,
     B_WIRE,
     DEAD_ZONE,
     DELAY_SAMPLES,
@@ -50,47 +62,51 @@ def clip(x, low, high):
 
 
 @inline_kernel
-def block_input(blocks, b, wires, bus, k):
-    """Value of input k of block b (factor times the bus value)."""
-    w = int(blocks[b, B_WIRE]) + k
-    return wires[w, W_FACTOR] * bus[int(wires[w, W_BUS])]
+def wire_value(wires, i, w, bus):
+    """Value of wire row w of member i: its factor times the bus value."""
+    return wires[i, w, W_FACTOR] * bus[int(wires[i, w, W_BUS])]
 
 
 @inline_kernel
-def _interval(values, start, n, x):
-    """(index j, fraction f) with values[start + j] <= x <= values[start + j + 1] among the n
-    breakpoints from `start`, clamped to the ends."""
-    if x <= values[start]:
-        return 0, 0.0
-    if x >= values[start + n - 1]:
-        return n - 2, 1.0
+def block_input(blocks, wires, i, b, bus, k):
+    """Value of input k of member i's block b."""
+    return wire_value(wires, i, int(blocks[i, b, B_WIRE]) + k, bus)
+
+
+@kernel
+def _interval(params, i, start, n, x):
+    """(index j, fraction f) with p[start + j] <= x <= p[start + j + 1] among the n (≥ 2)
+    breakpoints p = params[i] from `start`, x clamped to the ends."""
+    x = clip(x, params[i, start], params[i, start + n - 1])
     lo, hi = 0, n - 1
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        if values[start + mid] <= x:
+        if params[i, start + mid] <= x:
             lo = mid
         else:
             hi = mid
-    x0 = values[start + lo]
-    return lo, (x - x0) / (values[start + lo + 1] - x0)
+    x0 = params[i, start + lo]
+    return lo, (x - x0) / (params[i, start + lo + 1] - x0)
 
 
-@inline_kernel
-def table_value(params, p0, x1, x2):
+@kernel
+def table_value(params, i, p0, x1, x2):
     """Linear (1-D) or bilinear (2-D) interpolation in a table [dims, n1, n2, bp1, bp2,
-    values] from params[p0]; the end values outside."""
-    dims, n1, n2 = int(params[p0]), int(params[p0 + 1]), int(params[p0 + 2])
-    j, f = _interval(params, p0 + 3, n1, x1)
-    if dims == 1:
-        v = p0 + 3 + n1
-        return params[v + j] + f * (params[v + j + 1] - params[v + j])
-    k, g = _interval(params, p0 + 3 + n1, n2, x2)
-    v = p0 + 3 + n1 + n2
+    values] from params[i, p0]; the end values outside. A 1-D table is the 2-D formula
+    with one column (n2 = 1)."""
+    dims, n1 = int(params[i, p0]), int(params[i, p0 + 1])
+    n2 = int(params[i, p0 + 2]) if dims == 2 else 1
+    j, f = _interval(params, i, p0 + 3, n1, x1)
+    k, g = 0, 0.0
+    if dims == 2:
+        k, g = _interval(params, i, p0 + 3 + n1, n2, x2)
+    v = p0 + 3 + n1 + (dims - 1) * n2
     lo = v + j * n2 + k
     hi = v + (j + 1) * n2 + k
-    a = params[lo] + g * (params[lo + 1] - params[lo])
-    c = params[hi] + g * (params[hi + 1] - params[hi])
-    return a + f * (c - a)
+    right = min(1, n2 - 1)  # the next column (none in a 1-D table)
+    a = params[i, lo] + g * (params[i, lo + right] - params[i, lo])
+    b = params[i, hi] + g * (params[i, hi + right] - params[i, hi])
+    return a + f * (b - a)
 
 
 @kernel
@@ -114,97 +130,8 @@ def _mix(z):
 
 
 @inline_kernel
-def condition_holds(params, p0, value):
-    return value > params[p0] if params[p0 + 1] > 0.5 else value < params[p0]
-
-
-@inline_kernel
-def block_output(blocks, b, params, wires, bus, xs, xo, disc, t, period):
-    """The output of one block. xs[xo:] holds its states (the member's state vector for a
-    continuous controller, its discrete states for a discrete one: period > 0)."""
-    kind = int(blocks[b, B_KIND])
-    p0 = int(blocks[b, B_PARAM])
-    d0 = int(blocks[b, B_DISC])
-    if kind == INTEGRATOR:
-        return clip(xs[xo], params[p0 + 1], params[p0 + 2])
-    if kind == PID:
-        e = block_input(blocks, b, wires, bus, 0)
-        return clip(
-            _pid_unlimited(params, p0, e, xs[xo], _filtered(params, p0, xs, xo)),
-            params[p0 + 4],
-            params[p0 + 5],
-        )
-    if kind == LINEAR:
-        n, m = int(params[p0]), int(params[p0 + 1])
-        C = p0 + 2 + n * n + n * m
-        D = C + n
-        acc = 0.0
-        for j in range(n):
-            acc += params[C + j] * xs[xo + j]
-        for k in range(m):
-            acc += params[D + k] * block_input(blocks, b, wires, bus, k)
-        return acc
-    if kind == RATE_LIMIT:
-        if period > 0.0:
-            step = params[p0] * period
-            return xs[xo] + clip(block_input(blocks, b, wires, bus, 0) - xs[xo], -step, step)
-        return xs[xo]
-    if kind == DELAY_SAMPLES:
-        return xs[xo + int(params[p0]) - 1]
-    if kind == SAMPLE_HOLD:
-        if period > 0.0 and t >= disc[d0 + 1] - 1e-9 * period:
-            return block_input(blocks, b, wires, bus, 0)  # a sample instant of the hold
-        return disc[d0]
-    return static_output(blocks, b, params, wires, bus, disc, kind, p0)
-
-
-@inline_kernel
-def static_output(blocks, b, params, wires, bus, disc, kind, p0):
-    """The output of a block without states of its own (a latch or a noise sample aside)."""
-    if kind == GAIN:
-        return params[p0] * block_input(blocks, b, wires, bus, 0)
-    if kind == SUM:
-        acc = params[p0]
-        for k in range(int(blocks[b, B_N_WIRES])):
-            acc += block_input(blocks, b, wires, bus, k)
-        return acc
-    if kind == PRODUCT:
-        acc = 1.0
-        for k in range(int(blocks[b, B_N_WIRES])):
-            acc *= block_input(blocks, b, wires, bus, k)
-        return acc
-    if kind == SATURATION:
-        return clip(block_input(blocks, b, wires, bus, 0), params[p0], params[p0 + 1])
-    if kind == DEAD_ZONE:
-        u = block_input(blocks, b, wires, bus, 0)
-        return u - params[p0] if u > params[p0] else (u + params[p0] if u < -params[p0] else 0.0)
-    if kind == SWITCH:
-        latched = params[p0 + 2] > 0.5 and disc[int(blocks[b, B_DISC])] > 0.5
-        on = condition_holds(params, p0, block_input(blocks, b, wires, bus, 0)) or latched
-        return (
-            block_input(blocks, b, wires, bus, 1) if on else block_input(blocks, b, wires, bus, 2)
-        )
-    if kind == LOOKUP:
-        second = block_input(blocks, b, wires, bus, 1) if int(blocks[b, B_N_WIRES]) > 1 else 0.0
-        return table_value(params, p0, block_input(blocks, b, wires, bus, 0), second)
-    if kind == SCHEDULE:
-        second = block_input(blocks, b, wires, bus, 2) if int(blocks[b, B_N_WIRES]) > 2 else 0.0
-        gain = table_value(params, p0, block_input(blocks, b, wires, bus, 1), second)
-        return block_input(blocks, b, wires, bus, 0) * gain
-    if kind == QUANTIZER:
-        return params[p0] * math.floor(block_input(blocks, b, wires, bus, 0) / params[p0] + 0.5)
-    if kind == NOISE:
-        return block_input(blocks, b, wires, bus, 0) + params[p0] * disc[int(blocks[b, B_DISC])]
-    if kind == POLYNOMIAL:
-        u = block_input(blocks, b, wires, bus, 0)
-        n = int(params[p0])
-        acc = params[p0 + n]
-        for k in range(n - 1, 0, -1):
-            acc = acc * u + params[p0 + k]
-        return acc
-    if kind == FUNCTION:
-        return unary(int(params[p0]), block_input(blocks, b, wires, bus, 0))
-    return math.nan
+def condition_holds(threshold, above, value):
+    return value > threshold if above > 0.5 else value < threshold
 
 
 @inline_kernel
@@ -248,99 +175,218 @@ def unary(code, u):
 
 
 @inline_kernel
-def _pid_unlimited(params, p0, e, integral, filtered):
-    derivative = (e - filtered) / params[p0 + 3] if params[p0 + 3] > 0.0 else 0.0
-    return params[p0] * e + integral + params[p0 + 2] * derivative
+def one_input_output(kind, u, a, b):
+    """The output of a block of one input u and parameters a, b (gain, saturation, dead
+    zone, quantizer, function)."""
+    if kind == GAIN:
+        return a * u
+    if kind == SATURATION:
+        return clip(u, a, b)
+    if kind == DEAD_ZONE:
+        return u - a if u > a else (u + a if u < -a else 0.0)
+    if kind == QUANTIZER:
+        return a * math.floor(u / a + 0.5)
+    return unary(int(a), u)
 
 
 @inline_kernel
-def _filtered(params, p0, xs, xo):
-    """The PID's derivative-filter state (it has one only with a derivative: τ > 0)."""
-    return xs[xo + 1] if params[p0 + 3] > 0.0 else 0.0
+def pid_unlimited(kp, kd, tau, e, integral, filtered):
+    """The PID's output before its limits (derivative (e - filtered)/tau when τ > 0)."""
+    derivative = (e - filtered) / tau if tau > 0.0 else 0.0
+    return kp * e + integral + kd * derivative
 
 
 @inline_kernel
-def _pid_integral_rate(params, p0, e, integral, filtered):
+def pid_integral_rate(kp, ki, kd, tau, low, high, mode, tracking, e, integral, filtered):
     """dI/dt of the PID with its anti-windup (I: the integral term, output units)."""
-    unlimited = _pid_unlimited(params, p0, e, integral, filtered)
-    limited = clip(unlimited, params[p0 + 4], params[p0 + 5])
-    rate = params[p0 + 1] * e
-    mode = int(params[p0 + 6])
+    unlimited = pid_unlimited(kp, kd, tau, e, integral, filtered)
+    limited = clip(unlimited, low, high)
+    rate = ki * e
     if mode == AW_CLAMPING and limited != unlimited and rate * (unlimited - limited) > 0.0:
         rate = 0.0
     elif mode == AW_BACK_CALCULATION:
-        rate += (limited - unlimited) / params[p0 + 7]
+        rate += (limited - unlimited) / tracking
     return rate
 
 
-@inline_kernel
-def block_derivative(blocks, b, params, wires, bus, y, xo, ydot):
-    """The derivatives of a continuous block's states into ydot[xo:]."""
-    kind = int(blocks[b, B_KIND])
-    p0 = int(blocks[b, B_PARAM])
-    if kind == INTEGRATOR:
-        v = params[p0] * block_input(blocks, b, wires, bus, 0)
+@kernel
+def _combined(blocks, wires, i, b, bus, kind, bias):
+    """The sum (plus the bias) or the product of all inputs of a block."""
+    acc = bias if kind == SUM else 1.0
+    w0 = int(blocks[i, b, B_WIRE])
+    for k in range(int(blocks[i, b, B_N_WIRES])):
+        u = wire_value(wires, i, w0 + k, bus)
+        acc = acc + u if kind == SUM else acc * u
+    return acc
+
+
+@kernel
+def _linear_output(blocks, params, wires, i, b, bus, xs, xo):
+    """y = C x + D u of a linear block (params: n, m, A, B, C, D) with states xs[xo:]."""
+    p0 = int(blocks[i, b, B_PARAM])
+    n, m = int(params[i, p0]), int(params[i, p0 + 1])
+    C = p0 + 2 + n * n + n * m
+    D = C + n
+    w0 = int(blocks[i, b, B_WIRE])
+    acc = 0.0
+    for j in range(n):
+        acc += params[i, C + j] * xs[xo + j]
+    for k in range(m):
+        acc += params[i, D + k] * wire_value(wires, i, w0 + k, bus)
+    return acc
+
+
+@kernel
+def _linear_state_update(blocks, params, wires, i, b, bus, xs, xo, out, oo):
+    """out[oo:] = A x + B u of a linear block with states xs[xo:] (their derivatives, or
+    their next discrete values)."""
+    p0 = int(blocks[i, b, B_PARAM])
+    n, m = int(params[i, p0]), int(params[i, p0 + 1])
+    A = p0 + 2
+    B = A + n * n
+    w0 = int(blocks[i, b, B_WIRE])
+    for r in range(n):
+        acc = 0.0
+        for j in range(n):
+            acc += params[i, A + r * n + j] * xs[xo + j]
+        for k in range(m):
+            acc += params[i, B + r * m + k] * wire_value(wires, i, w0 + k, bus)
+        out[oo + r] = acc
+
+
+@kernel
+def _polynomial(params, i, p0, u):
+    """c0 + c1 u + … (params: n, c0 … c(n-1)), by Horner's rule."""
+    n = int(params[i, p0])
+    acc = params[i, p0 + n]
+    for k in range(n - 1, 0, -1):
+        acc = acc * u + params[i, p0 + k]
+    return acc
+
+
+@kernel
+def block_outputs(blocks, params, wires, disc, i, bus, xs, offset, discrete, first, last,
+                  phase, t, period):  # fmt: skip
+    """The outputs of member i's blocks first … last-1 into the bus: those of `phase` (0:
+    before the aircraft model, 1: after it, -1: all). Continuous: xs is the state vector,
+    the blocks' states from `offset`; discrete: xs is disc[i]. `period` > 0 at the sample
+    instants of a discrete controller (sampled rate limits and holds act then)."""
+    for b in range(first, last):
+        if phase >= 0 and blocks[i, b, B_PHASE] != phase:
+            continue
+        kind = int(blocks[i, b, B_KIND])
+        p0, d0 = int(blocks[i, b, B_PARAM]), int(blocks[i, b, B_DISC])
+        xo = d0 if discrete else offset + int(blocks[i, b, B_STATE])
+        n_wires = int(blocks[i, b, B_N_WIRES])
+        w0 = int(blocks[i, b, B_WIRE])
+        u = wire_value(wires, i, w0, bus) if n_wires > 0 else 0.0
+        a, a1 = params[i, p0], params[i, p0 + 1]  # (the vector is padded: kernels.PAD)
+        if kind in (GAIN, SATURATION, DEAD_ZONE, QUANTIZER, FUNCTION):
+            v = one_input_output(kind, u, a, a1)
+        elif kind in (SUM, PRODUCT):
+            v = _combined(blocks, wires, i, b, bus, kind, a)
+        elif kind == INTEGRATOR:
+            v = clip(xs[xo], a1, params[i, p0 + 2])
+        elif kind == PID:
+            tau = params[i, p0 + 3]
+            filtered = xs[xo + 1] if tau > 0.0 else 0.0
+            v = clip(pid_unlimited(a, params[i, p0 + 2], tau, u, xs[xo], filtered),
+                     params[i, p0 + 4], params[i, p0 + 5])  # fmt: skip
+        elif kind == LINEAR and a == 1.0 and a1 == 1.0:  # first order: y = C x + D u, inline
+            v = params[i, p0 + 4] * xs[xo] + params[i, p0 + 5] * u
+        elif kind == LINEAR:
+            v = _linear_output(blocks, params, wires, i, b, bus, xs, xo)
+        elif kind == RATE_LIMIT:
+            step = a * period
+            v = xs[xo] + clip(u - xs[xo], -step, step) if period > 0.0 else xs[xo]
+        elif kind == DELAY_SAMPLES:
+            v = xs[xo + int(a) - 1]
+        elif kind == SAMPLE_HOLD:  # at a sample instant of a discrete hold: the input
+            sampling = period > 0.0 and t >= disc[i, d0 + 1] - 1e-9 * period
+            v = u if sampling else disc[i, d0]
+        elif kind == SWITCH:
+            latched = params[i, p0 + 2] > 0.5 and disc[i, d0] > 0.5
+            on = condition_holds(a, a1, u) or latched
+            v = wire_value(wires, i, w0 + (1 if on else 2), bus)
+        elif kind == LOOKUP:
+            second = wire_value(wires, i, w0 + 1, bus) if n_wires > 1 else 0.0
+            v = table_value(params, i, p0, u, second)
+        elif kind == SCHEDULE:
+            second = wire_value(wires, i, w0 + 2, bus) if n_wires > 2 else 0.0
+            v = u * table_value(params, i, p0, wire_value(wires, i, w0 + 1, bus), second)
+        elif kind == NOISE:
+            v = u + a * disc[i, d0]
+        elif kind == POLYNOMIAL:
+            v = _polynomial(params, i, p0, u)
+        else:
+            v = math.nan
+        bus[int(blocks[i, b, B_OUT])] = v
+
+
+@kernel
+def block_derivatives(blocks, params, wires, i, bus, y, offset, ydot):
+    """The derivatives of member i's continuous block states into ydot (from `offset`)."""
+    for b in range(blocks.shape[1]):
+        if blocks[i, b, B_N_STATES] == 0.0:
+            continue
+        kind = int(blocks[i, b, B_KIND])
+        p0 = int(blocks[i, b, B_PARAM])
+        xo = offset + int(blocks[i, b, B_STATE])
+        u = block_input(blocks, wires, i, b, bus, 0) if blocks[i, b, B_N_WIRES] > 0 else 0.0
         x = y[xo]
-        ydot[xo] = (
-            0.0 if (x >= params[p0 + 2] and v > 0.0) or (x <= params[p0 + 1] and v < 0.0) else v
-        )
-    elif kind == PID:
-        e = block_input(blocks, b, wires, bus, 0)
-        ydot[xo] = _pid_integral_rate(params, p0, e, y[xo], _filtered(params, p0, y, xo))
-        if params[p0 + 3] > 0.0:
-            ydot[xo + 1] = (e - y[xo + 1]) / params[p0 + 3]
-    elif kind == LINEAR:
-        n, m = int(params[p0]), int(params[p0 + 1])
-        A = p0 + 2
-        B = A + n * n
-        for r in range(n):
-            acc = 0.0
-            for j in range(n):
-                acc += params[A + r * n + j] * y[xo + j]
-            for k in range(m):
-                acc += params[B + r * m + k] * block_input(blocks, b, wires, bus, k)
-            ydot[xo + r] = acc
-    elif kind == RATE_LIMIT:
-        ydot[xo] = clip(
-            (block_input(blocks, b, wires, bus, 0) - y[xo]) / params[p0 + 1],
-            -params[p0],
-            params[p0],
-        )
+        a = params[i, p0]
+        if kind == INTEGRATOR:
+            v = a * u
+            high, low = params[i, p0 + 2], params[i, p0 + 1]
+            ydot[xo] = 0.0 if (x >= high and v > 0.0) or (x <= low and v < 0.0) else v
+        elif kind == PID:
+            tau = params[i, p0 + 3]
+            filtered = y[xo + 1] if tau > 0.0 else 0.0
+            ydot[xo] = _pid_rate(params, i, p0, u, x, filtered)
+            if tau > 0.0:
+                ydot[xo + 1] = (u - filtered) / tau
+        elif kind == LINEAR and a == 1.0 and params[i, p0 + 1] == 1.0:  # ẋ = A x + B u
+            ydot[xo] = params[i, p0 + 2] * x + params[i, p0 + 3] * u
+        elif kind == LINEAR:
+            _linear_state_update(blocks, params, wires, i, b, bus, y, xo, ydot, xo)
+        elif kind == RATE_LIMIT:
+            ydot[xo] = clip((u - x) / params[i, p0 + 1], -a, a)
 
 
 @inline_kernel
-def discrete_update(blocks, b, params, wires, bus, disc, xo, output, period):
-    """A discrete controller's block states after the sample (x[k] -> x[k+1])."""
-    kind = int(blocks[b, B_KIND])
-    p0 = int(blocks[b, B_PARAM])
-    if kind == INTEGRATOR:
-        disc[xo] = clip(
-            disc[xo] + period * params[p0] * block_input(blocks, b, wires, bus, 0),
-            params[p0 + 1],
-            params[p0 + 2],
-        )
-    elif kind == PID:
-        e = block_input(blocks, b, wires, bus, 0)
-        rate = _pid_integral_rate(params, p0, e, disc[xo], _filtered(params, p0, disc, xo))
-        if params[p0 + 3] > 0.0:
-            disc[xo + 1] += (1.0 - math.exp(-period / params[p0 + 3])) * (e - disc[xo + 1])
-        disc[xo] += period * rate
-    elif kind == LINEAR:
-        n, m = int(params[p0]), int(params[p0 + 1])
-        A = p0 + 2
-        B = A + n * n
-        x = disc[xo : xo + n].copy()
-        for r in range(n):
-            acc = 0.0
-            for j in range(n):
-                acc += params[A + r * n + j] * x[j]
-            for k in range(m):
-                acc += params[B + r * m + k] * block_input(blocks, b, wires, bus, k)
-            disc[xo + r] = acc
-    elif kind == RATE_LIMIT:
-        disc[xo] = output
-    elif kind == DELAY_SAMPLES:
-        n = int(params[p0])
-        for j in range(n - 1, 0, -1):
-            disc[xo + j] = disc[xo + j - 1]
-        disc[xo] = block_input(blocks, b, wires, bus, 0)
+def _pid_rate(params, i, p0, e, integral, filtered):
+    """dI/dt of member i's PID with parameters from params[i, p0]."""
+    return pid_integral_rate(params[i, p0], params[i, p0 + 1], params[i, p0 + 2],
+                             params[i, p0 + 3], params[i, p0 + 4], params[i, p0 + 5],
+                             int(params[i, p0 + 6]), params[i, p0 + 7], e, integral,
+                             filtered)  # fmt: skip
+
+
+@kernel
+def discrete_updates(blocks, params, wires, i, bus, xs, period):
+    """A discrete controller's block states after the sample (x[k] -> x[k+1]); xs is
+    disc[i], the bus holds the outputs of this sample."""
+    for b in range(blocks.shape[1]):
+        kind = int(blocks[i, b, B_KIND])
+        p0 = int(blocks[i, b, B_PARAM])
+        xo = int(blocks[i, b, B_DISC])
+        u = block_input(blocks, wires, i, b, bus, 0) if blocks[i, b, B_N_WIRES] > 0 else 0.0
+        a = params[i, p0]
+        if kind == INTEGRATOR:
+            xs[xo] = clip(xs[xo] + period * a * u, params[i, p0 + 1], params[i, p0 + 2])
+        elif kind == PID:
+            tau = params[i, p0 + 3]
+            filtered = xs[xo + 1] if tau > 0.0 else 0.0
+            rate = _pid_rate(params, i, p0, u, xs[xo], filtered)
+            if tau > 0.0:
+                xs[xo + 1] += (1.0 - math.exp(-period / tau)) * (u - xs[xo + 1])
+            xs[xo] += period * rate
+        elif kind == LINEAR:
+            x = xs[xo : xo + int(a)].copy()
+            _linear_state_update(blocks, params, wires, i, b, bus, x, 0, xs, xo)
+        elif kind == RATE_LIMIT:
+            xs[xo] = bus[int(blocks[i, b, B_OUT])]
+        elif kind == DELAY_SAMPLES:
+            for j in range(int(a) - 1, 0, -1):
+                xs[xo + j] = xs[xo + j - 1]
+            xs[xo] = u

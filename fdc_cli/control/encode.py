@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import zlib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,9 +22,15 @@ from ..model.signals import BY_NAME, INPUT_NAMES
 from ..simulation.pilot_inputs import N_COLUMNS, encode_pieces
 from . import layout as lay
 from .blocks import FUNCTIONS
-from .graph import evaluation_order, late_blocks, wired
+from .graph import evaluation_order, late_blocks, reads_navigation, wired
 from .linear import LINEAR_TYPES, discretised, realisation
-from .signals import AIRCRAFT_SIGNALS, BUS_REFERENCES, bus_layout, split_sign
+from .signals import (
+    AIRCRAFT_SIGNALS,
+    BUS_REFERENCES,
+    bus_layout,
+    navigation_signals,
+    split_sign,
+)
 
 _KIND_OF = {"first_order": "linear", "lag": "linear", "low_pass": "linear"}
 _KIND_OF.update({kind: "linear" for kind in LINEAR_TYPES})
@@ -57,10 +64,21 @@ class EncodedControl:
     sample_every: int = 0  # steps per sample (discrete)
     late: bool = False  # whether some block reads the aircraft model's outputs
     steady: bool = True  # start the filter states in equilibrium with their inputs
+    aids: int = 0  # the scenario's navaids, when a block reads a navigation signal
+
+    @property
+    def held(self) -> int:
+        """The references and block outputs (held between samples when discrete)."""
+        return len(self.references) + len(self.names)
+
+    @property
+    def nav_bus(self) -> int:
+        """The bus index of the first navigation signal."""
+        return BUS_REFERENCES + self.held
 
     @property
     def bus_size(self) -> int:
-        return bus_layout(len(self.references), len(self.names)).size
+        return bus_layout(len(self.references), len(self.names), self.aids).size
 
     def recorded(self) -> list[tuple[str, str]]:
         """(name, units) of the recorded signals, in the order of kernels.control_signals."""
@@ -72,9 +90,16 @@ class EncodedControl:
         return rows
 
 
-def encode_control(section, initial_signals: dict[str, float], step: float, seed: int = 0):
+def encode_control(
+    section,
+    initial_signals: dict[str, float],
+    step: float,
+    seed: int = 0,
+    aids: Mapping[str, str] | None = None,
+):
     """The EncodedControl of a validated ControlSection (UsageError on what only the run can
-    tell: a sample rate that is no whole number of steps)."""
+    tell: a sample rate that is no whole number of steps); `aids`: the scenario's navaids
+    {name: type}, in their order, whose signals the blocks may read."""
     discrete = section.sample_rate_hz is not None
     period, every = 0.0, 0
     if discrete:
@@ -91,6 +116,9 @@ def encode_control(section, initial_signals: dict[str, float], step: float, seed
     bus = {name: BUS_REFERENCES + k for k, name in enumerate(references)}
     bus.update({name: BUS_REFERENCES + len(references) + k for k, name in enumerate(names)})
     bus.update({name: index for name, (_, index, _) in AIRCRAFT_SIGNALS.items()})
+    navigation = navigation_signals(aids or {}) if reads_navigation(section) else {}
+    nav_bus = BUS_REFERENCES + len(references) + len(names)
+    bus.update({name: nav_bus + index for name, (_, index) in navigation.items()})
     builder = _Builder(section, bus, discrete, period, seed, step)
     builder.held = len(references) + len(names)
     for name in evaluation_order(section):
@@ -119,10 +147,11 @@ def encode_control(section, initial_signals: dict[str, float], step: float, seed
         state_names=tuple(builder.state_names + act_states),
         disc_names=tuple(builder.disc_names),
         outputs=tuple(section.outputs),
-        units=_units(section, initial_signals),
+        units=_units(section, {n: s.units for n, (s, _) in navigation.items()}),
         sample_period=period,
         sample_every=every,
         steady=section.start == "steady",
+        aids=len(aids or {}) if navigation else 0,
         late=any(
             AIRCRAFT_SIGNALS.get(split_sign(s)[0], (0, 0, False))[2]
             for b in section.blocks.values()
@@ -275,8 +304,9 @@ def _table(block) -> list[float]:
             *[v for p in points for v in p], *values.ravel()]  # fmt: skip
 
 
-def _units(section, initial_signals) -> dict[str, str]:
-    """Units of the recorded references and block outputs (declared, or inferred)."""
+def _units(section, navigation: Mapping[str, str]) -> dict[str, str]:
+    """Units of the recorded references and block outputs (declared, or inferred from what
+    they read: aircraft signals, or the navigation signals' {name: units})."""
     units: dict[str, str] = {}
     for name, reference in section.references.items():
         trim = reference.trim_signal
@@ -289,6 +319,8 @@ def _units(section, initial_signals) -> dict[str, str]:
             return units[name]
         if name in AIRCRAFT_SIGNALS:
             return AIRCRAFT_SIGNALS[name][0].units
+        if name in navigation:
+            return navigation[name]
         block = section.blocks.get(name)
         if block is None or name in seen:
             return "1"

@@ -17,7 +17,13 @@ import numpy as np
 
 from ..fields import FieldProblems
 from ..model.signals import INPUT_NAMES
-from .signals import AIRCRAFT_SIGNALS, split_sign
+from .signals import (
+    AIRCRAFT_SIGNALS,
+    NAVIGATION_NAMES,
+    is_navigation,
+    navigation_signals,
+    split_sign,
+)
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
@@ -140,7 +146,12 @@ def check_control(section) -> None:
     for name, block in section.blocks.items():
         for loc, signal in wired(block):
             base, _ = split_sign(signal)
-            if base not in known:
+            if is_navigation(base):  # the aid is checked with the scenario's navaids
+                nav = base.split(".", 1)[1]
+                if nav not in NAVIGATION_NAMES:
+                    message = _unknown(nav, NAVIGATION_NAMES, "navigation signal")
+                    problems.append((("blocks", name, *loc), f"{base}: {message}"))
+            elif base not in known:
                 problems.append((("blocks", name, *loc), _unknown(base, known)))
         problems += [(("blocks", name, *loc), m) for loc, m in _block_problems(block)]
     problems += _output_problems(section, known)
@@ -153,6 +164,33 @@ def check_control(section) -> None:
             problems += _aircraft_loops(section)
     if problems:
         raise FieldProblems(problems)
+
+
+def reads_navigation(section) -> bool:
+    """Whether a block reads a navigation signal."""
+    blocks = section.blocks.values()
+    return any(is_navigation(split_sign(s)[0]) for block in blocks for _, s in wired(block))
+
+
+def navigation_problems(section, aids) -> list[tuple[tuple, str]]:
+    """Problems of the navigation signals the blocks read, against the scenario's navaids
+    {name: type}: (location within the section, message)."""
+    names = navigation_signals(aids)
+    problems = []
+    for name, block in section.blocks.items():
+        for loc, signal in wired(block):
+            base, _ = split_sign(signal)
+            if not is_navigation(base) or base in names:
+                continue
+            aid = base.split(".", 1)[0]
+            if aid not in aids:
+                have = ", ".join(aids) or "none"
+                message = f"no navaid named {aid!r} (the scenario's navaids: {have})"
+            else:
+                choices = [n for n in names if n.startswith(f"{aid}.")]
+                message = _unknown(base, choices, f"{aids[aid]} signal")
+            problems.append((("blocks", name, *loc), message))
+    return problems
 
 
 def _output_problems(section, known) -> list[tuple[tuple, str]]:
@@ -199,8 +237,10 @@ def _unknown(name: str, choices, what: str = "signal") -> str:
     hint = f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
     if what == "input":
         hint += f"; the aircraft's inputs: {', '.join(INPUT_NAMES)}"
-    elif not close:
-        hint = " (see `fdc signals` for the aircraft's signal names)" if what == "signal" else ""
+    elif not close and what == "signal":
+        hint = " (see `fdc signals` for the aircraft's signal names)"
+    elif not close and what.endswith("signal"):
+        hint = " (see docs/navigation.md for the signals of each navaid type)"
     return f"unknown {what} {name!r}{hint}"
 
 

@@ -15,7 +15,11 @@
     control_signals(y, offset, c, i, bus, sig)
         the recorded signals (references, blocks, commands, applied increments, states).
 
-`c` is a ControlArrays (member i: c.blocks[i], ...). Rows and columns: layout.py.
+`c` is a ControlArrays (member i: c.blocks[i], ...; indexed in place, no views of a member),
+`bus` the signal bus. Rows and columns: layout.py. With navigation signals read,
+control_early puts them on the bus first. control_early and control_late are inlined into
+the derivative: a compiled call costs a reference count on every array it is passed
+(block_kernels.py), so the blocks' kernels are passed the few arrays they read.
 """
 
 from __future__ import annotations
@@ -25,14 +29,16 @@ from typing import NamedTuple
 import numpy as np
 
 from ..model._jit import inline_kernel, kernel
+from ..navigation.layout import N_OUT as N_NAV_OUT
+from ..navigation.signals import navaid_signals
 from ..simulation.pilot_inputs.kernel import pilot_inputs
 from .block_kernels import (
-    block_derivative,
+    block_derivatives,
     block_input,
-    block_output,
+    block_outputs,
     clip,
     condition_holds,
-    discrete_update,
+    discrete_updates,
     gaussian,
 )
 from .layout import (
@@ -49,11 +55,8 @@ from .layout import (
     A_ZETA,
     B_DISC,
     B_KIND,
-    B_N_STATES,
     B_N_WIRES,
-    B_OUT,
     B_PARAM,
-    B_PHASE,
     B_STATE,
     D_HELD,
     D_NEXT_SAMPLE,
@@ -77,57 +80,88 @@ from .signals import (
     BUS_WIND,
 )
 
+__all__ = ["PAD", "ControlArrays", "gaussian"]
+
+#: zeros after each parameter vector: a block reads its first two parameters whatever its kind
+PAD = 2
+
 
 class ControlArrays(NamedTuple):
     """The controllers of an ensemble, stacked along the members (first axis, index i)."""
 
     blocks: np.ndarray  # (N, n_blocks, BLOCK_ROW.size)
     wires: np.ndarray  # (N, n_wires, WIRE_ROW.size)
-    params: np.ndarray  # (N, n_params)
+    params: np.ndarray  # (N, n_params + PAD)
     ref_init: np.ndarray  # (N, n_references)
     ref_pieces: np.ndarray  # (N, n_pieces, N_COLUMNS)
     ref_time: np.ndarray  # reference table times (shared)
     ref_value: np.ndarray
     actuators: np.ndarray  # (N, n_outputs, ACTUATOR.size)
     disc: np.ndarray  # (N, n_disc) discrete states, updated in place by the loop
+    nav_prm: np.ndarray  # (N, n_aids, N_PARAMS) the navaids blocks read (none: n_aids 0)
+    nav_noise: np.ndarray  # (N, n_channels, n_samples) their noise
+    nav_dt: np.ndarray  # (N, n_channels)
+    nav_count: np.ndarray  # (N, n_channels) int64
     period: float  # sample period [s] of a discrete controller; 0: continuous
     n_states: int  # continuous states (blocks, then actuators)
     late: int  # 1: some block reads the aircraft model's outputs
     steady: int  # 1: start the filter states in equilibrium (control_start)
+    held: int  # references and block outputs (the bus from BUS_REFERENCES; held if discrete)
+    nav_bus: int  # the bus index of the first navigation signal
+    n_early: int  # blocks computed before the aircraft model (continuous)
+    n_late: int  # blocks computed after it (continuous)
+    n_filters: int  # blocks with continuous states
+    sampled: int  # 1: some block samples at step boundaries (sample-hold, noise, latch)
 
 
 @kernel
-def _boundary_samples(blocks, b, params, wires, bus, disc, t):
+def _boundary_samples(blocks, params, wires, disc, i, b, bus, t):
     """Sample-holds, noise samples and latches due at t; returns 1 if one was taken."""
-    kind = int(blocks[b, B_KIND])
-    p0 = int(blocks[b, B_PARAM])
-    d0 = int(blocks[b, B_DISC])
-    if kind == SAMPLE_HOLD and t >= disc[d0 + 1] - 1e-9:
-        disc[d0] = block_input(blocks, b, wires, bus, 0)
-        disc[d0 + 1] += params[p0]
-        return 1
-    if kind == NOISE and t >= disc[d0 + 1] - 1e-9:
-        disc[d0] = gaussian(params[p0 + 2], round(t / params[p0 + 1]))
-        disc[d0 + 1] += params[p0 + 1]
-        return 1
-    latch = kind == SWITCH and params[p0 + 2] > 0.5 and disc[d0] < 0.5
-    if latch and condition_holds(params, p0, block_input(blocks, b, wires, bus, 0)):
-        disc[d0] = 1.0
-        return 1
-    return 0
+    kind = int(blocks[i, b, B_KIND])
+    p0 = int(blocks[i, b, B_PARAM])
+    d0 = int(blocks[i, b, B_DISC])
+    taken = 0
+    if kind == SAMPLE_HOLD and t >= disc[i, d0 + 1] - 1e-9:
+        disc[i, d0] = block_input(blocks, wires, i, b, bus, 0)
+        disc[i, d0 + 1] += params[i, p0]
+        taken = 1
+    elif kind == NOISE and t >= disc[i, d0 + 1] - 1e-9:
+        disc[i, d0] = gaussian(params[i, p0 + 2], round(t / params[i, p0 + 1]))
+        disc[i, d0 + 1] += params[i, p0 + 1]
+        taken = 1
+    elif kind == SWITCH and params[i, p0 + 2] > 0.5 and disc[i, d0] < 0.5:
+        value = block_input(blocks, wires, i, b, bus, 0)
+        if condition_holds(params[i, p0], params[i, p0 + 1], value):
+            disc[i, d0] = 1.0
+            taken = 1
+    return taken
+
+
+@kernel
+def _references(t, c, i, bus):
+    """The references at t onto the bus: their initial values plus their pieces."""
+    n = c.ref_init.shape[1]
+    for j in range(n):
+        bus[BUS_REFERENCES + j] = c.ref_init[i, j]
+    if c.ref_pieces.shape[1] > 0:
+        _reference_pieces(t, c.ref_pieces, c.ref_time, c.ref_value, i, bus, n)
+
+
+@kernel
+def _reference_pieces(t, pieces, table_time, table_value, i, bus, n):
+    pilot_inputs(t, pieces[i], table_time, table_value, bus[BUS_REFERENCES : BUS_REFERENCES + n])
+
+
+@kernel
+def _navigation(t, y, c, i, bus):
+    """The signals of the navaids the blocks read at (t, y), onto the bus."""
+    for k in range(c.nav_prm.shape[1]):
+        out = bus[c.nav_bus + k * N_NAV_OUT : c.nav_bus + (k + 1) * N_NAV_OUT]
+        navaid_signals(t, y[9], y[10], y[11], y[6], c.nav_prm[i, k], c.nav_noise[i],
+                       c.nav_dt[i], c.nav_count[i], out)  # fmt: skip
 
 
 @inline_kernel
-def _references(t, c, i, bus):
-    nr = c.ref_init.shape[1]
-    refs = bus[BUS_REFERENCES : BUS_REFERENCES + nr]
-    for j in range(nr):
-        refs[j] = c.ref_init[i, j]
-    if c.ref_pieces.shape[1] > 0:
-        pilot_inputs(t, c.ref_pieces[i], c.ref_time, c.ref_value, refs)
-
-
-@kernel
 def control_early(t, y, w, offset, c, i, bus, u):
     """Before the aircraft model (module docstring)."""
     bus[BUS_T] = t
@@ -135,28 +169,30 @@ def control_early(t, y, w, offset, c, i, bus, u):
         bus[BUS_STATES + j] = y[j]
     for j in range(6):
         bus[BUS_WIND + j] = w[j]
-    disc = c.disc[i]
+    if c.nav_prm.shape[1] > 0:
+        _navigation(t, y, c, i, bus)
     if c.period > 0.0:  # the values held since the last sample
-        for j in range(bus.shape[0] - BUS_REFERENCES):
-            bus[BUS_REFERENCES + j] = disc[D_HELD + j]
-    else:
-        _references(t, c, i, bus)
-        blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
-        for b in range(blocks.shape[0]):
-            if blocks[b, B_PHASE] == 0.0:
-                xo = offset + int(blocks[b, B_STATE])
-                bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, y, xo,
-                                                          disc, t, 0.0)  # fmt: skip
-    acts = c.actuators[i]
-    for a in range(acts.shape[0]):
-        if int(acts[a, A_TYPE]) == DIRECT:
-            u[int(acts[a, A_INPUT])] += acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
+        for j in range(c.held):
+            bus[BUS_REFERENCES + j] = c.disc[i, D_HELD + j]
+    else:  # (calls only when there is something to do: each costs reference counts)
+        n = c.ref_init.shape[1]  # the references, as _references (without its call)
+        for j in range(n):
+            bus[BUS_REFERENCES + j] = c.ref_init[i, j]
+        if c.ref_pieces.shape[1] > 0:
+            _reference_pieces(t, c.ref_pieces, c.ref_time, c.ref_value, i, bus, n)
+        if c.n_early > 0:
+            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, False, 0,
+                          c.blocks.shape[1], 0, t, 0.0)  # fmt: skip
+    for a in range(c.actuators.shape[1]):
+        k = int(c.actuators[i, a, A_INPUT])
+        if int(c.actuators[i, a, A_TYPE]) == DIRECT:
+            u[k] += c.actuators[i, a, A_FACTOR] * bus[int(c.actuators[i, a, A_BUS])]
         else:
-            x = y[offset + int(acts[a, A_STATE])]
-            u[int(acts[a, A_INPUT])] += clip(x, acts[a, A_LOW], acts[a, A_HIGH])
+            x = y[offset + int(c.actuators[i, a, A_STATE])]
+            u[k] += clip(x, c.actuators[i, a, A_LOW], c.actuators[i, a, A_HIGH])
 
 
-@kernel
+@inline_kernel
 def control_late(y, ydot, out, offset, c, i, bus, u):
     """After the aircraft model (module docstring); out: the model outputs, or empty."""
     for j in range(6):
@@ -166,67 +202,60 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
     if c.period == 0.0:
-        disc = c.disc[i]
-        blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
         t = bus[BUS_T]
-        for b in range(blocks.shape[0]):
-            if blocks[b, B_PHASE] == 1.0:
-                xo = offset + int(blocks[b, B_STATE])
-                bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, y, xo,
-                                                          disc, t, 0.0)  # fmt: skip
-        for b in range(blocks.shape[0]):
-            if blocks[b, B_N_STATES] > 0:
-                xo = offset + int(blocks[b, B_STATE])
-                block_derivative(blocks, b, params, wires, bus, y, xo, ydot)
-    acts = c.actuators[i]
-    for a in range(acts.shape[0]):
-        kind = int(acts[a, A_TYPE])
-        if kind == DIRECT:
-            continue
-        k = offset + int(acts[a, A_STATE])
-        command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
-        x, rate = y[k], acts[a, A_RATE]
-        if kind == SECOND_ORDER:
-            v = y[k + 1]
-            omega = acts[a, A_OMEGA]
-            xdot = clip(v, -rate, rate)
-            ydot[k + 1] = omega * omega * (command - x) - 2.0 * acts[a, A_ZETA] * omega * v
-        else:
-            xdot = clip((command - x) / acts[a, A_TAU], -rate, rate)
-        if (x >= acts[a, A_HIGH] and xdot > 0.0) or (x <= acts[a, A_LOW] and xdot < 0.0):
-            xdot = 0.0
-        ydot[k] = xdot
+        if c.n_late > 0:
+            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, False, 0,
+                          c.blocks.shape[1], 1, t, 0.0)  # fmt: skip
+        if c.n_filters > 0:
+            block_derivatives(c.blocks, c.params, c.wires, i, bus, y, offset, ydot)
+    for a in range(c.actuators.shape[1]):
+        if int(c.actuators[i, a, A_TYPE]) != DIRECT:
+            _actuator_rates(y, ydot, offset, c, i, a, bus)
+
+
+@inline_kernel
+def _actuator_rates(y, ydot, offset, c, i, a, bus):
+    """The derivatives of actuator a's states (position; and rate, second order)."""
+    k = offset + int(c.actuators[i, a, A_STATE])
+    command = c.actuators[i, a, A_FACTOR] * bus[int(c.actuators[i, a, A_BUS])]
+    x, rate = y[k], c.actuators[i, a, A_RATE]
+    if int(c.actuators[i, a, A_TYPE]) == SECOND_ORDER:
+        v = y[k + 1]
+        omega = c.actuators[i, a, A_OMEGA]
+        xdot = clip(v, -rate, rate)
+        ydot[k + 1] = omega * omega * (command - x) - 2.0 * c.actuators[i, a, A_ZETA] * omega * v
+    else:
+        xdot = clip((command - x) / c.actuators[i, a, A_TAU], -rate, rate)
+    high, low = c.actuators[i, a, A_HIGH], c.actuators[i, a, A_LOW]
+    ydot[k] = 0.0 if (x >= high and xdot > 0.0) or (x <= low and xdot < 0.0) else xdot
 
 
 @kernel
 def control_update(t, y, offset, c, i, bus):
     """At a step boundary, with the bus of the derivative at (t, y) (module docstring)."""
-    disc = c.disc[i]
-    blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
-    n_blocks = blocks.shape[0]
+    n_blocks = c.blocks.shape[1]
     if c.period == 0.0:
         changed = 0
         for b in range(n_blocks):
-            changed |= _boundary_samples(blocks, b, params, wires, bus, disc, t)
+            if int(c.blocks[i, b, B_KIND]) in (SAMPLE_HOLD, NOISE, SWITCH):
+                changed |= _boundary_samples(c.blocks, c.params, c.wires, c.disc, i, b, bus, t)
         return changed
-    if t < disc[D_NEXT_SAMPLE] - 1e-9:
+    if t < c.disc[i, D_NEXT_SAMPLE] - 1e-9:
         return 0
-    disc[D_NEXT_SAMPLE] += c.period
+    c.disc[i, D_NEXT_SAMPLE] += c.period
     for b in range(n_blocks):  # noise samples of this instant
-        if int(blocks[b, B_KIND]) == NOISE:
-            _boundary_samples(blocks, b, params, wires, bus, disc, t)
+        if int(c.blocks[i, b, B_KIND]) == NOISE:
+            _boundary_samples(c.blocks, c.params, c.wires, c.disc, i, b, bus, t)
     _references(t, c, i, bus)
+    xs = c.disc[i]
+    block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, xs, 0, True, 0, n_blocks, -1,
+                  t, c.period)  # fmt: skip
     for b in range(n_blocks):
-        xo = int(blocks[b, B_DISC])
-        bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, disc, xo, disc,
-                                                  t, c.period)  # fmt: skip
-    for b in range(n_blocks):
-        if int(blocks[b, B_KIND]) != NOISE:
-            _boundary_samples(blocks, b, params, wires, bus, disc, t)
-        discrete_update(blocks, b, params, wires, bus, disc, int(blocks[b, B_DISC]),
-                        bus[int(blocks[b, B_OUT])], c.period)  # fmt: skip
-    for j in range(bus.shape[0] - BUS_REFERENCES):
-        disc[D_HELD + j] = bus[BUS_REFERENCES + j]
+        if int(c.blocks[i, b, B_KIND]) != NOISE:
+            _boundary_samples(c.blocks, c.params, c.wires, c.disc, i, b, bus, t)
+    discrete_updates(c.blocks, c.params, c.wires, i, bus, xs, c.period)
+    for j in range(c.held):
+        c.disc[i, D_HELD + j] = bus[BUS_REFERENCES + j]
     return 1
 
 
@@ -235,54 +264,52 @@ def control_start(y, offset, c, i, bus):
     """One pass of the steady start: each block's states in equilibrium with its inputs as
     the bus holds them (integrators and the PID's integral keep theirs), the actuators at
     their commands."""
-    disc = c.disc[i]
-    blocks, params, wires = c.blocks[i], c.params[i], c.wires[i]
     discrete = c.period > 0.0
-    xs = disc if discrete else y
-    for b in range(blocks.shape[0]):
-        kind = int(blocks[b, B_KIND])
-        xo = int(blocks[b, B_DISC]) if discrete else offset + int(blocks[b, B_STATE])
-        p0 = int(blocks[b, B_PARAM])
-        u = block_input(blocks, b, wires, bus, 0) if blocks[b, B_N_WIRES] > 0 else 0.0
+    xs = c.disc[i] if discrete else y
+    for b in range(c.blocks.shape[1]):
+        kind = int(c.blocks[i, b, B_KIND])
+        xo = int(c.blocks[i, b, B_DISC]) if discrete else offset + int(c.blocks[i, b, B_STATE])
+        p0 = int(c.blocks[i, b, B_PARAM])
+        u = block_input(c.blocks, c.wires, i, b, bus, 0) if c.blocks[i, b, B_N_WIRES] > 0 else 0.0
         if kind == LINEAR:
-            _steady_linear(blocks, b, params, wires, bus, xs, xo, discrete)
-        elif kind == PID and params[p0 + 3] > 0.0:
+            _steady_linear(c, i, b, bus, xs, xo, discrete)
+        elif kind == PID and c.params[i, p0 + 3] > 0.0:
             xs[xo + 1] = u
         elif kind == RATE_LIMIT:
             xs[xo] = u
         elif kind == DELAY_SAMPLES:
-            for j in range(int(params[p0])):
+            for j in range(int(c.params[i, p0])):
                 xs[xo + j] = u
         elif kind == SAMPLE_HOLD:
-            disc[int(blocks[b, B_DISC])] = u
-        bus[int(blocks[b, B_OUT])] = block_output(blocks, b, params, wires, bus, xs, xo, disc,
-                                                  bus[BUS_T], 0.0)  # fmt: skip
+            c.disc[i, int(c.blocks[i, b, B_DISC])] = u
+        block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, xs, offset, discrete, b,
+                      b + 1, -1, bus[BUS_T], 0.0)  # fmt: skip
     if discrete:
-        for j in range(bus.shape[0] - BUS_REFERENCES):
-            disc[D_HELD + j] = bus[BUS_REFERENCES + j]
-    acts = c.actuators[i]
-    for a in range(acts.shape[0]):
-        if int(acts[a, A_TYPE]) != DIRECT:
-            k = offset + int(acts[a, A_STATE])
-            command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
-            y[k] = clip(command, acts[a, A_LOW], acts[a, A_HIGH])
-            if int(acts[a, A_TYPE]) == SECOND_ORDER:
+        for j in range(c.held):
+            c.disc[i, D_HELD + j] = bus[BUS_REFERENCES + j]
+    for a in range(c.actuators.shape[1]):
+        kind = int(c.actuators[i, a, A_TYPE])
+        if kind != DIRECT:
+            k = offset + int(c.actuators[i, a, A_STATE])
+            command = c.actuators[i, a, A_FACTOR] * bus[int(c.actuators[i, a, A_BUS])]
+            y[k] = clip(command, c.actuators[i, a, A_LOW], c.actuators[i, a, A_HIGH])
+            if kind == SECOND_ORDER:
                 y[k + 1] = 0.0
 
 
 @kernel
-def _steady_linear(blocks, b, params, wires, bus, xs, xo, discrete):
+def _steady_linear(c, i, b, bus, xs, xo, discrete):
     """x with A x + B u = 0 (continuous) or x = Ad x + Bd u (discrete), when it is unique."""
-    p0 = int(blocks[b, B_PARAM])
-    n, m = int(params[p0]), int(params[p0 + 1])
+    p0 = int(c.blocks[i, b, B_PARAM])
+    n, m = int(c.params[i, p0]), int(c.params[i, p0 + 1])
     if n == 0:
         return
-    A = params[p0 + 2 : p0 + 2 + n * n].copy().reshape(n, n)
-    B = params[p0 + 2 + n * n : p0 + 2 + n * n + n * m].copy().reshape(n, m)
+    A = c.params[i, p0 + 2 : p0 + 2 + n * n].copy().reshape(n, n)
+    B = c.params[i, p0 + 2 + n * n : p0 + 2 + n * n + n * m].copy().reshape(n, m)
     A = np.eye(n) - A if discrete else -A
     rhs = np.zeros(n)
     for k in range(m):
-        uk = block_input(blocks, b, wires, bus, k)
+        uk = block_input(c.blocks, c.wires, i, b, bus, k)
         for r in range(n):
             rhs[r] += B[r, k] * uk
     if abs(np.linalg.det(A)) < 1e-12:
@@ -296,25 +323,22 @@ def _steady_linear(blocks, b, params, wires, bus, xs, xo, discrete):
 def control_signals(y, offset, c, i, bus, sig):
     """The recorded signals: references and block outputs (bus order), then per output its
     command and applied increment, the continuous states, the blocks' discrete states."""
-    held = bus.shape[0] - BUS_REFERENCES
     k = 0
-    for j in range(held):
+    for j in range(c.held):
         sig[k] = bus[BUS_REFERENCES + j]
         k += 1
-    acts = c.actuators[i]
-    for a in range(acts.shape[0]):
-        command = acts[a, A_FACTOR] * bus[int(acts[a, A_BUS])]
+    for a in range(c.actuators.shape[1]):
+        command = c.actuators[i, a, A_FACTOR] * bus[int(c.actuators[i, a, A_BUS])]
         sig[k] = command
-        if int(acts[a, A_TYPE]) == DIRECT:
+        if int(c.actuators[i, a, A_TYPE]) == DIRECT:
             sig[k + 1] = command
         else:
-            x = y[offset + int(acts[a, A_STATE])]
-            sig[k + 1] = clip(x, acts[a, A_LOW], acts[a, A_HIGH])
+            x = y[offset + int(c.actuators[i, a, A_STATE])]
+            sig[k + 1] = clip(x, c.actuators[i, a, A_LOW], c.actuators[i, a, A_HIGH])
         k += 2
     for j in range(c.n_states):
         sig[k] = y[offset + j]
         k += 1
-    disc = c.disc[i]
-    for j in range(D_HELD + held, disc.shape[0]):
-        sig[k] = disc[j]
+    for j in range(D_HELD + c.held, c.disc.shape[1]):
+        sig[k] = c.disc[i, j]
         k += 1

@@ -322,6 +322,22 @@ def noise_sequences(
     return NoiseTable.stack(rows)
 
 
+def stack_navaids(navaids: Sequence, noise_tables: Sequence) -> tuple[np.ndarray, ...]:
+    """The members' EncodedNavaids and noise tables (noise_sequences, one per member) stacked
+    for the loop: params (N, n_aids, N_PARAMS), noise (N, n_channels, n_samples; zero-padded),
+    sample times (N, n_channels) and sample counts (N, n_channels, int64)."""
+    n = len(navaids)
+    params = np.array([aids.params for aids in navaids]).reshape(n, -1, N_PARAMS)
+    samples = max(t.values.shape[1] for t in noise_tables)
+    channels = noise_tables[0].values.shape[0]
+    noise = np.zeros((n, channels, samples))
+    for i, table in enumerate(noise_tables):
+        noise[i, :, : table.values.shape[1]] = table.values
+    dt = np.array([t.dt for t in noise_tables], dtype=float).reshape(n, channels)
+    count = np.array([t.count for t in noise_tables], dtype=np.int64).reshape(n, channels)
+    return params, noise, dt, count
+
+
 @kernel
 def navaid_signals(t, xe, ye, H, psi, prm, noise_values, noise_dt, noise_count, out):
     """Signals of one aid (parameter row prm) at time t and position/heading; fills

@@ -265,7 +265,7 @@ def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise,
         changed = autopilot_update(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
                                    work.autopilot)  # fmt: skip
         again = (changed & CHANGED_DERIVATIVE) != 0
-    if control is not None:
+    if control is not None and (control.period > 0.0 or control.sampled != 0):
         again = control_update(t, y, config.control_offset, control, i, work.bus) != 0 or again
     if again:
         derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)

@@ -35,7 +35,7 @@ class Member:
     seed: int
     warnings: list[str] = field(default_factory=list)
     autopilot: object | None = None  # fdc_cli.autopilot.EncodedAutopilot (prepare_autopilot)
-    navaids: object | None = None  # fdc_cli.navigation.signals.EncodedNavaids, with autopilot
+    navaids: object | None = None  # fdc_cli.navigation.signals.EncodedNavaids (autopilot, blocks)
     control: object | None = None  # fdc_cli.control.encode.EncodedControl (prepare_control)
 
 
@@ -183,9 +183,14 @@ def prepare_control(member: Member, aircraft, cache: dict | None = None) -> None
     same section and initial condition share one encoding (`cache`); the seed enters only
     through the noise blocks, so it is part of the key only for sections that have one."""
     from ..control.encode import encode_control
+    from ..control.graph import reads_navigation
+    from ..navigation.signals import encode_navaids
 
     scenario = member.scenario
     section = scenario.control
+    aids = {name: aid.type for name, aid in scenario.navaids.root.items()}
+    if reads_navigation(section) and member.navaids is None:  # placed as for the autopilot
+        member.navaids = encode_navaids(scenario.navaids, member.x0)
     noisy = any(block.type == "noise" for block in section.blocks.values())
     key = (section.model_dump_json(), scenario.time.step, member.x0.tobytes(),
            member.u0.tobytes(), member.seed if noisy else None)  # fmt: skip
@@ -193,7 +198,7 @@ def prepare_control(member: Member, aircraft, cache: dict | None = None) -> None
         member.control = cache[key]
         return
     signals = initial_signals(aircraft, member.x0, member.u0)
-    member.control = encode_control(section, signals, scenario.time.step, member.seed)
+    member.control = encode_control(section, signals, scenario.time.step, member.seed, aids)
     if cache is not None:
         cache[key] = member.control
 

@@ -183,19 +183,27 @@ class PreparedRun:
         read and their noise, identical to the noise of the recorded navigation signals (same
         seed and sample time)."""
         from ..autopilot import stack_autopilots
+
+        encoded = [m.autopilot for m in self.members]
+        return stack_autopilots(encoded, [m.navaids for m in self.members], self._nav_noise())
+
+    def _nav_noise(self) -> list:
+        """The noise tables of the members' navaids, identical to the noise of the recorded
+        navigation signals (same seed and sample time)."""
         from ..navigation.signals import noise_sequences
 
         duration = self.scenario.time.duration
-        tables = [
+        return [
             noise_sequences(m.navaids, m.seed, duration, sample_time=self.h) for m in self.members
         ]
-        encoded = [m.autopilot for m in self.members]
-        return stack_autopilots(encoded, [m.navaids for m in self.members], tables)
 
     def _control_arrays(self):
         from ..control.arrays import stack_controls
 
-        return stack_controls([m.control for m in self.members])
+        encoded = [m.control for m in self.members]
+        if not encoded[0].aids:
+            return stack_controls(encoded)
+        return stack_controls(encoded, [m.navaids for m in self.members], self._nav_noise())
 
     def _noise_sampling(self) -> tuple[int, float]:
         """(steps per white-noise sample, intensity of the held noise): a sample every step

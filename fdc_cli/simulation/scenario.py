@@ -14,8 +14,9 @@ from pydantic import Field, model_validator
 
 from ..analysis.trim_request import TrimRequest
 from ..autopilot.schema import AutopilotSection, check_navaids
+from ..control.graph import navigation_problems
 from ..control.schema import ControlSection
-from ..fields import NonNegative, Number, Positive, Strict, one_of
+from ..fields import FieldProblems, NonNegative, Number, Positive, Strict, one_of
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
@@ -285,6 +286,10 @@ class Scenario(Strict):
                     f"control.outputs: the autopilot drives {', '.join(both)} already; "
                     "give each input one controller"
                 )
+        kinds = {name: aid.type for name, aid in self.navaids.root.items()}
+        problems = navigation_problems(section, kinds)
+        if problems:
+            raise FieldProblems([(("control", *loc), message) for loc, message in problems])
         for name, block in section.blocks.items():
             for field in ("period", "sample_time"):
                 value = getattr(block, field, None)

@@ -143,3 +143,39 @@ def test_tustin_first_order_converges_with_the_square_of_the_sample_time():
     ratios = np.array(errors[:-1]) / np.array(errors[1:])
     assert errors[0] < 0.05
     assert ratios == pytest.approx(4.0, rel=0.15), errors
+
+
+@pytest.mark.parametrize("rate", [None, 20])
+def test_the_steady_start_puts_the_filters_in_equilibrium(rate):
+    """`start: steady` (the default): with a constant input, a chain of a lag, a lead-lag and
+    a second-order filter start at (and keep) their steady outputs, a washout at zero, a rate
+    limit and a delay at their input; continuous or sampled alike. (A chain: each block's
+    steady state follows from the steady output of the one before.)"""
+    control = {
+        "references": {"level": {"initial": 0.7}},
+        "blocks": {
+            "lag": {"type": "first_order", "input": "level", "time_constant": 0.3},
+            "lead": {
+                "type": "lead_lag",
+                "input": "lag",
+                "lead_time_constant": 0.5,
+                "lag_time_constant": 0.1,
+                "gain": 2.0,
+            },
+            "so": {
+                "type": "second_order",
+                "input": "lead",
+                "natural_frequency_hz": 1.5,
+                "damping": 0.4,
+            },
+            "wash": {"type": "washout", "input": "so", "time_constant": 1.0},
+            "rl": {"type": "rate_limit", "input": "so", "rate": 0.1},
+            "delay": {"type": "transport_delay", "input": "rl", "delay": 0.1},
+        },
+    }
+    if rate:
+        control["sample_rate_hz"] = rate
+    c = run(control, duration=0.5).groups["control"]
+    for name, value in (("lag", 0.7), ("lead", 1.4), ("so", 1.4), ("wash", 0.0), ("rl", 1.4),
+                        ("delay", 1.4)):  # fmt: skip
+        np.testing.assert_allclose(c[name], value, rtol=0, atol=1e-9, err_msg=name)

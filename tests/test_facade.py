@@ -7,11 +7,11 @@ from fdc_cli import simulate
 from fdc_cli.errors import InputFileError
 from fdc_cli.simulation.scenario import Scenario
 
-SHORT = {"initial": {"state": {}}, "time": {"duration": 0.5, "step": 0.01}}
+SHORT = {"initial": {"state": {"H": 1000}}, "time": {"duration": 0.5, "step": 0.01}}
 
 
 def test_a_mapping_a_scenario_and_a_file_give_the_same_run(tmp_path):
-    text = "initial: {state: {}}\ntime: {duration: 0.5, step: 0.01}\n"
+    text = "initial: {state: {H: 1000}}\ntime: {duration: 0.5, step: 0.01}\n"
     path = tmp_path / "short.yaml"
     path.write_text(text)
     runs = [simulate(SHORT), simulate(Scenario.model_validate(SHORT)), simulate(path)]

@@ -13,6 +13,7 @@ from ..version import __version__
 from . import kernel
 from .results import Results
 from .run import PreparedRun
+from .validity import envelope_warnings
 
 
 @dataclass(frozen=True)
@@ -77,6 +78,8 @@ def assemble_results(run: PreparedRun, info: RunInfo) -> Results:
     metadata = _metadata(
         run, info, times, stop_reason, complete=not (guard_stop or info.interrupted)
     )
+    envelope = envelope_warnings(time, groups, units, run.aircraft.envelope)
+    metadata["warnings"] = json.dumps(json.loads(metadata["warnings"]) + envelope)
     if n > 1:
         metadata["member_stop_reason"] = reasons
         metadata["member_stop_time"] = np.array(times)

@@ -15,7 +15,7 @@ from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .resources import Resources
-from .scenario import Scenario
+from .scenario import Scenario, check_initial_altitude
 
 
 @dataclass
@@ -100,6 +100,14 @@ def initial_condition(scenario: Scenario, resources: Resources) -> tuple:
     return x, u, info, []
 
 
+def _check_altitude(x0: np.ndarray, scenario: Scenario) -> None:
+    """UsageError when the initial state (of a trim file, say) starts below the ground or
+    outside the atmosphere model."""
+    wrong = check_initial_altitude(float(x0[STATE_NAMES.index("H")]), scenario.stop.ground)
+    if wrong:
+        raise UsageError(f"initial: {wrong}")
+
+
 def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
     """Every ensemble member, prepared; members must share the structure of their arrays."""
     scenarios, _ = member_scenarios(scenario)
@@ -112,6 +120,7 @@ def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
         key = member_scenario.initial.model_dump_json()
         if key not in trims:
             trims[key] = initial_condition(member_scenario, resources)
+            _check_altitude(trims[key][0], member_scenario)
         x0, u0, trim_info, warnings = trims[key]
         inputs_key = member_scenario.inputs.model_dump_json()
         if inputs_key not in encoded:

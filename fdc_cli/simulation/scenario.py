@@ -15,7 +15,8 @@ from pydantic import Field, model_validator
 from ..analysis.trim_request import TrimRequest
 from ..autopilot.schema import AutopilotSection, check_navaids
 from ..control.schema import ControlSection
-from ..fields import NonNegative, Number, Positive, Strict, one_of
+from ..fields import FieldProblems, NonNegative, Number, Positive, Strict, one_of
+from ..model.constants import TROPOPAUSE
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
@@ -140,12 +141,31 @@ class StopSection(Strict):
         None, description="stop when |theta| exceeds [deg]"
     )
     phi_abs_above_deg: Positive | None = Field(None, description="stop when |phi| exceeds [deg]")
+    ground: Number | None = Field(
+        0.0,
+        description="altitude of the ground [m]: a run that falls below it stops there (model "
+        "validity: there is no ground-contact model; exit 4, results marked incomplete); "
+        "null for no ground stop",
+    )
 
     @model_validator(mode="after")
     def _check(self):
         if self.airspeed_outside and self.airspeed_outside[0] >= self.airspeed_outside[1]:
             raise ValueError("airspeed_outside: the lower limit must be below the upper limit")
         return self
+
+
+def check_initial_altitude(altitude: float, ground: float | None) -> str | None:
+    """What is wrong with an initial altitude H [m] (None when nothing): below the ground, or
+    outside the atmosphere model (0 to 11 000 m, the troposphere)."""
+    if ground is not None and altitude < ground:
+        return f"the initial altitude {altitude:g} m is below the ground (stop.ground {ground:g} m)"
+    if not 0.0 <= altitude <= TROPOPAUSE:
+        return (
+            f"the initial altitude {altitude:g} m is outside the atmosphere model "
+            f"(0 to {TROPOPAUSE:g} m)"
+        )
+    return None
 
 
 RECORD_GROUPS = tuple(RECORDED)  # the groups of the signal vector, in file order
@@ -256,6 +276,10 @@ class Scenario(Strict):
             self._check_autopilot()
         if self.control is not None:
             self._check_control()
+        if self.initial.state is not None:
+            wrong = check_initial_altitude(self.initial.state.get("H", 0.0), self.stop.ground)
+            if wrong:
+                raise FieldProblems([(("initial", "state", "H"), wrong)])
         return self
 
     def _fixed_step_only(self, section: str, why: str) -> None:

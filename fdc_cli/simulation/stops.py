@@ -102,9 +102,18 @@ def scenario_conditions(stop: StopSection) -> list[StopCondition]:
     return rows
 
 
+def ground_condition(stop: StopSection) -> list[StopCondition]:
+    """The ground stop (a model-validity guard: there is no ground-contact model)."""
+    if stop.ground is None:
+        return []
+    message = f"altitude H below the ground at {stop.ground:g} m (no ground-contact model)"
+    return [StopCondition("H", BELOW, stop.ground, message, True)]
+
+
 def stop_conditions(stop: StopSection, envelope) -> list[StopCondition]:
-    """Model-validity guards of the aircraft, then the scenario's own stop conditions."""
-    return guard_conditions(envelope) + scenario_conditions(stop)
+    """Model-validity guards of the aircraft and the ground, then the scenario's own stop
+    conditions."""
+    return guard_conditions(envelope) + ground_condition(stop) + scenario_conditions(stop)
 
 
 def stop_table(conditions: list[StopCondition]) -> np.ndarray:

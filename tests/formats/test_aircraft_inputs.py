@@ -78,7 +78,8 @@ def test_the_section_survives_writing_and_reading(tmp_path):
 def test_recorded_inputs_carry_the_aircraft_s_own_descriptions(tmp_path):
     aircraft = _load_edited(tmp_path, SECTION, "  n: {units: rpm, description: propeller speed}")
     results = simulate(
-        {"initial": {"state": {}}, "time": {"duration": 0.1, "step": 0.01}}, aircraft=aircraft
+        {"initial": {"state": {"H": 1000}}, "time": {"duration": 0.1, "step": 0.01}},
+        aircraft=aircraft,
     )
     assert results.descriptions["inputs"]["n"] == "propeller speed"
     assert results.units["inputs"]["n"] == "rpm"

@@ -15,7 +15,8 @@ class ExitStatus(IntEnum):
     TRIM_FAILED = 3  # no steady flight condition was found
     SIM_STOPPED = 4  # a simulation left the model's validity envelope (partial results written)
     CHECK_FAILED = 5  # a pass/fail check of a scenario (or of a run in a batch) failed
-    INTERRUPTED = 130  # Ctrl-C
+    INTERRUPTED = 130  # Ctrl-C (SIGINT): partial results written and marked incomplete
+    TERMINATED = 143  # SIGTERM (CI runners, `timeout`, containers): as for Ctrl-C
 
 
 class FdcError(Exception):

@@ -423,8 +423,11 @@ def _where(campaign: CampaignFile, point: dict) -> tuple:
 def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
                  progress=None) -> list[dict]:  # fmt: skip
     """Execute a plan; returns the records in run order and writes the summaries
-    (summary.csv, summary.h5 in the output folder)."""
+    (summary.csv, summary.h5 in the output folder). Interrupted (Ctrl-C, SIGTERM): the
+    summaries of the runs that finished, the others 'interrupted', marked incomplete, and
+    CampaignInterrupted carrying the records."""
     from .runner import run_items
+    from .work import unfinished_records
 
     records_by_id: dict[str, dict] = {}
 
@@ -434,10 +437,25 @@ def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
         if progress is not None:
             progress.update(records)
 
-    run_items(plan.items, jobs, done, scheduler)
+    try:
+        run_items(plan.items, jobs, done, scheduler)
+    except KeyboardInterrupt as exc:
+        for record in unfinished_records(plan.items, set(records_by_id)):
+            records_by_id[record["id"]] = record
+        records = [records_by_id[r["id"]] for r in plan.runs if r["id"] in records_by_id]
+        write_campaign_summaries(plan, records, complete=False)
+        raise CampaignInterrupted(records) from exc
     records = [records_by_id[r["id"]] for r in plan.runs if r["id"] in records_by_id]
     write_campaign_summaries(plan, records)
     return records
+
+
+class CampaignInterrupted(KeyboardInterrupt):
+    """Ctrl-C or SIGTERM; `records`: every run, the unfinished ones 'interrupted'."""
+
+    def __init__(self, records: list[dict]):
+        super().__init__("interrupted")
+        self.records = records
 
 
 def campaign_records(plan: Plan, records: list[dict]) -> list[dict]:
@@ -457,11 +475,11 @@ def campaign_records(plan: Plan, records: list[dict]) -> list[dict]:
     return out
 
 
-def write_campaign_summaries(plan: Plan, records: list[dict]) -> None:
+def write_campaign_summaries(plan: Plan, records: list[dict], complete: bool = True) -> None:
     from .summary import write_summary
 
     clean = campaign_records(plan, records)
-    info = plan.info()
+    info = {**plan.info(), "complete": complete}
     write_summary(clean, plan.outdir / "summary.csv", info)
     write_summary(clean, plan.outdir / "summary.h5", info)
 

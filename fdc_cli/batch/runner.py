@@ -12,6 +12,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Iterable
 
+from .lifetime import stop_workers, worker_started
 from .work import WorkItem, execute, failure_records
 
 
@@ -43,9 +44,11 @@ def _preload() -> None:
     preload_kernels(aircraft)
 
 
-def _one_thread_per_worker(jobs: int) -> None:
-    """With as many workers as cores, each worker's ensembles run on one thread (no
-    oversubscription of the cores by the compiled kernels' thread pools)."""
+def _initialize_worker(parent_pid: int, jobs: int) -> None:
+    """A worker ends with its parent (lifetime.py); with as many workers as cores, each
+    worker's ensembles run on one thread (no oversubscription of the cores by the compiled
+    kernels' thread pools)."""
+    worker_started(parent_pid)
     if jobs > 1:
         try:
             import numba
@@ -87,7 +90,7 @@ def run_local(
     A worker that dies takes the pool with it: the items in flight are then run again one at a
     time, each in a fresh process, and the one that dies again is reported as crashed.
     """
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures import FIRST_COMPLETED, wait
     from concurrent.futures.process import BrokenProcessPool
 
     context = _context()
@@ -96,21 +99,22 @@ def run_local(
     while pending or suspects:
         while suspects:
             item = suspects.popleft()
-            with ProcessPoolExecutor(1, mp_context=context) as alone:
-                try:
-                    records = alone.submit(function, item).result()
-                except BrokenProcessPool:
-                    records = failure_records(
-                        item, "crashed", "the worker process running this scenario died "
-                        "(a crash in compiled code, out of memory, or killed)",
-                    )  # fmt: skip
+            alone = _pool(1, context, 1)
+            try:
+                records = alone.submit(function, item).result()
+            except BrokenProcessPool:
+                records = failure_records(
+                    item, "crashed", "the worker process running this scenario died "
+                    "(a crash in compiled code, out of memory, or killed)",
+                )  # fmt: skip
+            except KeyboardInterrupt:  # Ctrl-C or SIGTERM: stop the worker, then pass it on
+                _stop(alone)
+                raise
+            alone.shutdown(wait=True)
             on_done(item, records)
         if not pending:
             break
-        pool = ProcessPoolExecutor(
-            max(1, jobs), mp_context=context, initializer=_one_thread_per_worker,
-            initargs=(jobs,),
-        )  # fmt: skip
+        pool = _pool(max(1, jobs), context, jobs)
         running = {}
         try:
             while pending or running:
@@ -132,8 +136,25 @@ def run_local(
                     suspects.extend(running.values())
                     running.clear()
                     break
+        except KeyboardInterrupt:  # Ctrl-C or SIGTERM: stop the workers, then pass it on
+            _stop(pool)
+            raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _pool(workers: int, context, jobs: int):
+    from concurrent.futures import ProcessPoolExecutor
+
+    return ProcessPoolExecutor(
+        workers, mp_context=context, initializer=_initialize_worker, initargs=(os.getpid(), jobs)
+    )
+
+
+def _stop(pool) -> None:
+    """End a pool's workers now (what they were running is lost: reported as interrupted)."""
+    stop_workers(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
 
 
 def run_items(

@@ -124,10 +124,10 @@ def write_summary_h5(records: list[dict], path: str | Path, info: dict | None = 
     import h5py
     import numpy as np
 
-    from ..formats.files import replaced_atomically
+    from ..formats.files import new_hdf5_file
 
     columns, rows = summary_rows(records)
-    with replaced_atomically(path) as tmp, h5py.File(tmp, "w") as f:
+    with new_hdf5_file(path, 64 * len(rows) * len(columns)) as f:
         f.attrs["format"] = SUMMARY_FORMAT
         for key, value in (info or {}).items():
             f.attrs[key] = value if isinstance(value, (str, int, float)) else json.dumps(value)

@@ -104,6 +104,18 @@ def failure_records(item: WorkItem, status: str, message: str, wall: float = 0.0
     return records
 
 
+def unfinished_records(items: Iterable[WorkItem], finished: set[str]) -> list[dict]:
+    """'interrupted' records of the runs that did not finish (ids not in `finished`) when a
+    batch or campaign was interrupted."""
+    records = []
+    for item in items:
+        ids = [run["id"] for run in item.runs] if item.runs else [item.id]
+        if not set(ids) <= finished:
+            message = "interrupted before the run finished (no results file)"
+            records += failure_records(item, "interrupted", message)
+    return records
+
+
 def execute(item: WorkItem) -> list[dict]:
     """Run one work item (in a worker); always returns its records, never raises."""
     started = time.perf_counter()
@@ -160,7 +172,12 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     except FdcError as exc:
         return failure_records(item, "invalid", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip
-    return _finish(item, results, checks, metrics, key, started)
+    from ..formats.files import OutputError
+
+    try:
+        return _finish(item, results, checks, metrics, key, started)
+    except OutputError as exc:  # a full disk, say: one clear message, no file
+        return failure_records(item, "error", str(exc), time.perf_counter() - started)
 
 
 def _extra_checks(item: WorkItem) -> list:

@@ -62,6 +62,9 @@ def import_fdc(mat_file, output, name, force):
         )
     if out.exists() and not force:
         raise InputFileError([Problem(output, "", "exists already (use --force to overwrite)")])
+    from ..formats.outputs import check_outputs
+
+    check_outputs({"-o": out}, [mat_file])
     spec = import_fdc_aircraft(mat_file)
     if name:
         spec = spec.model_copy(update={"name": name})

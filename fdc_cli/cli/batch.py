@@ -119,7 +119,7 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
     """
     from ..batch.runner import BatchProgress, run_items
     from ..batch.summary import write_summary
-    from ..batch.work import WorkItem
+    from ..batch.work import WorkItem, unfinished_records
 
     summary_path = Path(summary_file) if summary_file else Path(outdir) / "summary.csv"
     if summary_path.suffix.lower() not in (".csv", ".json", ".h5", ".hdf5"):
@@ -135,6 +135,7 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
         )
         for run_id, path in zip(run_ids(files), files)
     ]
+    _check_outputs(outdir, {"--summary": summary_path, "--junit": junit}, items, files)
     order = {item.id: k for k, item in enumerate(items)}
     records: list[dict] = []
     progress = BatchProgress(len(items), enabled=not quiet)
@@ -143,17 +144,49 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
         records.extend(item_records)
         progress.update(item_records)
 
+    interrupted = None
     try:
         run_items(items, _jobs(jobs), done, scheduler)
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: report the runs that finished
+        interrupted = exc
+        records.extend(unfinished_records(items, {r["id"] for r in records}))
     finally:
         progress.close()
     records.sort(key=lambda r: order.get(r["id"], len(order)))
-    write_summary(records, summary_path)
+    write_summary(records, summary_path, None if interrupted is None else {"complete": False})
     if junit:
         from ..batch.junit import write_junit
 
         write_junit(records, junit, "fdc batch")
+    if interrupted is not None:
+        _stop_interrupted(interrupted, records, f"summary: {summary_path}")
     _finish(records, quiet, "runs")
+
+
+def _check_outputs(outdir: Path, files: dict, items, inputs) -> None:
+    """Before anything runs: the output folder and files can be written and none of them is
+    an input (UsageError)."""
+    from ..formats.outputs import check_output_folder, check_outputs
+
+    check_output_folder("-o", outdir)
+    check_outputs(files, inputs)
+    runs = {f"-o {outdir} (run {item.id}):": item.output for item in items}
+    check_outputs(runs, inputs, writable=False)
+
+
+def _stop_interrupted(exc: BaseException, records: list[dict], written: str) -> None:
+    """Report an interrupted batch or campaign and exit 130 (Ctrl-C) or 143 (SIGTERM)."""
+    from ..batch.summary import counts_line
+    from ..formats.interrupts import interrupt_name, interrupt_status
+
+    finished = sum(r["status"] != "interrupted" for r in records)
+    click.echo(counts_line(records))
+    click.echo(
+        f"fdc: {interrupt_name(exc)}; {finished} of {len(records)} runs finished; {written} "
+        "(marked incomplete)",
+        err=True,
+    )
+    raise SystemExit(int(interrupt_status(exc)))
 
 
 @click.group()
@@ -180,7 +213,7 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
     """
     import time
 
-    from ..batch.campaign import plan_campaign, plan_text, run_campaign
+    from ..batch.campaign import CampaignInterrupted, plan_campaign, plan_text, run_campaign
     from ..batch.runner import BatchProgress
 
     started = time.perf_counter()
@@ -189,15 +222,23 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
         click.echo(plan_text(plan))
     if dry_run:
         return
+    _check_outputs(plan.outdir, {"--junit": junit}, plan.items, [plan.path, plan.items[0].scenario]
+                   if plan.items else [plan.path])  # fmt: skip
     progress = BatchProgress(len(plan.runs), enabled=not quiet)
+    interrupted = None
     try:
         records = run_campaign(plan, _jobs(jobs), scheduler, progress)
+    except CampaignInterrupted as exc:
+        interrupted, records = exc, exc.records
     finally:
         progress.close()
     if junit:
         from ..batch.junit import write_junit
 
         write_junit(records, junit, f"fdc campaign {plan.path.stem}")
+    if interrupted is not None:
+        where = f"summary: {plan.outdir / 'summary.csv'}, {plan.outdir / 'summary.h5'}"
+        _stop_interrupted(interrupted, records, where)
     resumed = sum(bool(r.get("resumed")) for r in records)
     click.echo(
         f"campaign {plan.path.name}: {len(records)} runs in {time.perf_counter() - started:.2f} s"
@@ -231,8 +272,8 @@ def campaign_plot(summary, metric, against, output, bins):
     from pathlib import Path
 
     from ..postprocessing.campaign_plots import campaign_figure
+    from .plot import save_summary_figure
 
-    fig = campaign_figure(data, metric, against, bins)
     output = output or f"{Path(summary).stem}-{metric}.png"
-    fig.savefig(output, dpi=120)
+    save_summary_figure(campaign_figure(data, metric, against, bins), output, summary)
     click.echo(f"figure written to {output}")

@@ -144,7 +144,9 @@ def linearize(
     """
 
     from ..formats.aircraft_file import load_aircraft
+    from ..formats.outputs import check_outputs
 
+    check_outputs({"-o": output, "--plot": plot}, [trimfile, aircraft, scenario_file])
     if scenario_file is not None or at_time is not None:
         if scenario_file is None or at_time is None or trimfile is not None:
             raise UsageError(

@@ -8,6 +8,7 @@ status of fdc_cli.errors.ExitStatus.
 from __future__ import annotations
 
 import importlib
+import signal
 import sys
 
 import click
@@ -68,7 +69,8 @@ def cli():
     """fdc: flight dynamics and control of the DHC-2 Beaver (and other aircraft).
 
     Exit status: 0 success, 1 internal error, 2 usage or validation error, 3 trim failure,
-    4 simulation stopped by a model-validity guard, 5 check failed, 130 interrupted.
+    4 simulation stopped by a model-validity guard, 5 check failed, 130 interrupted (Ctrl-C),
+    143 terminated (SIGTERM).
     """
 
 
@@ -78,6 +80,9 @@ def error(message: str) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI and return (via sys.exit) its exit status."""
+    from ..formats.interrupts import handle_sigterm, interrupt_name, interrupt_status
+
+    previous = handle_sigterm()
     try:
         cli.main(args=argv, prog_name="fdc", standalone_mode=False)
         status = ExitStatus.OK
@@ -90,11 +95,10 @@ def main(argv: list[str] | None = None) -> int:
     except click.ClickException as exc:
         exc.show()
         status = ExitStatus.USAGE
-    except click.exceptions.Abort:
-        status = ExitStatus.INTERRUPTED
-    except KeyboardInterrupt:
-        error("interrupted")
-        status = ExitStatus.INTERRUPTED
+    except (click.exceptions.Abort, KeyboardInterrupt) as exc:  # click: Abort from Ctrl-C
+        cause = exc if isinstance(exc, KeyboardInterrupt) else exc.__cause__
+        error(interrupt_name(cause))
+        status = interrupt_status(cause)
     except BrokenPipeError:
         status = ExitStatus.OK
     except Exception:  # a bug: show everything needed to report it
@@ -103,6 +107,9 @@ def main(argv: list[str] | None = None) -> int:
         traceback.print_exc()
         error("internal error (a bug in fdc); please report it with the traceback above")
         status = ExitStatus.ERROR
+    finally:
+        if previous is not None:  # (main may run inside another program, e.g. the tests)
+            signal.signal(signal.SIGTERM, previous)
     sys.exit(int(status))
 
 

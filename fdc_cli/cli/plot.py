@@ -159,6 +159,10 @@ def plot(
         click.echo("fdc: warning: no display; --show ignored (writing a file instead)", err=True)
     if output is None and not displayed:
         output = Path(Path(results_file).stem + ".png")
+    if output is not None:
+        from ..formats.outputs import check_outputs
+
+        check_outputs({"-o": output}, files)
     pdf = output is not None and Path(output).suffix.lower() == ".pdf"
     try:
         if names:
@@ -215,7 +219,18 @@ def _plot_summary(path, signals, against, output) -> None:
     for name in (signals[0], against):
         if name and name not in columns:
             raise UsageError(f"{path}: no column {name!r}")
-    figure = campaign_figure(columns, signals[0], against)
     output = output or f"{Path(path).stem}-{signals[0]}.png"
-    figure.savefig(output, dpi=120)
+    save_summary_figure(campaign_figure(columns, signals[0], against), output, path)
     click.echo(f"wrote {output}")
+
+
+def save_summary_figure(figure, output, summary) -> None:
+    """Save a figure of a campaign summary (never over the summary itself)."""
+    from ..formats.outputs import check_outputs
+    from ..postprocessing.figure_files import save_figures
+
+    check_outputs({"-o": output}, [summary])
+    try:
+        save_figures(figure, output)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None

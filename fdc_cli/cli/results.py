@@ -187,6 +187,10 @@ def results(
     if export_format and (stats or as_json):
         raise UsageError("--export writes the signals; use --stats or --json separately")
     window = parse_time_window(time_window)
+    if output:
+        from ..formats.outputs import check_outputs
+
+        check_outputs({"-o": output}, [results_file])
     res = read_results(results_file)
     names = _split(signal_args)
     try:

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sys
 import time
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
@@ -72,14 +74,16 @@ def sim(scenario_file, output, overrides, quiet):
 
     Exit status 4 when a model-validity guard stopped the run (the partial results are
     written and marked incomplete), 5 when one of the scenario's `checks:` failed (the results
-    file records every check), 130 when interrupted (likewise).
+    file records every check), 130 when interrupted with Ctrl-C and 143 on SIGTERM (partial
+    results written and marked incomplete, beside a complete file of the same name, if any).
     """
-    from ..formats.hdf5_results import write_results
+    from ..formats.outputs import check_outputs
     from ..formats.scenario_file import read_scenario
     from ..simulation.engine import SimulationInterrupted, simulate
 
     loaded = read_scenario(scenario_file, overrides)
     out = Path(output) if output else Path.cwd() / (Path(scenario_file).stem + ".h5")
+    check_outputs({"-o": out}, run_inputs(loaded))
     progress = Progress(not quiet, loaded.scenario.time.duration)
     try:
         results = simulate(
@@ -91,9 +95,7 @@ def sim(scenario_file, output, overrides, quiet):
         )
     except SimulationInterrupted as stop:
         progress.close()
-        write_results(stop.results, out)
-        click.echo(f"fdc: interrupted; partial results written to {out}", err=True)
-        raise SystemExit(int(ExitStatus.INTERRUPTED)) from None
+        write_interrupted(stop.results, out)
     progress.close()
     outcomes = []
     if loaded.scenario.checks:
@@ -102,9 +104,10 @@ def sim(scenario_file, output, overrides, quiet):
         outcomes = evaluate_checks(loaded.scenario.checks, results)
         results.metadata["checks"] = outcomes_json(outcomes)
         results.metadata["checks_passed"] = all(o.passed for o in outcomes)
-    write_results(results, out)
+    write_complete(results, out)
     if not quiet:
         click.echo(summary(results, out))
+    warn(results)
     failed = [o for o in outcomes if not o.passed]
     if outcomes and (failed or not quiet):
         click.echo(format_outcomes(outcomes))
@@ -118,6 +121,52 @@ def sim(scenario_file, output, overrides, quiet):
             f"{len(failed)} of {len(outcomes)} checks failed: "
             + "; ".join(f"{o.name}: {o.message}" for o in failed)
         )
+
+
+def run_inputs(loaded) -> list[Path]:
+    """The files a run reads: the scenario, its aircraft data file and its trim file."""
+    files = [loaded.path]
+    aircraft_file = getattr(loaded.resources.aircraft, "file", None)
+    if aircraft_file:
+        files.append(Path(aircraft_file))
+    if loaded.scenario.initial.trim_file:
+        files.append(loaded.base_dir / loaded.scenario.initial.trim_file)
+    return files
+
+
+def write_interrupted(results, out: Path) -> NoReturn:
+    """Write the partial results of an interrupted run (beside `out` when `out` holds complete
+    results: never replace a good result by a worse one) and exit 130 or 143."""
+    from ..formats.hdf5_results import holds_complete_results, write_results
+    from ..formats.interrupts import interrupt_name, interrupt_status
+
+    target = out.with_name(f"{out.stem}.partial{out.suffix}")
+    kept = f"; the complete results in {out} are kept" if holds_complete_results(out) else ""
+    target = target if kept else out
+    with contextlib.suppress(KeyboardInterrupt):  # another signal while writing: written anyway
+        write_results(results, target)
+    click.echo(
+        f"fdc: {interrupt_name()}; partial results written to {target} (marked incomplete){kept}",
+        err=True,
+    )
+    raise SystemExit(int(interrupt_status()))
+
+
+def write_complete(results, out: Path) -> None:
+    """Write the results of a finished run; a signal during the write is acted on after it
+    (exit 130 or 143, the file complete)."""
+    from ..formats.hdf5_results import write_results
+    from ..formats.interrupts import interrupt_name, interrupt_status
+
+    try:
+        write_results(results, out)
+    except KeyboardInterrupt as exc:
+        click.echo(
+            f"fdc: {interrupt_name(exc)} while writing the results; they were written, "
+            f"complete, to {out}",
+            err=True,
+        )
+        raise SystemExit(int(interrupt_status(exc))) from None
 
 
 def summary(results, path: Path) -> str:
@@ -137,12 +186,16 @@ def summary(results, path: Path) -> str:
         f"({'complete' if m['complete'] else 'INCOMPLETE'}, "
         f"{len(results.time)} samples every {m['output_interval']:g} s)."
     )
-    warnings = json.loads(m.get("warnings", "[]"))
-    if warnings:
-        text += "\nWarnings: " + "; ".join(warnings)
     import textwrap
 
-    return "\n".join(textwrap.wrap(text, 100)) if "\n" not in text else text
+    return "\n".join(textwrap.wrap(text, 100))
+
+
+def warn(results) -> None:
+    """Each warning of a run (trim; the valid airspeed band and the input limits left, with
+    the time of the first exceedance) once, on stderr."""
+    for warning in json.loads(results.metadata.get("warnings", "[]")):
+        click.echo(f"fdc: warning: {warning}", err=True)
 
 
 @click.command()
@@ -154,6 +207,9 @@ def schema(output):
 
     text = json.dumps(scenario_json_schema(), indent=2)
     if output:
+        from ..formats.outputs import check_output_file
+
+        check_output_file("-o", output)
         write_text_atomic(output, text + "\n")
     else:
         click.echo(text)

@@ -265,6 +265,9 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
         raise UsageError("--plot needs --sweep")
     condition = condition_from_options(**condition_options)
     model = load_aircraft(aircraft)
+    from ..formats.outputs import check_outputs
+
+    check_outputs({"-o": output, "--plot": plot}, [model.file])
     if sweep_spec:
         name, field, values = parse_sweep(sweep_spec)
         results = sweep(model, condition, field, values, method=method)

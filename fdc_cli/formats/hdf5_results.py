@@ -13,7 +13,8 @@ Layout (documented for plain h5py users in docs/hdf5-results.md):
     /trim                  attribute json (the whole trim); readable copies as attributes of
                            /trim and its subgroups (/trim/state, /trim/inputs, ...)
 
-Files are written to a temporary file in the target folder and renamed into place at the end.
+Files are written to a temporary file in the target folder and renamed into place at the end
+(formats/files.py: never half-written; a write that fails is one message, exit status 2).
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ import numpy as np
 
 from ..errors import InputFileError, Problem
 from ..simulation.results import Results, to_plain
-from .files import replaced_atomically
+from .files import new_hdf5_file
 
 FORMAT = "fdc-results/1"
 _ROOT_ATTRIBUTES = ("format", "groups", "json_attributes")
@@ -38,8 +39,14 @@ def write_results(results: Results, path: str | Path, compression: str | None = 
     reserved = [key for key in results.metadata if key in _ROOT_ATTRIBUTES]
     if reserved:
         raise ValueError(f"metadata keys {reserved} are reserved by the file format")
-    with replaced_atomically(path) as tmp, h5py.File(tmp, "w", track_order=True) as f:
+    with new_hdf5_file(path, _data_size(results), track_order=True) as f:
         _write(f, results, compression)
+
+
+def _data_size(results: Results) -> int:
+    """The bytes of the signals and the time (the bulk of the file)."""
+    signals = sum(np.asarray(v).nbytes for group in results.groups.values() for v in group.values())
+    return signals + np.asarray(results.time).nbytes
 
 
 def _write(f: h5py.File, results: Results, compression: str | None) -> None:
@@ -133,6 +140,15 @@ def _native(value: Any):
     return None
 
 
+def holds_complete_results(path: str | Path) -> bool:
+    """Whether `path` is a results file of a complete run (False when unreadable)."""
+    try:
+        with h5py.File(path, "r") as f:
+            return f.attrs.get("format") == FORMAT and bool(f.attrs.get("complete", False))
+    except (OSError, ValueError):
+        return False
+
+
 def _decode(value: Any) -> Any:
     """An attribute as read by h5py, as plain Python."""
     if isinstance(value, bytes):
@@ -164,6 +180,31 @@ def read_results(path: str | Path) -> Results:
             return _read(f, path)
     except OSError as exc:
         raise _problem(path, f"cannot be read ({exc})") from None
+    except (KeyError, RuntimeError) as exc:  # h5py: a damaged object header, a bad checksum
+        raise _problem(path, f"damaged results file: {_reason(exc)}") from None
+
+
+def _reason(exc: BaseException) -> str:
+    text = exc.args[0] if isinstance(exc, KeyError) and exc.args else str(exc)
+    return str(text)
+
+
+def _json_attribute(path: Path, key: str, value):
+    """An attribute stored as JSON text, decoded (InputFileError when it is not)."""
+    if isinstance(value, bytes):
+        value = value.decode("utf-8", errors="replace")
+    if not isinstance(value, str):
+        raise _problem(
+            path,
+            f"damaged results file: attribute {key!r} is listed in json_attributes but holds "
+            f"no text (a {type(value).__name__})",
+        )
+    try:
+        return json.loads(value)
+    except json.JSONDecodeError as exc:
+        raise _problem(
+            path, f"damaged results file: attribute {key!r} is not valid JSON ({exc})"
+        ) from None
 
 
 def _read(f: h5py.File, path: Path) -> Results:
@@ -184,16 +225,23 @@ def _read(f: h5py.File, path: Path) -> Results:
     for key, value in f.attrs.items():
         if key in _ROOT_ATTRIBUTES:
             continue
-        metadata[key] = json.loads(value) if key in json_keys else _decode(value)
+        metadata[key] = _json_attribute(path, key, value) if key in json_keys else _decode(value)
 
     groups: dict[str, dict[str, np.ndarray]] = {g: {} for g in _decode(f.attrs.get("groups", []))}
     units: dict[str, dict[str, str]] = {}
     descriptions: dict[str, dict[str, str]] = {}
 
     def walk(group: h5py.Group, prefix: str) -> None:
-        for name, item in group.items():
+        for name in group:
             if not prefix and name in ("time", "member", "trim"):
                 continue
+            where = f"/{prefix}/{name}" if prefix else f"/{name}"
+            try:
+                item = group[name]
+            except (KeyError, OSError, RuntimeError) as exc:
+                raise _problem(
+                    path, f"damaged results file: {where} cannot be read ({_reason(exc)})"
+                ) from None
             if isinstance(item, h5py.Group):
                 walk(item, f"{prefix}/{name}" if prefix else name)
             elif prefix:
@@ -204,7 +252,8 @@ def _read(f: h5py.File, path: Path) -> Results:
                 )
 
     walk(f, "")
-    trim = json.loads(f["trim"].attrs["json"]) if "trim" in f and "json" in f["trim"].attrs else {}
+    has_trim = "trim" in f and "json" in f["trim"].attrs
+    trim = _json_attribute(path, "/trim json", f["trim"].attrs["json"]) if has_trim else {}
     members = int(f["member"].shape[0]) if "member" in f else None
     try:
         return Results(f["time"][()], groups, members, units, descriptions, trim, metadata)

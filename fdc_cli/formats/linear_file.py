@@ -36,13 +36,10 @@ def write_linear(path: str | Path, model, extra: dict | None = None) -> None:
         raise UsageError(
             f"{path}: unknown linear-model file type {suffix!r} (allowed: {', '.join(SUFFIXES)})"
         )
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
+    from .files import replaced_atomically
+
+    with replaced_atomically(path) as tmp:
         {".json": _write_json, ".mat": _write_mat}.get(suffix, _write_h5)(tmp, model, extra or {})
-        tmp.replace(path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def _write_json(path: Path, model, extra: dict) -> None:

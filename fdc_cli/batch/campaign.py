@@ -176,7 +176,7 @@ def read_campaign(path: str | Path) -> tuple[CampaignFile, str, Path]:
     """Read and validate a campaign file; InputFileError with lines for every problem."""
     from ..errors import InputFileError
     from ..formats.documents import problems_from_pydantic, read_document
-    from .metrics import Metric
+    from .metrics import Metric, repeated_names
 
     document = read_document(path)
     if not isinstance(document.data, dict):
@@ -194,6 +194,8 @@ def read_campaign(path: str | Path) -> tuple[CampaignFile, str, Path]:
                 document.problem(("metrics", i, *p.field.split(".")), p.message)
                 for p in problems_from_pydantic(document, exc)
             ]
+    repeated = repeated_names(campaign.metrics)
+    problems += [document.problem(("metrics", *at), text) for at, text in repeated]
     if campaign.checks:
         from pydantic import TypeAdapter
 

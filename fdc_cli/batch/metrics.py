@@ -4,7 +4,10 @@
 
 stat: max, min, max_abs, mean, rms, std, final, initial, range (max - min). A signal name ending
 in `_deg` is an angle in degrees, as in checks. NaN samples are left out; a metric without
-samples (or of an unknown signal) is NaN.
+samples is NaN. A metric of a signal the run does not have fails the run, as a check of it
+does (metric_values: the message suggests the names meant). A metric's name is a summary
+column: it must not be one of the built-in columns, start like the parameter and check
+columns, contain '/' (an HDF5 group) or repeat another metric's name.
 """
 
 from __future__ import annotations
@@ -13,9 +16,10 @@ import math
 from typing import Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from ..fields import Strict
+from .summary import BASE_COLUMNS
 
 STATS = ("max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range")
 
@@ -38,6 +42,33 @@ class Metric(Strict):
         Field(description="statistic of the signal over the window")
     )
     window: tuple[float, float] | None = Field(None, description="[start, end] [s]")
+
+    @field_validator("name")
+    @classmethod
+    def _check_name(cls, name: str) -> str:
+        if name in BASE_COLUMNS:
+            raise ValueError(
+                f"{name!r} is a built-in column of the summary; choose another name "
+                f"(built-in: {', '.join(BASE_COLUMNS)})"
+            )
+        if name.startswith(("param.", "check.")):
+            raise ValueError(f"{name!r}: names starting param. or check. are the summary's")
+        if "/" in name:
+            raise ValueError(f"{name!r}: a metric name must not contain '/'")
+        return name
+
+
+def repeated_names(metrics: list[dict]) -> list[tuple[tuple, str]]:
+    """(location (index, 'name'), message) of each metric that repeats an earlier name."""
+    seen: dict = {}
+    problems = []
+    for i, metric in enumerate(metrics):
+        name = metric.get("name") if isinstance(metric, dict) else None
+        if name in seen:
+            problems.append(((i, "name"), f"{name!r} is also the name of metric {seen[name] + 1}"))
+        elif name is not None:
+            seen[name] = i
+    return problems
 
 
 def _reduce(values: np.ndarray, stat: str) -> float:
@@ -63,13 +94,31 @@ def _reduce(values: np.ndarray, stat: str) -> float:
 
 
 def metric_value(results, metric: Metric) -> float:
-    """The metric on a single run (for an ensemble: over all members' finite samples)."""
-    from ..simulation.checks import _signal
-
+    """The metric on a single run (for an ensemble: over all members' finite samples); NaN
+    when the run has no such signal."""
     try:
-        values, _ = _signal(results, metric.signal)
+        return _value(results, metric)
     except KeyError:
         return math.nan
+
+
+def metric_values(results, metrics: list[Metric]) -> tuple[dict[str, float], list[str]]:
+    """The metrics of a run by name, and a message for each one whose signal the run does
+    not have (its value NaN)."""
+    values, errors = {}, []
+    for metric in metrics:
+        try:
+            values[metric.name] = _value(results, metric)
+        except KeyError as exc:
+            values[metric.name] = math.nan
+            errors.append(f"metric {metric.name}: {exc.args[0] if exc.args else exc}")
+    return values, errors
+
+
+def _value(results, metric: Metric) -> float:
+    from ..simulation.checks import _signal
+
+    values, _ = _signal(results, metric.signal)
     t = np.asarray(results.time)
     keep = np.ones(len(t), bool)
     if metric.window is not None:

@@ -203,16 +203,16 @@ def _metrics(item: WorkItem) -> list:
 def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) -> list[dict]:
     from ..formats.hdf5_results import write_results
     from ..simulation.checks import evaluate_checks, outcomes_json
-    from .metrics import key_figures, metric_value
+    from .metrics import key_figures, metric_values
 
     members = results.members
     outcomes = evaluate_checks(checks, results) if checks else []
     records = []
     if item.runs is None:
         record = _base_record(item, None, None)
-        _fill(record, results, outcomes, complete=bool(results.metadata["complete"]))
-        record["figures"] = key_figures(results)
-        record["figures"].update({m.name: metric_value(results, m) for m in metrics})
+        values, errors = metric_values(results, metrics)
+        _fill(record, results, outcomes, bool(results.metadata["complete"]), errors)
+        record["figures"] = {**key_figures(results), **values}
         records.append(record)
     else:
         views = [results] if members is None else [results.member(i) for i in range(members)]
@@ -223,8 +223,8 @@ def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) 
             own = evaluate_checks(checks, view) if checks else []
             reason = str(view.metadata.get("stop_reason", ""))
             complete = bool(view.metadata["complete"]) and not reason.startswith("model validity")
-            _fill(record, view, own, complete)
-            record["figures"] = {m.name: metric_value(view, m) for m in metrics}
+            record["figures"], errors = metric_values(view, metrics)
+            _fill(record, view, own, complete, errors)
             records.append(record)
     wall = time.perf_counter() - started
     for record in records:
@@ -238,15 +238,17 @@ def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) 
     return records
 
 
-def _fill(record: dict, results, outcomes, complete: bool) -> None:
+def _fill(record: dict, results, outcomes, complete: bool, metric_errors=()) -> None:
+    """Status and message of a run: stopped by a guard, failed (a check, or a metric whose
+    signal the run lacks), or passed."""
     failed = [o for o in outcomes if not o.passed]
     metadata = results.metadata
     reason = str(metadata.get("stop_reason", ""))
     if not complete:
         status, message = "stopped", reason
-    elif failed:
+    elif failed or metric_errors:
         status = "failed"
-        message = "; ".join(f"{o.name}: {o.message}" for o in failed)
+        message = "; ".join([*metric_errors, *(f"{o.name}: {o.message}" for o in failed)])
     else:
         status, message = "passed", ""
     record.update(

@@ -189,3 +189,21 @@ def test_deferred_signals_act_after_the_block():
         os.kill(os.getpid(), signal.SIGINT)
         steps.append("after the signal")
     assert steps == ["after the signal"]  # the block ran to its end first
+
+
+def test_sigterm_of_a_campaign_writes_its_summaries_marked_incomplete(tmp_path):
+    (tmp_path / "base.yaml").write_text(LONG)
+    (tmp_path / "c.yaml").write_text(
+        "scenario: base.yaml\ngrid:\n  - {path: time.duration, values: [10, 100000]}\n"
+    )
+    fdc = Fdc("campaign", "run", "c.yaml", "-j", "2", "-o", "out", "--junit", "j.xml", cwd=tmp_path)
+    fdc.wait_for("1/2 runs")
+    workers = fdc.children()
+    assert fdc.stop(signal.SIGTERM) == 143
+    assert _wait_gone(workers) == []
+    assert "terminated (SIGTERM); 1 of 2 runs finished" in fdc.err
+    with h5py.File(tmp_path / "out" / "summary.h5") as f:
+        assert not f.attrs["complete"]
+        assert list(f["runs/status"].asstr()[:]) == ["passed", "interrupted"]
+    assert (tmp_path / "j.xml").read_text().count('type="interrupted"') == 1
+    assert _temporary_files(tmp_path) == []

@@ -115,7 +115,9 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
     status, wall time, checks, key figures) and, with --junit, a JUnit XML report (one test
     case per scenario and per check). A failing or crashing run never stops the batch. Exit
     status: 0 when every run passed, else that of the most serious outcome (1 crash or
-    internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed).
+    internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed);
+    130 on Ctrl-C and 143 on SIGTERM: the workers are stopped and the summary and JUnit report
+    are written for every run (those not finished 'interrupted'), marked incomplete.
     """
     from ..batch.runner import BatchProgress, run_items
     from ..batch.summary import write_summary

@@ -85,6 +85,10 @@ def margins(scenario_file, loops, at_time, as_json, plot):
     if plot and not str(plot).lower().endswith(FORMATS):
         raise UsageError(f"--plot {plot}: images are written as {', '.join(FORMATS)}")
     loaded = read_scenario(scenario_file)
+    if plot:
+        from ..formats.outputs import check_outputs
+
+        check_outputs({"--plot": plot}, [loaded.path])
     section = loaded.scenario.control
     if section is None:
         raise UsageError(f"{scenario_file}: the scenario has no control section (no loops)")

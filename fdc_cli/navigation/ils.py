@@ -10,9 +10,9 @@ Runway frame: origin at the threshold, xf along the landing direction, yf to the
 Currents: i = K_S·(S·angle + D) + noise [µA], S_loc = 1.4·x_loc, S_gs = 625/|γgs| µA/rad; the
 indicator saturates at ±150 µA; DDM = i/150·0.155 (LOC), i/150·0.175 (GS) and the deviation
 angles loc_dev = i/S_loc, gs_dev = i/S_gs are from the unsaturated current (what the receiver
-measures; they grow on past full scale, the indicated i_loc, i_gs do not). Coverage flags (ICAO, NM = 1852 m, absolute angles):
-localizer (|Γ_loc| > 35° and R_loc > 10 NM) or (|Γ_loc| > 10° and R_loc > 17 NM) or
-R_loc > 25 NM; glideslope |Γ_gs| > 8° or R_gs > 10 NM.
+measures; they grow on past full scale, the indicated i_loc, i_gs do not). Coverage flags (ICAO,
+NM = 1852 m, absolute angles): localizer (|Γ_loc| > 35° and R_loc > 10 NM) or (|Γ_loc| > 10° and
+R_loc > 17 NM) or R_loc > 25 NM; glideslope |Γ_gs| > 8° or R_gs > 10 NM.
 
 The kernel `ils_signals` works on one position and a parameter vector (layout.ILS_*); the
 category errors (ICAO tolerances) are folded into K_S and D by `category_errors` when encoding.

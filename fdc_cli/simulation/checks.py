@@ -25,7 +25,7 @@ import math
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, Field, field_validator, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..fields import NonNegative, Number, Strict
 
@@ -34,19 +34,8 @@ ANGLE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s^2": "deg/s^2"}
 
 
 class _Check(Strict):
-    name: str = Field(
-        min_length=1,
-        description="name of the check (reported, JUnit test case, summary column check.<name>); "
-        "no '/'",
-    )
+    name: str = Field(min_length=1, description="name of the check (reported, JUnit test case)")
     description: str = Field("", description="what the check asserts (free text)")
-
-    @field_validator("name")
-    @classmethod
-    def _check_name(cls, name: str) -> str:
-        if "/" in name:
-            raise ValueError(f"{name!r}: a check name must not contain '/' (it names a column)")
-        return name
 
 
 class _SignalCheck(_Check):

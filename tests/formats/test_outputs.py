@@ -104,8 +104,8 @@ def test_commands_refuse_to_overwrite_their_input(fdc, tmp_path):
         result = fdc("results", tmp_path / "r.h5", "--export", "json", "-o", tmp_path / output)
         assert result.code == 2 and "would overwrite its own input" in result.err
     assert (tmp_path / "r.h5").read_bytes() == before
-    result = fdc("batch", scenario, "-o", tmp_path / "out", "--summary", scenario, "-q")
-    assert result.code == 2 and "--summary" in result.err
+    result = fdc("batch", scenario, "-o", tmp_path / "out", "--junit", scenario, "-q")
+    assert result.code == 2 and "--junit" in result.err and "is the input file" in result.err
     assert scenario.read_text() == text
     (tmp_path / "a-file").write_text("")
     result = fdc("sim", scenario, "-o", tmp_path / "a-file" / "r.h5")

@@ -31,7 +31,10 @@ class Fdc:
     """`python -m fdc_cli ...` with stderr on a terminal (so that progress is shown)."""
 
     def __init__(self, *args, cwd: Path):
-        master, slave = pty.openpty()
+        try:
+            master, slave = pty.openpty()
+        except OSError as exc:  # pragma: no cover - a machine without pseudo-terminals
+            pytest.skip(f"no pseudo-terminal: {exc}")
         self.process = subprocess.Popen(
             [sys.executable, "-m", "fdc_cli", *map(str, args)],
             cwd=cwd, env=ENV, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave,

@@ -13,9 +13,9 @@ from ..errors import UsageError
 def _scenario_description(text: str) -> str:
     """The `description` field of the scenario text (YAML or TOML), '' when unreadable."""
     try:
-        import yaml
+        from ..formats.documents import parse_yaml_text
 
-        data = yaml.safe_load(text)
+        data = parse_yaml_text(text)
     except Exception:
         data = None
     if not isinstance(data, dict):

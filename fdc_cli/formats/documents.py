@@ -56,10 +56,21 @@ def format_location(location: Path_) -> str:
     return text
 
 
+#: input files larger than this are refused unread [bytes]
+MAX_BYTES = 32 * 2**20
+
+
 def read_document(path: str | Path) -> Document:
     """Read a .yaml/.yml or .toml file; raise InputFileError when it cannot be parsed."""
     path = Path(path)
     try:
+        if path.exists() and not path.is_file():  # a folder, a device, a pipe
+            raise InputFileError([Problem(str(path), "", "not a regular file")])
+        if path.exists() and path.stat().st_size > MAX_BYTES:
+            limit = f"{MAX_BYTES // 2**20} MiB"
+            raise InputFileError(
+                [Problem(str(path), "", f"larger than {limit}: not an input file")]
+            )
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputFileError([Problem(str(path), "", "file not found")]) from None
@@ -80,10 +91,34 @@ def _parse_toml(path: Path, text: str) -> Document:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise InputFileError([Problem(str(path), "", f"invalid TOML: {exc}")]) from None
+    except RecursionError:
+        raise InputFileError([Problem(str(path), "", f"invalid TOML: {_TOO_DEEP}")]) from None
+    if _depth(data) > MAX_DEPTH:
+        raise InputFileError([Problem(str(path), "", f"invalid TOML: {_TOO_DEEP}")])
     return Document(path, data, {}, text)
 
 
-class _Loader(yaml.SafeLoader):
+#: YAML (and TOML) documents nested deeper than this are refused (Python recursion limits)
+MAX_DEPTH = 100
+#: YAML aliases (`*name`) may repeat at most this many nodes in all (alias bombs)
+MAX_ALIAS_NODES = 100_000
+_TOO_DEEP = f"nested more than {MAX_DEPTH} levels deep"
+
+
+def _depth(data: Any, limit: int = MAX_DEPTH + 1) -> int:
+    """Nesting depth of lists and mappings (counted up to `limit`), without recursion."""
+    deepest, stack = 0, [(data, 0)]
+    while stack and deepest < limit:
+        value, depth = stack.pop()
+        deepest = max(deepest, depth)
+        if isinstance(value, dict):
+            stack.extend((v, depth + 1) for v in value.values())
+        elif isinstance(value, list):
+            stack.extend((v, depth + 1) for v in value)
+    return deepest
+
+
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's when installed
     """Safe YAML with YAML 1.2 numbers: `1e-3` is a float (YAML 1.1 reads it as text)."""
 
 
@@ -94,56 +129,130 @@ _Loader.add_implicit_resolver(
 )
 
 
+class _DocumentError(Exception):
+    """A problem that ends reading a YAML document (recursive alias, alias bomb)."""
+
+    def __init__(self, message: str, line: int):
+        super().__init__(message)
+        self.line = line
+
+
+def _check_depth(text: str) -> None:
+    """Refuse nesting deeper than MAX_DEPTH before composing (the composer recurses)."""
+    depth = 0
+    for event in yaml.parse(text, Loader=_Loader):
+        if isinstance(event, yaml.CollectionStartEvent):
+            depth += 1
+            if depth > MAX_DEPTH:
+                raise yaml.composer.ComposerError(None, None, _TOO_DEEP, event.start_mark)
+        elif isinstance(event, yaml.CollectionEndEvent):
+            depth -= 1
+
+
 def _parse_yaml(path: Path, text: str) -> Document:
     try:
+        _check_depth(text)
         root = yaml.compose(text, Loader=_Loader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
         reason = getattr(exc, "problem", None) or str(exc)
+        if "nesting depth" in reason:  # libyaml's own limit (about 1000 levels)
+            reason = _TOO_DEEP
         raise InputFileError([Problem(str(path), "", f"invalid YAML: {reason}", line)]) from None
-    lines: dict[Path_, int] = {}
-    problems: list[Problem] = []
-    constructor = _Loader("")
+    builder = _Builder(path)
     try:
-        data = _construct(root, (), lines, problems, path, constructor) if root else {}
-    except yaml.YAMLError as exc:  # e.g. an invalid timestamp or a bad tag
-        raise InputFileError([Problem(str(path), "", f"invalid YAML: {exc}")]) from None
+        data = builder.build(root, ()) if root else {}
+    except _DocumentError as exc:
+        raise InputFileError([Problem(str(path), "", f"invalid YAML: {exc}", exc.line)]) from None
     finally:
-        constructor.dispose()
-    if problems:
-        raise InputFileError(problems)
-    return Document(path, data, lines, text)
+        builder.constructor.dispose()
+    if builder.problems:
+        raise InputFileError(builder.problems)
+    return Document(path, data, builder.lines, text)
 
 
-def _construct(node, location: Path_, lines, problems, path, constructor) -> Any:
-    """Build Python data from a YAML node tree, recording the line of every field."""
-    lines[location] = node.start_mark.line + 1
-    if isinstance(node, yaml.MappingNode):
+def parse_yaml_text(text: str, name: str = "<text>") -> Any:
+    """Plain data of a YAML text with the limits of file reading (depth, aliases, keys);
+    raises InputFileError naming `name`."""
+    return _parse_yaml(Path(name), text).data
+
+
+class _Builder:
+    """Builds Python data from a YAML node tree, recording the line of every field.
+
+    Aliases are followed (a node reached again is counted against MAX_ALIAS_NODES), a node
+    that contains itself is refused, keys must be plain values and a value that cannot be
+    constructed (e.g. the date 2010-13-45) is a problem at its line.
+    """
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.lines: dict[Path_, int] = {}
+        self.problems: list[Problem] = []
+        self.constructor = _Loader("")
+        self.seen: set[int] = set()
+        self.repeated = 0
+        self.open: set[int] = set()  # the nodes being built (ancestors of the current one)
+
+    def build(self, node, location: Path_) -> Any:
+        line = node.start_mark.line + 1
+        self.lines[location] = line
+        if id(node) in self.open:
+            raise _DocumentError("an alias refers to a node that contains it (recursive)", line)
+        if id(node) in self.seen:
+            self.repeated += 1
+            if self.repeated > MAX_ALIAS_NODES:
+                raise _DocumentError(
+                    f"aliases expand to more than {MAX_ALIAS_NODES} nodes (an alias bomb?)", line
+                )
+        self.seen.add(id(node))
+        if len(self.open) >= MAX_DEPTH:
+            raise _DocumentError(_TOO_DEEP, line)
+        if isinstance(node, yaml.ScalarNode):
+            return self._scalar(node, location)
+        self.open.add(id(node))
+        try:
+            if isinstance(node, yaml.MappingNode):
+                return self._mapping(node, location)
+            return [self.build(item, (*location, i)) for i, item in enumerate(node.value)]
+        finally:
+            self.open.discard(id(node))
+
+    def _mapping(self, node, location: Path_) -> dict:
         result = {}
         for key_node, value_node in node.value:
-            key = constructor.construct_object(key_node, deep=True)
-            if key in result:
-                problems.append(
-                    Problem(
-                        str(path),
-                        format_location((*location, key)),
-                        "duplicate key",
-                        key_node.start_mark.line + 1,
-                    )
+            line = key_node.start_mark.line + 1
+            if not isinstance(key_node, yaml.ScalarNode):
+                message = "a key must be a plain name, not a list or mapping"
+                self.problems.append(
+                    Problem(str(self.path), format_location(location), message, line)
                 )
                 continue
-            result[key] = _construct(
-                value_node, (*location, key), lines, problems, path, constructor
-            )
-            lines[(*location, key)] = key_node.start_mark.line + 1
+            key = self._scalar(key_node, location)
+            if key in result:
+                field = format_location((*location, key))
+                self.problems.append(Problem(str(self.path), field, "duplicate key", line))
+                continue
+            result[key] = self.build(value_node, (*location, key))
+            self.lines[(*location, key)] = line
         return result
-    if isinstance(node, yaml.SequenceNode):
-        return [
-            _construct(item, (*location, i), lines, problems, path, constructor)
-            for i, item in enumerate(node.value)
-        ]
-    return constructor.construct_object(node, deep=True)
+
+    def _scalar(self, node, location: Path_) -> Any:
+        try:
+            return self.constructor.construct_object(node, deep=True)
+        except (yaml.YAMLError, ValueError, TypeError, OverflowError) as exc:
+            reason = getattr(exc, "problem", None) or str(exc)
+            shown = node.value if len(node.value) <= 40 else node.value[:40] + "…"
+            self.problems.append(
+                Problem(
+                    str(self.path),
+                    format_location(location),
+                    f"invalid value {shown!r} ({reason})",
+                    node.start_mark.line + 1,
+                )
+            )
+            return None
 
 
 def problems_from_pydantic(

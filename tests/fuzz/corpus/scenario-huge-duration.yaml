@@ -1,0 +1,2 @@
+# issue 16: a billion seconds
+time: {duration: 1.0e+9}

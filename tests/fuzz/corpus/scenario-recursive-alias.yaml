@@ -1,0 +1,3 @@
+# issue 16: an alias inside itself
+time: {duration: 1}
+description: &a [*a]

@@ -56,6 +56,7 @@ class WorkItem:
     metrics: list[dict] = field(default_factory=list)  # campaign metrics ({name, signal, ...})
     resume: bool = False  # skip the run when `output` holds results of the same key
     threads: int = 0  # compiled-kernel threads in the worker (0: numba's default)
+    allow_large: bool = False  # run even when the run's estimated size exceeds the limits
 
 
 def run_key(scenario_text: str, item: WorkItem) -> str:
@@ -150,7 +151,7 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     try:
         results = simulate(
             loaded.scenario, loaded.resources, scenario_text=loaded.text,
-            scenario_file=str(loaded.path),
+            scenario_file=str(loaded.path), allow_large=item.allow_large,
         )  # fmt: skip
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)

@@ -83,6 +83,12 @@ def _finish(records: list[dict], quiet: bool, what: str) -> None:
                          STATUS_CODES[worst])  # fmt: skip
 
 
+ALLOW_LARGE = (
+    "run scenarios whose estimated memory (over half the machine's) or length (over 1e10 "
+    "member-steps) is refused otherwise"
+)
+
+
 def _jobs(jobs: int | None) -> int:
     from ..batch.runner import default_jobs
 
@@ -108,7 +114,8 @@ def _jobs(jobs: int | None) -> int:
 @click.option("--scheduler", metavar="URL|FILE",
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
-def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet):
+@click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
+def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large):
     """Run many scenarios (files, folders, glob patterns) in parallel processes.
 
     Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
@@ -132,6 +139,7 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
             scenario=str(path),
             overrides=tuple(overrides),
             output=str(outdir / f"{run_id}.h5"),
+            allow_large=allow_large,
         )
         for run_id, path in zip(run_ids(files), files)
     ]
@@ -172,7 +180,9 @@ def campaign():
 @click.option("--no-resume", is_flag=True, help="rerun runs whose results already exist")
 @click.option("--dry-run", is_flag=True, help="validate and print the plan, run nothing")
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
-def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet):
+@click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
+def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet,
+                 allow_large):  # fmt: skip
     """Run a campaign file; write results, summary.csv and summary.h5 into the output folder.
 
     Rerunning skips the runs whose results exist and were made from the same scenario text,
@@ -185,6 +195,8 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
 
     started = time.perf_counter()
     plan = plan_campaign(campaign_file, outdir, resume=not no_resume)
+    for item in plan.items:
+        item.allow_large = allow_large
     if dry_run or not quiet:
         click.echo(plan_text(plan))
     if dry_run:

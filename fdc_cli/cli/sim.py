@@ -67,18 +67,35 @@ class Progress:
     "--set inputs.deltae[0].amplitude_deg=2 (repeatable)",
 )
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no summary")
-def sim(scenario_file, output, overrides, quiet):
+@click.option(
+    "--dry-run",
+    is_flag=True,
+    help="validate the scenario and the files it names, estimate the run's size; run nothing",
+)
+@click.option(
+    "--allow-large",
+    is_flag=True,
+    help="run even when the run's estimated memory or length exceeds the limits",
+)
+def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
     """Simulate a scenario file (YAML or TOML) and write one HDF5 results file.
 
-    Exit status 4 when a model-validity guard stopped the run (the partial results are
-    written and marked incomplete), 5 when one of the scenario's `checks:` failed (the results
-    file records every check), 130 when interrupted (likewise).
+    A run estimated to need more than half the machine's memory (or more than 1e10
+    member-steps) is refused with exit status 2 unless --allow-large. Exit status 4 when a
+    model-validity guard stopped the run (the partial results are written and marked
+    incomplete), 5 when one of the scenario's `checks:` failed (the results file records
+    every check), 130 when interrupted (likewise).
     """
     from ..formats.hdf5_results import write_results
     from ..formats.scenario_file import read_scenario
+    from ..simulation.budget import check_size
     from ..simulation.engine import SimulationInterrupted, simulate
 
     loaded = read_scenario(scenario_file, overrides)
+    size = check_size(loaded.scenario, allow_large, str(loaded.path))
+    if dry_run:
+        click.echo(plan(loaded, size))
+        return
     out = Path(output) if output else Path.cwd() / (Path(scenario_file).stem + ".h5")
     progress = Progress(not quiet, loaded.scenario.time.duration)
     try:
@@ -88,6 +105,7 @@ def sim(scenario_file, output, overrides, quiet):
             scenario_text=loaded.text,
             scenario_file=str(loaded.path),
             progress=progress,
+            allow_large=True,  # checked above
         )
     except SimulationInterrupted as stop:
         progress.close()
@@ -118,6 +136,18 @@ def sim(scenario_file, output, overrides, quiet):
             f"{len(failed)} of {len(outcomes)} checks failed: "
             + "; ".join(f"{o.name}: {o.message}" for o in failed)
         )
+
+
+def plan(loaded, size) -> str:
+    """What `--dry-run` reports: the scenario is valid, and the size of its run."""
+    from ..simulation.budget import format_bytes
+
+    t = loaded.scenario.time
+    who = f"{size.members:,} members × " if size.members > 1 else ""
+    return (
+        f"{loaded.path}: valid; {who}{size.steps:,} steps of {t.step:g} s, {size.samples:,} "
+        f"samples of {size.columns} signals, about {format_bytes(size.bytes)} of memory"
+    )
 
 
 def summary(results, path: Path) -> str:

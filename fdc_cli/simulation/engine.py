@@ -17,6 +17,7 @@ import numpy as np
 from ..errors import ExitStatus, FdcError
 from . import integrators
 from .assembly import RunInfo, assemble_results
+from .budget import check_size
 from .preparation import Member
 from .resources import Resources
 from .run import PreparedRun
@@ -40,14 +41,17 @@ def simulate(
     scenario_text: str = "",
     scenario_file: str = "",
     progress: Callable[[float], None] | None = None,
+    allow_large: bool = False,
 ):
     """Run a scenario and return its Results (see fdc_cli.simulation.results).
 
     resources: what the scenario's files hold (the aircraft model, trim files, input tables;
     fdc_cli.formats.resources.resolve_resources). progress: called with the fraction done
     between chunks. A run stopped by a model-validity guard returns results marked
-    incomplete; Ctrl-C raises SimulationInterrupted carrying partial results.
+    incomplete; Ctrl-C raises SimulationInterrupted carrying partial results. A run too large
+    for memory (or days long) raises budget.RunTooLarge before any work, unless allow_large.
     """
+    check_size(scenario, allow_large, scenario_file)
     started = wallclock.perf_counter()
     run = PreparedRun(scenario, resources)
     interrupted = False

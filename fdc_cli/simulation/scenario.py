@@ -15,7 +15,7 @@ from pydantic import Field, model_validator
 from ..analysis.trim_request import TrimRequest
 from ..autopilot.schema import AutopilotSection, check_navaids
 from ..control.schema import ControlSection
-from ..fields import NonNegative, Number, Positive, Strict, one_of
+from ..fields import FieldProblems, NonNegative, Number, Positive, Strict, one_of
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
@@ -64,9 +64,22 @@ class InitialSection(Strict):
         return self
 
 
+#: the shortest integration step [s]: finer steps only accumulate round-off
+MIN_STEP = 1e-6
+#: the longest simulated time [s] (a year); longer runs are refused before any work
+MAX_DURATION = 365 * 86400.0
+#: the final time is kept on the recording grid by searching this many intervals at most
+_GRID_SEARCH = 10_000
+
+
 class TimeSection(Strict):
-    duration: Positive = Field(description="simulated time [s]")
-    step: Positive = Field(0.01, description="integration step [s] (fixed-step integrators)")
+    duration: Positive = Field(
+        description=f"simulated time [s], at most {MAX_DURATION:g} s (a year)"
+    )
+    step: Positive = Field(
+        0.01,
+        description=f"integration step [s] (fixed-step integrators), at least {MIN_STEP:g} s",
+    )
     output_interval: Positive | None = Field(
         None,
         description="recording interval [s], a whole multiple of step (default: "
@@ -75,20 +88,27 @@ class TimeSection(Strict):
 
     @model_validator(mode="after")
     def _check(self):
-        if self.step > self.duration:
-            raise ValueError("the step must not exceed the duration")
-        if not _whole_multiple(self.duration, self.step):
-            raise ValueError(
-                f"duration {self.duration:g} s is not a whole number of steps of {self.step:g} s"
-            )
-        if self.output_interval is not None and not (
+        problems = []
+        if self.duration > MAX_DURATION:
+            problems.append((("duration",), f"{self.duration:g} s is too long (allowed: up to "
+                             f"{MAX_DURATION:g} s, a year)"))  # fmt: skip
+        if self.step < MIN_STEP:
+            problems.append((("step",), f"{self.step:g} s is too small (allowed: {MIN_STEP:g} "
+                             "s up to the duration)"))  # fmt: skip
+        elif self.step > self.duration:
+            problems.append((("step",), "the step must not exceed the duration"))
+        elif not _whole_multiple(self.duration, self.step):
+            problems.append((("duration",), f"{self.duration:g} s is not a whole number of "
+                             f"steps of {self.step:g} s"))  # fmt: skip
+        elif self.output_interval is not None and not (
             _whole_multiple(self.output_interval, self.step)
             and self.output_interval <= self.duration
         ):
-            raise ValueError(
-                f"output_interval {self.output_interval:g} s must be a whole multiple of the "
-                f"step {self.step:g} s and not longer than the duration"
-            )
+            problems.append((("output_interval",), f"{self.output_interval:g} s must be a "
+                             f"whole multiple of the step {self.step:g} s and not longer than "
+                             "the duration"))  # fmt: skip
+        if problems:
+            raise FieldProblems(problems)
         return self
 
     @property
@@ -97,16 +117,20 @@ class TimeSection(Strict):
 
     @property
     def record_every(self) -> int:
-        """Steps between recorded samples."""
+        """Steps between recorded samples: the largest divisor of the step count up to the
+        requested interval, so that the final time is on the recording grid (searched over
+        at most _GRID_SEARCH candidates, else their greatest common divisor)."""
         interval = self.output_interval
         if interval is None:
             interval = (
                 0.1 if _whole_multiple(0.1, self.step) and self.duration >= 0.1 else self.step
             )
-        every = round(interval / self.step)
-        while self.steps % every:  # keep the final time on the recording grid
-            every -= 1
-        return every
+        steps = self.steps
+        every = max(1, min(round(interval / self.step), steps))
+        for candidate in range(every, max(0, every - _GRID_SEARCH), -1):
+            if steps % candidate == 0:
+                return candidate
+        return math.gcd(steps, every)
 
 
 def _whole_multiple(value: float, unit: float) -> bool:

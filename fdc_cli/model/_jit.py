@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import os
 import shutil
+import stat
 import tempfile
 import time
 from pathlib import Path
@@ -55,8 +56,9 @@ def source_digest() -> str:
     return digest.hexdigest()[:16]
 
 
-def cache_base() -> Path:
-    """``$FDC_CACHE_DIR``, else ``$XDG_CACHE_HOME/fdc``, else ``~/.cache/fdc`` (absolute)."""
+def cache_base() -> Path | None:
+    """``$FDC_CACHE_DIR``, else ``$XDG_CACHE_HOME/fdc``, else ``~/.cache/fdc`` (absolute);
+    without a home directory this user's private temporary folder, or None."""
     if os.environ.get("FDC_CACHE_DIR"):
         return Path(os.environ["FDC_CACHE_DIR"]).absolute()
     if os.environ.get("XDG_CACHE_HOME"):
@@ -64,7 +66,31 @@ def cache_base() -> Path:
     try:
         return Path.home() / ".cache" / "fdc"
     except RuntimeError:  # no home directory
-        return Path(tempfile.gettempdir()) / "fdc-cache"
+        return private_temp_directory()  # None: no safe place
+
+
+def private_temp_directory() -> Path | None:
+    """A folder of this user's only under the system temporary directory, or None.
+
+    numba reads its cache index with pickle: a folder another user could write to would let
+    them run code in fdc. The folder is created with mode 0700; an existing one is used only
+    when it is a real directory (not a link) owned by this user and closed to others.
+    """
+    if not hasattr(os, "getuid"):  # pragma: no cover - no POSIX ownership to check
+        return None
+    path = Path(tempfile.gettempdir()) / f"fdc-cache-{os.getuid()}"
+    try:
+        path.mkdir(mode=0o700)
+    except FileExistsError:
+        pass
+    except OSError:
+        return None
+    try:
+        info = path.lstat()
+    except OSError:
+        return None
+    private = stat.S_ISDIR(info.st_mode) and info.st_uid == os.getuid()
+    return path if private and not info.st_mode & 0o077 else None
 
 
 def _writable_directory(directory: Path) -> bool:
@@ -97,40 +123,46 @@ def _prune(numba_dir: Path, current: Path) -> None:
         pass
 
 
-def cache_directory() -> Path:
+def cache_directory() -> Path | None:
     """The directory of the compiled kernels of this source version, created and writable:
-    cache_base()/numba/digest, or the same under the temporary directory when that is not
-    writable (numba would otherwise fall back to the package's __pycache__, which is not
-    keyed on the sources)."""
+    cache_base()/numba/digest, else the same in this user's private temporary folder
+    (private_temp_directory), else None: no disk cache (numba would otherwise fall back to
+    the package's __pycache__, which is not keyed on the sources)."""
     digest = source_digest()
-    directory = cache_base() / "numba" / digest
-    new = not directory.is_dir()
-    if _writable_directory(directory):
-        if new:  # a new source version: the time to drop old ones
-            _prune(directory.parent, directory)
-        return directory
-    fallback = Path(tempfile.gettempdir()) / "fdc-cache" / "numba" / digest
-    _writable_directory(fallback)
-    return fallback
+    base = cache_base()
+    if base is not None:
+        directory = base / "numba" / digest
+        new = not directory.is_dir()
+        if _writable_directory(directory):
+            if new:  # a new source version: the time to drop old ones
+                _prune(directory.parent, directory)
+            return directory
+    private = private_temp_directory()
+    if private is None:
+        return None
+    fallback = private / "numba" / digest
+    return fallback if _writable_directory(fallback) else None
 
 
 if JIT_ENABLED:
     import numba
 
     _cache = cache_directory()
-    numba.config.CACHE_DIR = str(_cache)
+    CACHE = _cache is not None  # False: compile in every process (no safe place to cache)
+    if CACHE:
+        numba.config.CACHE_DIR = str(_cache)
 
     def kernel(function):
         """Compile a scalar physics function (cached on disk between processes)."""
-        return numba.njit(cache=True, fastmath=False, error_model="numpy")(function)
+        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy")(function)
 
     def parallel_kernel(function):
         """Compile a loop over ensemble members whose `prange` loop runs on all cores."""
-        return numba.njit(cache=True, fastmath=False, error_model="numpy", parallel=True)(function)
+        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy", parallel=True)(function)
 
     def inline_kernel(function):
         """Compile a small kernel that is inlined into its callers (no call overhead)."""
-        return numba.njit(cache=True, fastmath=False, error_model="numpy", inline="always")(
+        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy", inline="always")(
             function
         )
 

@@ -25,9 +25,46 @@ def test_the_cache_is_keyed_on_the_sources_and_falls_back_when_unwritable(monkey
     unwritable = tmp_path / "file"
     unwritable.write_text("not a directory")
     monkeypatch.setenv("FDC_CACHE_DIR", str(unwritable))
+    monkeypatch.setattr(_jit.tempfile, "gettempdir", lambda: str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
     fallback = _jit.cache_directory()
     assert fallback.name == _jit.source_digest() and fallback.is_dir()
     assert not str(fallback).startswith(str(unwritable))
+    private = tmp_path / "tmp" / f"fdc-cache-{os.getuid()}"
+    assert fallback.is_relative_to(private)
+    assert private.stat().st_mode & 0o777 == 0o700
+
+
+def test_a_shared_or_planted_fallback_folder_is_never_used(monkeypatch, tmp_path):
+    """Another user could plant pickled code in a folder they can write to: such a folder,
+    or a link, is refused and kernels are not cached on disk at all (issue 16, item 18)."""
+    unwritable = tmp_path / "file"
+    unwritable.write_text("not a directory")
+    monkeypatch.setenv("FDC_CACHE_DIR", str(unwritable))
+    monkeypatch.setattr(_jit.tempfile, "gettempdir", lambda: str(tmp_path))
+    private = tmp_path / f"fdc-cache-{os.getuid()}"
+    private.mkdir()
+    private.chmod(0o777)  # open to everyone
+    assert _jit.private_temp_directory() is None
+    assert _jit.cache_directory() is None
+    private.rmdir()
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir(mode=0o700)
+    private.symlink_to(elsewhere)  # a link to a folder of the attacker's choosing
+    assert _jit.private_temp_directory() is None
+    private.unlink()
+    assert _jit.private_temp_directory() == private  # created afresh, mode 0700
+    if os.getuid() == 0:  # root can hand the folder to another user: then it is theirs
+        os.chown(private, 65534, 65534)
+        assert _jit.private_temp_directory() is None
+
+
+def test_without_a_home_the_cache_is_the_private_folder(monkeypatch, tmp_path):
+    monkeypatch.delenv("FDC_CACHE_DIR", raising=False)
+    monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
+    monkeypatch.setattr(_jit.Path, "home", lambda: (_ for _ in ()).throw(RuntimeError()))
+    monkeypatch.setattr(_jit.tempfile, "gettempdir", lambda: str(tmp_path))
+    assert _jit.cache_base() == tmp_path / f"fdc-cache-{os.getuid()}"
 
 
 def test_prune_keeps_recent_and_in_use_caches(tmp_path):

@@ -116,6 +116,13 @@ def trim(
     model's validity and the aircraft's limits, and UsageError for an impossible request.
     """
     condition = (condition or TrimCondition()).resolved(aircraft.nominal)
+    # conditions without a solution (γ near 90°, say) make the equations NaN on the way:
+    # the solvers handle that and the result says why, numpy's warnings would only confuse
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        return _trim(aircraft, condition, method, guess, tolerance)
+
+
+def _trim(aircraft, condition: TrimCondition, method: str, guess, tolerance: float) -> TrimResult:
     if method not in METHODS:
         raise UsageError(f"trim method {method!r}: expected one of {', '.join(METHODS)}")
     _check_given(aircraft, condition)
@@ -149,22 +156,30 @@ def _good(problem, z, tolerance, aircraft) -> bool:
 
 
 def _check_given(aircraft, c: TrimCondition) -> None:
+    problems = condition_problems(aircraft, c)
+    if problems:
+        raise UsageError("; ".join(message for _, message in problems))
+
+
+def condition_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
+    """(TrimCondition field, message) of every given value outside the aircraft's atmosphere
+    model or limits (an impossible request, not a trim failure)."""
     env = aircraft.envelope
+    problems = []
     if not 0.0 <= c.altitude <= env.altitude_max:
-        raise UsageError(
-            f"altitude {c.altitude:g} m is outside the atmosphere model "
-            f"(0 to {env.altitude_max:g} m)"
-        )
+        problems.append(("altitude", f"altitude {c.altitude:g} m is outside the atmosphere "
+                         f"model (allowed: 0 to {env.altitude_max:g} m)"))  # fmt: skip
     limits = env.input_limits
-    for name, value in (("deltaf", c.flaps), ("n", c.rpm), ("pz", c.pz)):
+    for field_name, name, value in (("flaps", "deltaf", c.flaps), ("rpm", "n", c.rpm),
+                                    ("pz", "pz", c.pz)):  # fmt: skip
         if value is None or name not in limits:
             continue
         lo, hi = limits[name]
         if not lo <= value <= hi:
-            raise UsageError(
-                f"the requested {_describe_value(name, value)} is outside its "
-                f"limits {_fmt(name, lo)} to {_fmt(name, hi)}"
-            )
+            limits_text = f"{_fmt(name, lo)} to {_fmt(name, hi)}"
+            message = f"the requested {_describe_value(name, value)} is outside its limits"
+            problems.append((field_name, f"{message} {limits_text}"))
+    return problems
 
 
 def _fmt(name: str, value: float) -> str:
@@ -213,8 +228,9 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
             )
         converged = finite and norm <= 1e-3 and lo_a <= x[1] <= hi_a
     if not converged:
+        stopped = f"with residual {norm:.2g}" if finite else "where the equations are undefined"
         raise TrimError(
-            f"no steady {what} found: the solver stopped with residual {norm:.2g} "
+            f"no steady {what} found: the solver stopped {stopped} "
             f"(the aircraft cannot hold this condition){hint}"
         )
     if problem.solve_gamma and abs(xdot[11] / V) > 0.95:

@@ -358,9 +358,22 @@ def _validate_points(
             Scenario.model_validate(trial)
         except (ValueError, ValidationError, FdcError) as exc:
             where = ", ".join(f"{k}={_yaml_value(v)}" for k, v in point.items())
-            detail = "; ".join(line.strip() for line in str(exc).splitlines()[:4])
-            message = f"point {p + 1} ({where}): {detail}"
+            message = f"point {p + 1} ({where}): {'; '.join(_reasons(exc, trial)[:4])}"
             raise InputFileError([problem(_where(campaign, point), message)]) from None
+
+
+def _reasons(exc: Exception, data: dict) -> list[str]:
+    """What is wrong with a point's scenario, one `field: message` per problem."""
+    from ..errors import FdcError
+    from ..formats.documents import Document, problems_from_pydantic
+    from ..simulation.checks import CHECK_TYPES
+    from ..simulation.pilot_inputs import PIECE_TYPES
+
+    if isinstance(exc, ValidationError):
+        document = Document(Path(""), data, {}, "")
+        found = problems_from_pydantic(document, exc, frozenset(PIECE_TYPES + CHECK_TYPES))
+        return [f"{p.field}: {p.message}" if p.field else p.message for p in found]
+    return exc.messages() if isinstance(exc, FdcError) else [str(exc)]
 
 
 def _groups(campaign: CampaignFile, pts: list[dict], runs: list[dict], scenario,

@@ -32,7 +32,8 @@ def parse_time_window(text: str | None):
 def signal_error(path, exc: KeyError) -> UsageError:
     """A KeyError of a signal lookup as a user error naming the file."""
     message = exc.args[0] if exc.args else str(exc)
-    message = message.replace("see signal_names()", f"`fdc results {path}` lists the signals")
+    if "did you mean" not in message:
+        message += f" (`fdc results {path}` lists them)"
     return UsageError(f"{path}: {message}")
 
 

@@ -16,7 +16,7 @@ import numpy as np
 from pydantic import ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from ..errors import InputFileError, Problem
-from ..fields import Number, Positive, Strict
+from ..fields import FieldProblems, Number, Positive, Strict
 from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
 from ..model.aircraft import Aircraft, Envelope, Nominal, Term, model_inputs
 from ..model.constants import RHO0, TROPOPAUSE
@@ -137,14 +137,15 @@ class MassProperties(_Strict):
 
 
 class Aerodynamics(_Strict):
-    """Aerodynamic coefficients, each a mapping of term names to terms."""
+    """Aerodynamic coefficients, each a mapping of term names to terms; every coefficient
+    needs at least one term (an aircraft without lift, say, is a typing error)."""
 
-    CX: Terms = Field(default_factory=dict)
-    CY: Terms = Field(default_factory=dict)
-    CZ: Terms = Field(default_factory=dict)
-    Cl: Terms = Field(default_factory=dict)
-    Cm: Terms = Field(default_factory=dict)
-    Cn: Terms = Field(default_factory=dict)
+    CX: Terms = Field(min_length=1)
+    CY: Terms = Field(min_length=1)
+    CZ: Terms = Field(min_length=1)
+    Cl: Terms = Field(min_length=1)
+    Cm: Terms = Field(min_length=1)
+    Cn: Terms = Field(min_length=1)
 
 
 class PropulsiveCoefficients(_Strict):
@@ -154,6 +155,10 @@ class PropulsiveCoefficients(_Strict):
     Clp: Terms = Field(default_factory=dict)
     Cmp: Terms = Field(default_factory=dict)
     Cnp: Terms = Field(default_factory=dict)
+
+
+_AERODYNAMIC = tuple(Aerodynamics.model_fields)
+_PROPULSIVE = ("propulsion", "coefficients")  # where the propulsive terms are in the file
 
 
 class Engine(_Strict):
@@ -306,25 +311,29 @@ class AircraftFile(_Strict):
 
     @model_validator(mode="after")
     def _betadot_only_in_cy(self):
-        constant = 0.0
+        constant, named = 0.0, []
         for coefficient, name, term in self.iter_terms():
             power = term.powers.get(VARIABLE_NAMES[BETADOT], 0)
             if power and (coefficient != "CY" or power != 1):
-                raise ValueError(
-                    f"term {coefficient}.{name}: betadot_b2V may appear only in CY and only "
-                    "to the first power (the model solves it implicitly)"
+                group = ("aerodynamics",) if coefficient in _AERODYNAMIC else _PROPULSIVE
+                message = (
+                    "betadot_b2V may appear only in CY and only to the first power (the model "
+                    "solves it implicitly)"
                 )
+                raise FieldProblems([((*group, coefficient, name, "times"), message)])
             if power and len(term.powers) == 1:
                 constant += term.value
+                named.append(name)
         # the implicit sideslip equation divides by 1 - rho b S CY_betadot / 4m (spec 02 §2.4)
         g, m = self.geometry, self.mass_properties
         divisor = 1.0 - RHO0 * g.span * g.wing_area * constant / (4.0 * m.mass)
         if divisor < 0.5:
-            raise ValueError(
+            message = (
                 f"CY_betadot = {constant:g} is not physical: the sideslip-rate equation's "
                 f"divisor 1 - rho b S CY_betadot / 4m would be {divisor:.3g} at sea level "
                 "(expect a small negative CY_betadot)"
             )
+            raise FieldProblems([(("aerodynamics", "CY", named[0], "value"), message)])
         return self
 
     @model_validator(mode="after")

@@ -13,10 +13,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from pydantic import ValidationError
 
 from ..errors import InputFileError, Problem
 from ..model.propulsion import BEAVER_ENGINE
 from .aircraft_file import AircraftFile, format_product, read_aircraft_file
+from .documents import format_location
 
 #: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
 AM_REGRESSOR = (
@@ -55,6 +57,28 @@ def _load_mat(path: str | Path, required: tuple[str, ...]) -> dict:
     return data
 
 
+def _numbers(path: str | Path, data: dict, name: str) -> np.ndarray:
+    """A MAT-file variable as a float array; InputFileError when it holds anything but
+    finite numbers (the first offending entry named)."""
+    if name not in data:
+        raise InputFileError([Problem(str(path), name, "variable missing from the MAT file")])
+    value = np.asarray(data[name])
+    if not (np.issubdtype(value.dtype, np.number) and not np.iscomplexobj(value)):
+        raise InputFileError([Problem(str(path), name, "must hold real numbers")])
+    value = value.astype(float)
+    bad = np.argwhere(~np.isfinite(value))
+    if bad.size:
+        where = ", ".join(str(int(k)) for k in bad[0])
+        raise InputFileError(
+            [
+                Problem(
+                    str(path), f"{name}[{where}]", f"is {value[tuple(bad[0])]}, not a finite number"
+                )
+            ]
+        )
+    return value
+
+
 def _term_name(coefficient: str, product: str) -> str:
     parts = []
     for factor in product.split("*"):
@@ -66,7 +90,8 @@ def _term_name(coefficient: str, product: str) -> str:
 def import_fdc_aircraft(path: str | Path) -> AircraftFile:
     """Convert FDC's aircraft.dat into a validated fdc aircraft file."""
     data = _load_mat(path, ("AM", "EM", "GM1"))
-    AM, EM, GM1 = np.asarray(data["AM"]), np.asarray(data["EM"]), np.ravel(data["GM1"])
+    AM, EM = _numbers(path, data, "AM"), _numbers(path, data, "EM")
+    GM1 = np.ravel(_numbers(path, data, "GM1"))
     shapes = {"AM": (AM.shape, (6, 19)), "EM": (EM.shape, (6, 4)), "GM1": (GM1.shape, (10,))}
     wrong = [
         Problem(str(path), k, f"has shape {s}, expected {e}")
@@ -86,32 +111,39 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
                 name = _term_name(c, product)
                 prop[c + "p"][name] = {"value": float(EM[i, j]), "times": product}
     cbar, b, S, Ix, Iy, Iz, Jxy, Jxz, Jyz, m = (float(v) for v in GM1)
-    return AircraftFile.model_validate(
-        {
-            "name": f"FDC model imported from {Path(path).name}",
-            "description": "Imported from an FDC 1.3 aircraft.dat (matrices AM, EM, GM1).",
-            "provenance": {
-                "source": f"FDC aircraft model file {Path(path).name}",
-                "notes": "Engine power constants are the Beaver's (FDC FMPROP); the envelope "
-                "is fdc's default; control limits and nominal operating point are those of "
-                "fdc's bundled Beaver.",
-            },
-            "geometry": {"chord": cbar, "span": b, "wing_area": S},
-            "mass_properties": {
-                "mass": m,
-                "Ix": Ix,
-                "Iy": Iy,
-                "Iz": Iz,
-                "Jxy": Jxy,
-                "Jxz": Jxz,
-                "Jyz": Jyz,
-            },
-            "aerodynamics": aero,
-            "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
-            "envelope": {},  # fdc's defaults: the Beaver's envelope
-            **_beaver_limits_and_nominal(),
-        }
-    )
+    content = {
+        "name": f"FDC model imported from {Path(path).name}",
+        "description": "Imported from an FDC 1.3 aircraft.dat (matrices AM, EM, GM1).",
+        "provenance": {
+            "source": f"FDC aircraft model file {Path(path).name}",
+            "notes": "Engine power constants are the Beaver's (FDC FMPROP); the envelope "
+            "is fdc's default; control limits and nominal operating point are those of "
+            "fdc's bundled Beaver.",
+        },
+        "geometry": {"chord": cbar, "span": b, "wing_area": S},
+        "mass_properties": {
+            "mass": m,
+            "Ix": Ix,
+            "Iy": Iy,
+            "Iz": Iz,
+            "Jxy": Jxy,
+            "Jxz": Jxz,
+            "Jyz": Jyz,
+        },
+        "aerodynamics": aero,
+        "propulsion": {"engine": {"type": "piston-dpt", **BEAVER_ENGINE}, "coefficients": prop},
+        "envelope": {},  # fdc's defaults: the Beaver's envelope
+        **_beaver_limits_and_nominal(),
+    }
+    try:
+        return AircraftFile.model_validate(content)
+    except ValidationError as exc:  # e.g. a negative mass or inertia in GM1
+        problems = [
+            Problem(str(path), format_location(error["loc"]), error["msg"].removeprefix(
+                "Value error, "))
+            for error in exc.errors(include_url=False)
+        ]  # fmt: skip
+        raise InputFileError(problems) from None
 
 
 def _beaver_limits_and_nominal() -> dict:
@@ -133,13 +165,13 @@ class FdcTrim:
 def read_fdc_trim(path: str | Path) -> FdcTrim:
     """Read an FDC .tri file (xinco, uaero0, uprop0 and, if present, xdot0)."""
     data = _load_mat(path, ("xinco", "uaero0", "uprop0"))
-    x = np.ravel(data["xinco"]).astype(float)
-    u = np.concatenate([np.ravel(data["uaero0"]), np.ravel(data["uprop0"])]).astype(float)
+    x = np.ravel(_numbers(path, data, "xinco"))
+    u = np.concatenate([np.ravel(_numbers(path, data, n)) for n in ("uaero0", "uprop0")])
     if x.shape != (12,) or u.shape != (6,):
         raise InputFileError(
             [Problem(str(path), "xinco/uaero0/uprop0", "expected 12 states, 4 + 2 inputs")]
         )
-    xdot = np.ravel(data["xdot0"]).astype(float) if "xdot0" in data else None
+    xdot = np.ravel(_numbers(path, data, "xdot0")) if "xdot0" in data else None
     text = data.get("trimdef")
     description = "\n".join(s.rstrip() for s in text) if text is not None else ""
     return FdcTrim(x, u, xdot, description.strip())
@@ -148,10 +180,12 @@ def read_fdc_trim(path: str | Path) -> FdcTrim:
 def read_fdc_linear_model(path: str | Path) -> dict[str, np.ndarray]:
     """Read an FDC .lin file: Aac, Bac, Cac, Dac and the trim (xinco, uaero0, uprop0)."""
     data = _load_mat(path, ("Aac", "Bac", "Cac", "Dac"))
-    result = {k: np.asarray(data[k], dtype=float) for k in ("Aac", "Bac", "Cac", "Dac")}
+    result = {k: _numbers(path, data, k) for k in ("Aac", "Bac", "Cac", "Dac")}
     if "xinco" in data:
-        result["x"] = np.ravel(data["xinco"]).astype(float)
-        result["u"] = np.concatenate([np.ravel(data["uaero0"]), np.ravel(data["uprop0"])])
+        result["x"] = np.ravel(_numbers(path, data, "xinco"))
+        result["u"] = np.concatenate(
+            [np.ravel(_numbers(path, data, n)) for n in ("uaero0", "uprop0")]
+        )
     return result
 
 

@@ -8,10 +8,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
 from pydantic import ValidationError
 
-from ..errors import InputFileError, Problem
+from ..analysis.trim import condition_problems
+from ..analysis.trim_request import FIELDS as TRIM_FIELDS
+from ..errors import InputFileError, Problem, UsageError
 from ..simulation.checks import CHECK_TYPES
 from ..simulation.overrides import set_path
 from ..simulation.pilot_inputs import PIECE_TYPES
@@ -19,7 +20,7 @@ from ..simulation.resources import Resources
 from ..simulation.scenario import Scenario
 from .aircraft_file import BUNDLED_DIR, _is_bundled_name
 from .controller_file import WithController, include_controller
-from .documents import Document, problems_from_pydantic, read_document
+from .documents import Document, parse_yaml_text, problems_from_pydantic, read_document
 from .resources import resolve_resources
 
 
@@ -42,9 +43,9 @@ def parse_override(item: str) -> tuple[str, object]:
     path, sep, text = item.partition("=")
     if not sep or not path.strip():
         raise ValueError(f"--set {item!r}: expected PATH=VALUE, e.g. time.duration=60")
-    try:
-        value = yaml.safe_load(text) if text.strip() else None
-    except yaml.YAMLError:
+    try:  # with the limits of file reading (no alias bombs from the command line either)
+        value = parse_yaml_text(text, f"--set {path.strip()}") if text.strip() else None
+    except InputFileError:
         value = text
     return path.strip(), value
 
@@ -94,7 +95,27 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
     if overrides:
         text += "".join(f"\n# --set {item}" for item in overrides) + "\n"
     resources = resolve_resources(scenario, document.path.parent, str(document.path))
+    _check_trim(scenario, resources, document)
     return ScenarioFile(scenario, document.path, text, resources)
+
+
+def _check_trim(scenario: Scenario, resources: Resources, document: Document) -> None:
+    """The inline trim's condition must be one the aircraft can be asked for (its altitude
+    in the atmosphere model, its flaps, rpm and pz within limits): a problem at its field."""
+    request = scenario.initial.trim
+    if request is None:
+        return
+    where = ("initial", "trim")
+    try:
+        condition = request.condition().resolved(resources.aircraft.nominal)
+    except UsageError as exc:
+        raise InputFileError([document.problem(where, str(exc))]) from None
+    found = condition_problems(resources.aircraft, condition)
+    if found:
+        field_of = {si: user for user, (si, _) in TRIM_FIELDS.items()}
+        raise InputFileError(
+            [document.problem((*where, field_of[name]), message) for name, message in found]
+        )
 
 
 def _mark_override(problem: Problem, overridden: list[str]) -> Problem:

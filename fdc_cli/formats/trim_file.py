@@ -30,7 +30,7 @@ from pydantic import Field, ValidationError, create_model
 
 from ..analysis.trim_request import TrimRequest, user_from_condition
 from ..errors import InputFileError, Problem, UsageError
-from ..fields import Strict
+from ..fields import Number, Strict
 from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
 from .documents import Document, problems_from_pydantic, read_document
 
@@ -55,7 +55,7 @@ class ConditionSpec(TrimRequest):
 
 
 def _vector_model(title: str, names: tuple[str, ...], required: bool):
-    fields = {n: ((float, ...) if required else (float | None, None)) for n in names}
+    fields = {n: ((Number, ...) if required else (Number | None, None)) for n in names}
     return create_model(title, __base__=Strict, **fields)
 
 

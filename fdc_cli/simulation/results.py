@@ -108,7 +108,11 @@ class Results:
                 raise KeyError(f"signal {name!r} is in several groups; give one of {options}")
         candidates = self.signal_names() + list(self._bare_index())
         close = difflib.get_close_matches(name, candidates, n=5, cutoff=0.6)
-        hint = f"; did you mean {', '.join(close)}?" if close else "; see signal_names()"
+        if close:
+            hint = f"; did you mean {', '.join(close)}?"
+        else:
+            groups = ", ".join(self.groups) or "no groups"
+            hint = f"; the results hold {len(self.signal_names())} signals in {groups}"
         raise KeyError(f"no signal {name!r}{hint}")
 
     def __getitem__(self, name: str) -> np.ndarray:

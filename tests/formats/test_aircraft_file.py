@@ -107,7 +107,7 @@ def line_of(text, fragment):
         (
             "    Cnb: {value: 0.006719, times: beta}",
             "    Cnb: {value: 0.006719, times: betadot_b2V}",
-            "",
+            "aerodynamics.Cn.Cnb.times",
             "betadot_b2V may appear only",
         ),
         ("  n_rpm: [1500.0, 2300.0]", "  n_rpm: [2300.0, 1500.0]", "limits", "lower limit"),
@@ -129,7 +129,7 @@ def line_of(text, fragment):
         (
             "    CYbdot: {value: -0.1600, times: betadot_b2V}",
             "    CYbdot: {value: 30.0, times: betadot_b2V}",
-            "",
+            "aerodynamics.CY.CYbdot.value",
             "not physical",
         ),
     ],
@@ -141,7 +141,7 @@ def test_invalid_files_give_one_clear_message_per_problem(tmp_path, old, new, fi
     others = [p for p in found if p is not problem]
     # a misspelt required field is also a missing one: both are said, nothing else
     assert all("missing" in p.message for p in others), found
-    assert len(others) == (1 if "unknown field" in message and "CQ" not in field else 0)
+    assert len(others) == (1 if "unknown field" in message else 0)
     assert problem.file.endswith("bad.yaml")
     assert problem.field == field
     assert message in problem.message

@@ -83,7 +83,9 @@ def test_ambiguous_and_unknown_names_raise_with_suggestions():
         res["alhpa"]
     with pytest.raises(KeyError, match=r"did you mean.*states/theta"):
         res["state/theta"]
-    with pytest.raises(KeyError, match="see signal_names"):
+    with pytest.raises(
+        KeyError, match=r"no signal .zzzzzz.; the results hold \d+ signals in states, inputs"
+    ):
         res["zzzzzz"]
 
 

@@ -275,7 +275,7 @@ def _normalise_type(value: Any) -> Any:
     allowed = ", ".join(PIECE_TYPES)
     if kind is None:
         raise ValueError(f"the input piece has no type (allowed: {allowed})")
-    if kind not in MODEL_OF:
+    if not isinstance(kind, str) or kind not in MODEL_OF:
         raise ValueError(f"unknown input type {kind!r} (allowed: {allowed})")
     return value
 

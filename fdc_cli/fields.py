@@ -8,11 +8,24 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
 Positive = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0)]
 NonNegative = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
+
+#: longest name of a check, metric or other reported item
+NAME_LENGTH = 200
+
+
+def _printable(text: str) -> str:
+    if any(not ch.isprintable() for ch in text):
+        raise ValueError("must be printable text: no control characters, tabs or line breaks")
+    return text
+
+
+#: a name that is reported (terminal, summaries, JUnit XML): printable, 1 to 200 characters
+Name = Annotated[str, Field(min_length=1, max_length=NAME_LENGTH), AfterValidator(_printable)]
 
 
 class Strict(BaseModel):

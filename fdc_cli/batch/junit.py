@@ -8,10 +8,26 @@ and the limit.
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 ERRORS = ("invalid", "trim-failed", "error", "crashed", "interrupted")
+#: characters XML 1.0 cannot hold at all (control characters, lone surrogates, U+FFFE/F)
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def xml_text(text: str) -> str:
+    """Text that XML 1.0 can hold: characters it cannot are written as \\xNN (ElementTree
+    escapes <, & and quotes itself)."""
+    return _NOT_XML.sub(lambda m: m.group().encode("unicode_escape").decode(), text)
+
+
+def _clean(root: ET.Element) -> None:
+    for element in root.iter():
+        element.attrib.update({k: xml_text(v) for k, v in element.attrib.items()})
+        if element.text:
+            element.text = xml_text(element.text)
 
 
 def _case(suite, classname: str, name: str, seconds: float) -> ET.Element:
@@ -70,6 +86,7 @@ def junit_xml(records: list[dict], name: str = "fdc batch") -> ET.ElementTree:
         element.set("errors", str(errors))
         element.set("time", f"{total:.3f}")
     suite.set("skipped", str(skipped))
+    _clean(root)
     ET.indent(root)
     return ET.ElementTree(root)
 

@@ -15,7 +15,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from ..fields import Strict
+from ..fields import Name, Strict
 
 STATS = ("max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range")
 
@@ -32,7 +32,7 @@ KEY_FIGURES = (
 class Metric(Strict):
     """A scalar figure of each run, written to the campaign summary."""
 
-    name: str = Field(min_length=1, description="column name in the summary")
+    name: Name = Field(description="column name in the summary (printable text)")
     signal: str = Field(min_length=1, description="signal name (a _deg suffix: in degrees)")
     stat: Literal["max", "min", "max_abs", "mean", "rms", "std", "final", "initial", "range"] = (
         Field(description="statistic of the signal over the window")

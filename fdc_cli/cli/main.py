@@ -73,26 +73,52 @@ def cli():
 
 
 def error(message: str) -> None:
-    click.echo(f"fdc: error: {message}", err=True)
+    click.echo(f"fdc: error: {printable(message)}", err=True)
+
+
+def printable(text: str) -> str:
+    """Text safe for a terminal: control characters (escape sequences) shown as \\xNN."""
+    return "".join(
+        ch if ch.isprintable() or ch in "\n\t" else ch.encode("unicode_escape").decode()
+        for ch in text
+    )
+
+
+def wants_json(argv: list[str]) -> bool:
+    """Whether the command line asks for JSON output (`--json` before any `--`)."""
+    return "--json" in (argv[: argv.index("--")] if "--" in argv else argv)
+
+
+def json_failure(status: int, messages: list[str]) -> None:
+    """The JSON object a `--json` command prints on stdout when it fails."""
+    import json
+
+    click.echo(json.dumps({"ok": False, "exit_status": int(status), "errors": messages}))
 
 
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI and return (via sys.exit) its exit status."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    messages: list[str] = []
     try:
-        cli.main(args=argv, prog_name="fdc", standalone_mode=False)
+        cli.main(args=args, prog_name="fdc", standalone_mode=False)
         status = ExitStatus.OK
     except FdcError as exc:
-        for message in exc.messages():
+        messages = exc.messages()
+        for message in messages:
             error(message)
         status = exc.exit_status
     except click.exceptions.Exit as exc:
         status = exc.exit_code
     except click.ClickException as exc:
         exc.show()
+        messages = [exc.format_message()]
         status = ExitStatus.USAGE
     except click.exceptions.Abort:
+        messages = ["interrupted"]
         status = ExitStatus.INTERRUPTED
     except KeyboardInterrupt:
+        messages = ["interrupted"]
         error("interrupted")
         status = ExitStatus.INTERRUPTED
     except BrokenPipeError:
@@ -101,8 +127,11 @@ def main(argv: list[str] | None = None) -> int:
         import traceback
 
         traceback.print_exc()
-        error("internal error (a bug in fdc); please report it with the traceback above")
+        messages = ["internal error (a bug in fdc); please report it with the traceback"]
+        error(messages[0] + " above")
         status = ExitStatus.ERROR
+    if status != ExitStatus.OK and wants_json(args):
+        json_failure(status, [printable(m) for m in messages])
     sys.exit(int(status))
 
 

@@ -27,14 +27,14 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import BaseModel, Field, model_validator
 
-from ..fields import NonNegative, Number, Strict
+from ..fields import Name, NonNegative, Number, Strict
 
 Window = tuple[Number, Number]
 ANGLE_UNITS = {"rad": "deg", "rad/s": "deg/s", "rad/s^2": "deg/s^2"}
 
 
 class _Check(Strict):
-    name: str = Field(min_length=1, description="name of the check (reported, JUnit test case)")
+    name: Name = Field(description="name of the check (reported, JUnit test case); printable")
     description: str = Field("", description="what the check asserts (free text)")
 
 

@@ -4,7 +4,8 @@ Read at the edge, before the simulation: `read_input_tables(section, base_dir, s
 every table file of an inputs section into arrays that
 fdc_cli.simulation.pilot_inputs.encode_inputs takes. A CSV table has two columns, time [s]
 and value; a header row and '#' comment lines are allowed. Every problem names the file and
-line.
+line. Only files named .csv or .txt of at most MAX_BYTES are read, and a problem never quotes
+the file's content (a scenario may name any file).
 """
 
 from __future__ import annotations
@@ -17,6 +18,10 @@ import numpy as np
 
 from ..errors import InputFileError, Problem
 from ..simulation.pilot_inputs import CHANNELS, InputsSection
+
+SUFFIXES = (".csv", ".txt")
+MAX_BYTES = 64 * 2**20  # 64 MiB: millions of rows
+MAX_PROBLEMS = 5  # per file; then one line says how many more
 
 
 def read_input_tables(
@@ -40,11 +45,10 @@ def read_input_tables(
                 continue
             seen.add(name)
             path = Path(name) if Path(name).is_absolute() else base_dir / name
-            if not path.is_file():
-                field = f"inputs.{channel}.{index}.file" if source else ""
-                problems.append(
-                    Problem(source or str(path), field, f"table file not found: {path}")
-                )
+            refused = _refused(path)
+            if refused:
+                field = f"inputs.{channel}[{index}].file" if source else ""
+                problems.append(Problem(source or str(path), field, refused))
                 continue
             try:
                 tables[name] = read_table_csv(path)
@@ -53,6 +57,20 @@ def read_input_tables(
     if problems:
         raise InputFileError(problems)
     return tables
+
+
+def _refused(path: Path) -> str:
+    """Why a table file is not read ('' when it is)."""
+    if path.suffix.lower() not in SUFFIXES:
+        return (
+            f"table file {path}: a table is a CSV file named .csv or .txt "
+            f"(got {path.suffix or 'no extension'!r})"
+        )
+    if not path.is_file():
+        return f"table file not found: {path}"
+    if path.stat().st_size > MAX_BYTES:
+        return f"table file {path} is larger than {MAX_BYTES // 2**20} MiB"
+    return ""
 
 
 def read_table_csv(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
@@ -76,7 +94,10 @@ def read_table_csv(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
                     if not times and not lines:  # the header row
                         lines.append(0)
                         continue
-                    problems.append(Problem(str(path), "", f"not a number in {cells}", line))
+                    column = next(k for k, cell in enumerate(cells, 1) if not _is_number(cell))
+                    problems.append(
+                        Problem(str(path), "", f"column {column} is not a number", line)
+                    )
                     continue
                 if len(numbers) != 2:
                     problems.append(
@@ -105,10 +126,26 @@ def read_table_csv(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
                 times.append(numbers[0])
                 values.append(numbers[1])
                 lines.append(line)
-    except (OSError, UnicodeDecodeError) as exc:
+    except OSError as exc:
         raise InputFileError([Problem(str(path), "", f"cannot be read ({exc})")]) from None
+    except (UnicodeDecodeError, csv.Error):
+        raise InputFileError(
+            [Problem(str(path), "", "cannot be read: not a UTF-8 text CSV file")]
+        ) from None
+    if len(problems) > MAX_PROBLEMS:
+        more = len(problems) - MAX_PROBLEMS
+        summary = f"and {more} more problems: is it a table of time, value?"
+        problems = [*problems[:MAX_PROBLEMS], Problem(str(path), "", summary)]
     if not problems and not times:
         problems.append(Problem(str(path), "", "no data rows (expected lines 'time,value')"))
     if problems:
         raise InputFileError(problems)
     return np.array(times, dtype=np.float64), np.array(values, dtype=np.float64)
+
+
+def _is_number(cell: str) -> bool:
+    try:
+        float(cell)
+    except ValueError:
+        return False
+    return True

@@ -53,7 +53,7 @@ def test_csv_table_missing_file_is_named(tmp_path):
         read_input_tables(inputs, tmp_path, source="scenario.yaml")
     first, second = info.value.problems  # every missing file, in channel order
     assert first.file == "scenario.yaml" and second.file == "scenario.yaml"
-    assert (first.field, second.field) == ("inputs.n.0.file", "inputs.pz.0.file")
+    assert (first.field, second.field) == ("inputs.n[0].file", "inputs.pz[0].file")
     assert str(tmp_path / "gone.csv") in first.message
     assert str(tmp_path / "nope.csv") in second.message
 

@@ -1,0 +1,194 @@
+"""Bad input never ends in a traceback: the hand cases of issue 16 (items 1-3, 11, 13, 15-18
+and the minor ones), black-box through the CLI's error funnel. The files are the fuzz
+corpus's (tests/fuzz/corpus)."""
+
+from __future__ import annotations
+
+import json
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+CORPUS = ROOT / "tests" / "fuzz" / "corpus"
+
+
+def assert_clean_failure(result, status: int = 2) -> None:
+    assert result.code == status, result.err
+    assert "Traceback" not in result.err and "internal error" not in result.err
+    assert result.err.startswith("fdc: error: ")
+
+
+@pytest.mark.parametrize(
+    ("name", "words"),
+    [
+        ("scenario-alias-bomb.yaml", "alias bomb"),
+        ("scenario-recursive-alias.yaml", "recursive"),
+        ("scenario-deep-nesting.yaml", "levels deep"),
+        ("scenario-complex-key.yaml", ":3: a key must be a plain name"),
+        ("scenario-bad-date.yaml", ":3: description: invalid value '2010-13-45'"),
+        ("scenario-piece-type-list.yaml", ":5: inputs.deltae[0]: unknown input type []"),
+        ("scenario-tiny-step.yaml", "time.step: 1e-300 s is too small (allowed: 1e-06 s"),
+        ("scenario-huge-duration.yaml", "time.duration: 1e+09 s is too long"),
+        ("scenario-check-name.yaml", "checks[0].name: must be printable text"),
+    ],
+)
+def test_malformed_scenarios_are_one_clear_message(fdc, name, words):
+    started = time.perf_counter()
+    result = fdc("sim", CORPUS / name, "--dry-run")
+    assert time.perf_counter() - started < 10.0
+    assert_clean_failure(result)
+    assert str(CORPUS / name) in result.err
+    assert words in result.err
+
+
+def test_escape_sequences_in_messages_never_reach_the_terminal(fdc, tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text('time: {duration: 1}\n"\\e]0;red\\x01": 1\n')
+    result = fdc("sim", path, "--dry-run")
+    assert_clean_failure(result)
+    assert "\x1b" not in result.err and "\x01" not in result.err
+    assert "s.yaml:2: \\x1b]0;red\\x01: unknown field" in result.err
+
+
+@pytest.mark.parametrize(
+    ("name", "fields", "estimate"),
+    [
+        ("scenario-million-members.yaml", ("ensemble.members",), "GiB of memory"),
+        ("scenario-long-run.yaml", ("time.duration", "time.step"), "of memory"),
+    ],
+)
+def test_huge_runs_are_refused_before_any_work_and_can_be_confirmed(fdc, name, fields, estimate):
+    started = time.perf_counter()
+    result = fdc("sim", CORPUS / name, "-o", "/nonexistent/never-written.h5")
+    assert time.perf_counter() - started < 10.0
+    assert_clean_failure(result)
+    assert "the run is too large" in result.err and estimate in result.err
+    assert all(field in result.err for field in fields)
+    assert "--allow-large" in result.err
+    confirmed = fdc("sim", CORPUS / name, "--dry-run", "--allow-large")
+    assert confirmed.code == 0 and "valid;" in confirmed.out
+
+
+def test_a_dry_run_validates_and_reports_the_size(fdc):
+    result = fdc("sim", ROOT / "scenarios" / "ensemble-elevator.yaml", "--dry-run")
+    assert result.code == 0, result.err
+    assert "valid; 50 members × " in result.out and "MiB of memory" in result.out
+
+
+def test_a_trim_altitude_outside_the_atmosphere_names_the_field_and_exits_2(fdc):
+    result = fdc("sim", CORPUS / "scenario-altitude-below-ground.yaml", "--dry-run")
+    assert_clean_failure(result)
+    assert "scenario-altitude-below-ground.yaml:4: initial.trim.altitude: altitude -300 m" in (
+        result.err
+    )
+    assert "allowed: 0 to 11000 m" in result.err
+
+
+def test_an_impossible_trim_request_is_2_and_a_failed_trim_is_3(fdc):
+    assert fdc("trim", "--speed", "45", "--altitude", "-300").code == 2
+    assert fdc("trim", "--speed", "5", "--altitude", "300").code == 3
+
+
+def test_steep_climbs_fail_without_numpy_warnings(fdc):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RuntimeWarning would be an internal error (1)
+        result = fdc("trim", "--speed", "45", "--altitude", "300", "--gamma", "75")
+    assert_clean_failure(result, 3)
+    assert "RuntimeWarning" not in result.err
+
+
+def test_json_commands_print_json_when_they_fail(fdc):
+    failed = fdc("trim", "--speed", "5", "--altitude", "300", "--json")
+    assert failed.code == 3
+    report = json.loads(failed.out)
+    assert report["ok"] is False and report["exit_status"] == 3
+    assert "no steady level flight" in report["errors"][0]
+    usage = json.loads(fdc("trim", "--altitude", "-300", "--json").out)
+    assert usage["exit_status"] == 2 and "atmosphere model" in usage["errors"][0]
+    missing = fdc("linearize", "/nonexistent/trim.yaml", "--json")
+    assert json.loads(missing.out)["exit_status"] == 2
+    unknown_option = fdc("eval", "--jsn", "--json")
+    assert json.loads(unknown_option.out)["exit_status"] == 2
+
+
+def test_linearize_a_trim_file_with_nan_names_the_field(fdc):
+    result = fdc("linearize", CORPUS / "trim-nan.yaml")
+    assert_clean_failure(result)
+    assert "trim-nan.yaml:23: state.V: Input should be a finite number" in result.err
+
+
+def test_import_fdc_of_a_mat_file_with_nan_names_the_entry(fdc, tmp_path):
+    import numpy as np
+    import scipy.io
+
+    data = scipy.io.loadmat(str(ROOT / "tests" / "data" / "fdc" / "aircraft.dat"))
+    data = {k: v for k, v in data.items() if not k.startswith("__")}
+    data["AM"] = np.array(data["AM"], dtype=float)
+    data["AM"][1, 2] = np.nan
+    scipy.io.savemat(str(tmp_path / "nan.mat"), data, format="4")
+    result = fdc("aircraft", "import-fdc", tmp_path / "nan.mat", "-o", tmp_path / "out.yaml")
+    assert_clean_failure(result)
+    assert "nan.mat: AM[1, 2]: is nan, not a finite number" in result.err
+    assert not (tmp_path / "out.yaml").exists()
+    data["AM"][1, 2] = 0.0
+    data["GM1"] = np.array(data["GM1"], dtype=float)
+    data["GM1"].flat[9] = -5.0  # the mass
+    scipy.io.savemat(str(tmp_path / "light.mat"), data, format="4")
+    result = fdc("aircraft", "import-fdc", tmp_path / "light.mat", "-o", tmp_path / "out.yaml")
+    assert_clean_failure(result)
+    assert "mass_properties.mass: Input should be greater than 0" in result.err
+
+
+def test_an_aircraft_without_cz_is_invalid(fdc):
+    result = fdc("aircraft", "validate", CORPUS / "aircraft-no-cz.yaml")
+    assert_clean_failure(result)
+    assert "aerodynamics.CZ: required field is missing" in result.err
+
+
+def test_aircraft_term_errors_name_the_term_and_its_line(fdc, tmp_path):
+    text = (ROOT / "aircraft" / "testplane.yaml").read_text()
+    lines = text.splitlines()
+    (index,) = [k for k, line in enumerate(lines) if line.strip().startswith("CZa:")]
+    lines[index] = "    CZa: {value: -4.8, times: alpha*betadot_b2V}"
+    path = tmp_path / "bad.yaml"
+    path.write_text("\n".join(lines) + "\n")
+    result = fdc("aircraft", "validate", path)
+    assert_clean_failure(result)
+    assert f"bad.yaml:{index + 1}: aerodynamics.CZ.CZa.times: betadot_b2V may appear" in (
+        result.err
+    )
+
+
+def test_campaign_grid_errors_name_the_field_without_pydantic_text(fdc, tmp_path):
+    import shutil
+
+    shutil.copytree(ROOT / "scenarios", tmp_path / "scenarios")
+    campaign = tmp_path / "scenarios" / "campaigns" / "grid.yaml"
+    shutil.copy(CORPUS / "campaign-grid-error.yaml", campaign)
+    result = fdc("campaign", "run", campaign, "--dry-run")
+    assert_clean_failure(result)
+    assert "grid.yaml:4: grid[0]: point 2 (initial.trim.speed=fast): initial.trim.speed:" in (
+        result.err
+    )
+    assert "pydantic" not in result.err and "https://" not in result.err
+
+
+def test_a_table_file_that_is_not_a_table_is_not_echoed(fdc, tmp_path):
+    result = fdc("sim", CORPUS / "scenario-table-passwd.yaml", "--dry-run")
+    assert_clean_failure(result)
+    assert "inputs.deltae[0].file: table file /etc/passwd: a table is a CSV file" in result.err
+    secret = tmp_path / "secret.csv"
+    secret.write_text("".join(f"user{k}:x:{k}:{k}:secret words:/home:/bin/sh\n" for k in range(40)))
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(
+        "time: {duration: 1}\ninputs:\n  deltae:\n    - {type: table, file: secret.csv}\n"
+    )
+    result = fdc("sim", scenario, "--dry-run")
+    assert_clean_failure(result)
+    assert "secret" not in result.err.replace(str(secret), "")
+    assert "user1" not in result.err
+    assert len(result.err.splitlines()) == 6  # five problems, then how many more
+    assert "column 1 is not a number" in result.err

@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: install test lint bench demo docs clean
+.PHONY: install test fuzz lint bench demo docs clean
 
 install: $(STAMP)
 
@@ -18,6 +18,12 @@ $(STAMP): pyproject.toml
 test: install
 	$(BIN)/fdc batch scenarios/ci -o results/ci --junit results/ci/junit.xml --summary results/ci/summary.csv
 	$(BIN)/python -m pytest
+
+# the long fuzz: FUZZ_COUNT mutated input and results files (the test suite runs a short one)
+FUZZ_COUNT ?= 2000
+FUZZ_SEED  ?= 1
+fuzz: install
+	$(BIN)/python -m tests.fuzz.fuzz --count $(FUZZ_COUNT) --seed $(FUZZ_SEED)
 
 lint: install
 	$(BIN)/ruff check fdc_cli tests bench

@@ -342,7 +342,7 @@ class AircraftFile(_Strict):
             try:
                 model_inputs(self.propulsion.engine.type, self.input_signals())
             except ValueError as exc:
-                raise ValueError(f"inputs: {exc}") from None
+                raise FieldProblems([(("inputs",), str(exc))]) from None
         return self
 
     def input_signals(self) -> tuple[Signal, ...] | None:

@@ -177,6 +177,8 @@ def _read_json(path: Path) -> Document:
         raise InputFileError(
             [Problem(str(path), "", f"invalid JSON: {exc.msg}", exc.lineno)]
         ) from None
+    except RecursionError:  # nesting thousands of levels deep
+        raise InputFileError([Problem(str(path), "", "invalid JSON: nested too deeply")]) from None
     return Document(path, data, {}, text)
 
 

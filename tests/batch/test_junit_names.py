@@ -16,7 +16,7 @@ HOSTILE = 'a\x1b[31m <&"> \x01\x00 \ufffe z'
 
 def test_xml_text_escapes_what_xml_cannot_hold_and_keeps_the_rest():
     assert xml_text(HOSTILE) == 'a\\x1b[31m <&"> \\x01\\x00 \\ufffe z'
-    assert xml_text("θ max ≤ 10° <ok> & \"fine\"\n\ttab") == "θ max ≤ 10° <ok> & \"fine\"\n\ttab"
+    assert xml_text('θ max ≤ 10° <ok> & "fine"\n\ttab') == 'θ max ≤ 10° <ok> & "fine"\n\ttab'
 
 
 def test_a_report_of_hostile_ids_messages_and_check_names_parses(tmp_path):

@@ -48,6 +48,9 @@ def test_inputs_in_another_order_are_an_error_naming_the_section(tmp_path):
     assert "edited.yaml" in message and "inputs:" in message
     assert "deltae, deltaa, deltar, deltaf, n, pz, in this order" in message
     assert "got deltae, deltaa, deltar, deltaf, pz, n" in message
+    (problem,) = info.value.problems  # at the section, with its line
+    assert problem.field == "inputs"
+    assert problem.line == 1 + next(i for i, line in enumerate(lines) if line.startswith("inputs:"))
 
 
 def test_inputs_in_other_units_are_an_error(tmp_path):

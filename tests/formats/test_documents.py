@@ -104,3 +104,28 @@ def test_every_reader_refuses_an_alias_bomb(tmp_path, reader):
     with pytest.raises(InputFileError, match="alias bomb"):
         read(path)
     assert time.perf_counter() - started < 5.0
+
+
+def test_a_deeply_nested_json_trim_file_is_refused(tmp_path):
+    from fdc_cli.formats.trim_file import read_trim
+
+    path = tmp_path / "trim.json"
+    path.write_text('{"state": ' + "[" * 100_000 + "]" * 100_000 + "}")
+    with pytest.raises(InputFileError, match="nested too deeply"):
+        read_trim(path)
+
+
+@pytest.mark.parametrize("name", ["folder.yaml", "big.yaml"])
+def test_folders_and_huge_files_are_refused_unread(tmp_path, monkeypatch, name):
+    from fdc_cli.formats import documents
+
+    path = tmp_path / name
+    if name == "folder.yaml":
+        path.mkdir()
+        words = "not a regular file"
+    else:
+        monkeypatch.setattr(documents, "MAX_BYTES", 1000)
+        path.write_text("a: 1\n" * 300)
+        words = "larger than"
+    (problem,) = problems_of(path)
+    assert words in problem.message

@@ -68,8 +68,10 @@ class Pool:
             except Exception:  # queue.Empty: look for hangs
                 pass
             for k, worker in enumerate(self.workers):
-                if worker["job"] and time.perf_counter() - worker["since"] > timeout:
-                    report(worker["job"][0], "hang", f"seed {worker['job'][1]}", None, None)
+                hung = time.perf_counter() - worker["since"] > timeout
+                if worker["job"] and (hung or not worker["process"].is_alive()):
+                    what = "hang" if hung else "worker died"
+                    report(worker["job"][0], what, f"seed {worker['job'][1]}", None, None)
                     worker["process"].kill()
                     self.workers[k] = self._start()
 
@@ -95,16 +97,16 @@ def main(argv: list[str] | None = None) -> int:
     rng = random.Random(args.seed)
     jobs = [(n, rng.getrandbits(64)) for n in range(args.count)]
     counts: Counter = Counter()
-    kinds: Counter = Counter()
+    by_kind: Counter = Counter()
     bad: list[str] = []
     slowest = [0.0, ""]
     keep = Path(args.keep)
 
     def report(number, kind, seed, outcome, content):
-        kinds[kind] += 1
-        if outcome is None:
-            counts["hang"] += 1
-            bad.append(f"case {number}: hang (over {args.timeout:g} s), {seed}")
+        by_kind[kind] += 1
+        if outcome is None:  # a hang, or a worker that died (a crash in compiled code)
+            counts[kind] += 1
+            bad.append(f"case {number}: {kind} (timeout {args.timeout:g} s), {seed}")
             return
         counts[outcome.status] += 1
         if outcome.seconds > slowest[0]:
@@ -131,11 +133,14 @@ def main(argv: list[str] | None = None) -> int:
             pool.close()
     elapsed = time.perf_counter() - started
     print(f"fuzz: {sum(counts.values())} cases (seed {args.seed}) in {elapsed:.0f} s")
-    print("by kind: " + ", ".join(f"{k} {n}" for k, n in sorted(kinds.items())))
+    print("by kind: " + ", ".join(f"{k} {n}" for k, n in sorted(by_kind.items())))
     print("by exit status: " + ", ".join(f"{k}: {n}" for k, n in sorted(counts.items(), key=str)))
     print(f"slowest case: {slowest[0]:.2f} s, {slowest[1]}")
-    tracebacks = sum(1 for b in bad if "hang" not in b.split("\n")[0])
-    print(f"tracebacks or undocumented statuses: {tracebacks}; hangs: {counts['hang']}")
+    tracebacks = len(bad) - counts["hang"] - counts["worker died"]
+    print(
+        f"tracebacks or undocumented statuses: {tracebacks}; hangs: {counts['hang']}; "
+        f"workers died: {counts['worker died']}"
+    )
     for line in bad:
         print("\n" + line)
     return 1 if bad else 0

@@ -1,4 +1,5 @@
-"""JUnit reports hold any text as valid XML, and names are printable (issue 16, item 17)."""
+"""Batches and JUnit reports: names are printable, any text is valid XML (issue 16, item 17),
+and a run too large for the machine is refused as invalid (item 3)."""
 
 from __future__ import annotations
 
@@ -44,3 +45,22 @@ def test_check_and_metric_names_must_be_printable(name):
 def test_names_with_xml_specials_and_unicode_are_fine():
     check = MaxAbsCheck(name='θ < 10° & "small"', type="max_abs", signal="theta", limit=1)
     assert check.name == 'θ < 10° & "small"'
+
+
+def test_a_batch_run_too_large_is_invalid_with_the_estimate(tmp_path):
+    from pathlib import Path
+
+    from fdc_cli.batch.work import WorkItem, execute
+
+    corpus = Path(__file__).resolve().parents[1] / "fuzz" / "corpus"
+    item = WorkItem(id="big", scenario=str(corpus / "scenario-million-members.yaml"),
+                    output=str(tmp_path / "big.h5"))  # fmt: skip
+    (record,) = execute(item)
+    assert record["status"] == "invalid" and record["exit_code"] == 2
+    assert "the run is too large" in record["message"] and "ensemble.members" in record["message"]
+    assert not (tmp_path / "big.h5").exists()
+
+
+def test_batch_and_campaign_runs_take_allow_large(fdc):
+    assert "--allow-large" in fdc("batch", "--help").out
+    assert "--allow-large" in fdc("campaign", "run", "--help").out

@@ -273,13 +273,15 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
             _write_sweep(output, rows)
         if plot:
             _plot_sweep(plot, name, rows)
-        if as_json:
-            click.echo(json.dumps(rows, indent=2))
-        else:
-            click.echo(_sweep_table(name, rows))
         failed = [r for r in rows if not r["converged"]]
+        none = None
         if len(failed) == len(rows):
-            raise TrimError(f"no point of the sweep could be trimmed: {failed[0]['error']}")
+            none = TrimError(f"no point of the sweep could be trimmed: {failed[0]['error']}")
+        if none and as_json:  # one JSON object on stdout: the failure's (cli/main.py)
+            raise none
+        click.echo(json.dumps(rows, indent=2) if as_json else _sweep_table(name, rows))
+        if none:
+            raise none
         for row in failed:
             click.echo(f"fdc: warning: {name} = {row[name]:g}: {row['error']}", err=True)
         return

@@ -112,6 +112,8 @@ def test_json_commands_print_json_when_they_fail(fdc):
     assert json.loads(missing.out)["exit_status"] == 2
     unknown_option = fdc("eval", "--jsn", "--json")
     assert json.loads(unknown_option.out)["exit_status"] == 2
+    sweep = fdc("trim", "--sweep", "speed=1:3:1", "--json")  # every point fails
+    assert sweep.code == 3 and json.loads(sweep.out)["exit_status"] == 3  # one object
 
 
 def test_linearize_a_trim_file_with_nan_names_the_field(fdc):

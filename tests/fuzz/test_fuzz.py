@@ -58,7 +58,7 @@ def check(case: Case) -> None:
 
 
 @settings(
-    max_examples=150,
+    max_examples=300,
     deadline=None,
     derandomize=True,  # the same cases on every run: a failure in CI is reproducible
     database=None,

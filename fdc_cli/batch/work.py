@@ -158,6 +158,9 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     except TrimError as exc:
         return failure_records(item, "trim-failed", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip
+    except MemoryError:  # confirmed with allow_large, and did not fit after all
+        return failure_records(item, "invalid", "out of memory: the run does not fit in this "
+                               "machine's memory", time.perf_counter() - started)  # fmt: skip
     except FdcError as exc:
         return failure_records(item, "invalid", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip

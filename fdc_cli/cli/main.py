@@ -72,6 +72,12 @@ def cli():
     """
 
 
+OUT_OF_MEMORY = (
+    "out of memory: the input asks for more than this machine has (fdc sim --dry-run "
+    "estimates a run's memory)"
+)
+
+
 def error(message: str) -> None:
     click.echo(f"fdc: error: {printable(message)}", err=True)
 
@@ -123,6 +129,10 @@ def main(argv: list[str] | None = None) -> int:
         status = ExitStatus.INTERRUPTED
     except BrokenPipeError:
         status = ExitStatus.OK
+    except MemoryError:  # a run confirmed with --allow-large that did not fit after all
+        messages = [OUT_OF_MEMORY]
+        error(OUT_OF_MEMORY)
+        status = ExitStatus.USAGE
     except Exception:  # a bug: show everything needed to report it
         import traceback
 

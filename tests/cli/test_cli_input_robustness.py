@@ -194,3 +194,16 @@ def test_a_table_file_that_is_not_a_table_is_not_echoed(fdc, tmp_path):
     assert "user1" not in result.err
     assert len(result.err.splitlines()) == 6  # five problems, then how many more
     assert "column 1 is not a number" in result.err
+
+
+def test_a_confirmed_run_that_does_not_fit_is_a_message_not_a_traceback(fdc, monkeypatch, tmp_path):
+    from fdc_cli.simulation import engine
+
+    def no_memory(*args, **kwargs):
+        raise MemoryError("Unable to allocate 7.64 TiB")  # as numpy's _ArrayMemoryError
+
+    monkeypatch.setattr(engine, "PreparedRun", no_memory)
+    result = fdc("sim", CORPUS / "scenario-long-run.yaml", "--allow-large", "-o", tmp_path / "x.h5")
+    assert_clean_failure(result)
+    assert "out of memory" in result.err and "--dry-run" in result.err
+    assert not (tmp_path / "x.h5").exists()

@@ -20,12 +20,13 @@ def load_aircraft(name_or_path="beaver"):
     return _load(name_or_path)
 
 
-def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
+def simulate(scenario, *, base_dir=".", aircraft=None, progress=None, allow_large=False):
     """Simulate a scenario and return its Results (fdc_cli.simulation.results.Results).
 
     scenario: a Scenario, a mapping of scenario fields, or a scenario file (YAML/TOML);
     base_dir: the folder relative file names are relative to (for a file: its folder);
-    aircraft: a model to fly instead of the scenario's aircraft file.
+    aircraft: a model to fly instead of the scenario's aircraft file; allow_large: run even
+    when the run's estimated memory or length exceeds the limits (see docs/cli.md).
     """
     from dataclasses import replace
     from pathlib import Path
@@ -42,7 +43,8 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
         if aircraft is not None:
             resources = replace(resources, aircraft=aircraft)
         return run(loaded.scenario, resources, scenario_text=loaded.text,
-                   scenario_file=str(loaded.path), progress=progress)  # fmt: skip
+                   scenario_file=str(loaded.path), progress=progress,
+                   allow_large=allow_large)  # fmt: skip
     if not isinstance(scenario, Scenario):
         from copy import deepcopy
 
@@ -52,4 +54,4 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None):
         include_controller(scenario, Path(base_dir))  # a control.file, read
         scenario = Scenario.model_validate(scenario)
     resources = resolve_resources(scenario, base_dir, aircraft=aircraft)
-    return run(scenario, resources, progress=progress)
+    return run(scenario, resources, progress=progress, allow_large=allow_large)

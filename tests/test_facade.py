@@ -31,3 +31,15 @@ def test_table_files_are_relative_to_base_dir(tmp_path):
     assert results["deltae"][-1] == pytest.approx(0.01, abs=1e-15)
     with pytest.raises(InputFileError, match="table file not found"):
         simulate(data)  # relative to the working directory: not there
+
+
+def test_a_run_too_large_is_refused_unless_allowed(monkeypatch):
+    from fdc_cli.simulation import budget
+
+    huge = {**SHORT, "ensemble": {"members": 1_000_000}}
+    with pytest.raises(budget.RunTooLarge, match=r"ensemble\.members"):
+        simulate(huge)
+    monkeypatch.setattr(budget, "MAX_MEMBER_STEPS", 10)  # a small run, now "too long"
+    with pytest.raises(budget.RunTooLarge, match="member-steps"):
+        simulate(SHORT)
+    assert simulate(SHORT, allow_large=True)["V"][0] == 45.0

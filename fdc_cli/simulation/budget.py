@@ -1,9 +1,10 @@
 """The size of a run, estimated from its scenario before anything is allocated.
 
 `estimate(scenario)` counts the member-steps and the bytes of the largest arrays a run holds
-(the recorded samples, kept twice while the results are assembled, and the turbulence's white
-noise); `check_size` refuses a run that would not fit in memory or would take days, with a
-message naming the fields that set its size, unless `allow_large` confirms it.
+(the recorded samples, kept twice while the results are assembled, the turbulence's white
+noise, and the members' states: a few vectors each); `check_size` refuses a run that would
+not fit in memory or would take days, with a message naming the fields that set its size,
+unless `allow_large` confirms it.
 """
 
 from __future__ import annotations
@@ -20,6 +21,9 @@ MAX_MEMBER_STEPS = 10_000_000_000
 #: the memory assumed when the machine's cannot be read [bytes]
 DEFAULT_MEMORY = 8 * 2**30
 FLOAT = 8  # bytes of a float64
+#: floats held per member besides the records and noise (state, its history, the encoded
+#: inputs, wind and controller): a generous round figure
+PER_MEMBER = 4096
 
 
 @dataclass(frozen=True)
@@ -30,7 +34,7 @@ class RunSize:
     steps: int
     samples: int  # recorded samples per member
     columns: int  # recorded signals per sample
-    bytes: int  # the largest arrays of the run (records twice, white noise)
+    bytes: int  # the largest arrays of the run (records twice, white noise, states)
 
     @property
     def member_steps(self) -> int:
@@ -49,7 +53,7 @@ def estimate(scenario: Scenario) -> RunSize:
         sample = scenario.turbulence.noise_sample_time or t.step
         every = 1 if scenario.turbulence.fdc_noise else max(1, round(sample / t.step))
         noise = members * (steps // every + 2) * 3
-    total = (2 * members * samples * columns + noise) * FLOAT
+    total = (2 * members * samples * columns + noise + members * PER_MEMBER) * FLOAT
     return RunSize(members, steps, samples, columns, total)
 
 

@@ -10,7 +10,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
-from fdc_cli.simulation.budget import RunTooLarge, check_size, estimate, memory_limit
+from fdc_cli.simulation.budget import (
+    PER_MEMBER,
+    RunTooLarge,
+    check_size,
+    estimate,
+    memory_limit,
+)
 from fdc_cli.simulation.scenario import MIN_STEP, Scenario, TimeSection
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -91,7 +97,7 @@ def test_the_estimate_counts_recorded_columns_and_samples():
     small = scenario(time={"duration": 10, "step": 0.01}, record=["states"])
     size = estimate(small)
     assert (size.steps, size.samples, size.columns) == (1000, 101, 12)
-    assert size.bytes == 2 * 101 * 12 * 8
+    assert size.bytes == (2 * 101 * 12 + PER_MEMBER) * 8
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "scenarios").rglob("*.yaml")), ids=lambda p: p.name)

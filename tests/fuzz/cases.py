@@ -49,7 +49,11 @@ class Workspace:
         corpus = self.folder / "scenarios" / "fuzz-corpus"
         if not corpus.exists():
             shutil.copytree(CORPUS, corpus)
-        self.seeds = {kind: sorted(self._seeds(kind)) for kind in KINDS}
+        # mutated files of other workers come and go beside the seeds: never seeds themselves
+        self.seeds = {
+            kind: sorted(p for p in self._seeds(kind) if not p.name.startswith("fuzz-"))
+            for kind in KINDS
+        }
 
     def _seeds(self, kind: str):
         scenarios, corpus = self.folder / "scenarios", self.folder / "scenarios" / "fuzz-corpus"

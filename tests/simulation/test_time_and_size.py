@@ -100,10 +100,15 @@ def test_the_estimate_counts_recorded_columns_and_samples():
     assert size.bytes == (2 * 101 * 12 + PER_MEMBER) * 8
 
 
-@pytest.mark.parametrize("path", sorted((ROOT / "scenarios").rglob("*.yaml")), ids=lambda p: p.name)
+BUNDLED = sorted(
+    p
+    for p in (ROOT / "scenarios").rglob("*.yaml")
+    if "campaigns" not in p.parts and "controllers" not in p.parts  # not scenarios
+)
+
+
+@pytest.mark.parametrize("path", BUNDLED, ids=lambda p: p.name)
 def test_every_bundled_scenario_is_within_the_limits(path):
     from fdc_cli.formats.scenario_file import read_scenario
 
-    if "campaigns" in path.parts or "controllers" in path.parts:
-        pytest.skip("not a scenario")
     check_size(read_scenario(path).scenario)

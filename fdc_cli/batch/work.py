@@ -56,6 +56,7 @@ class WorkItem:
     metrics: list[dict] = field(default_factory=list)  # campaign metrics ({name, signal, ...})
     resume: bool = False  # skip the run when `output` holds results of the same key
     threads: int = 0  # compiled-kernel threads in the worker (0: numba's default)
+    allow_large: bool = False  # run even when the run's estimated size exceeds the limits
 
 
 def run_key(scenario_text: str, item: WorkItem) -> str:
@@ -162,13 +163,16 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     try:
         results = simulate(
             loaded.scenario, loaded.resources, scenario_text=loaded.text,
-            scenario_file=str(loaded.path),
+            scenario_file=str(loaded.path), allow_large=item.allow_large,
         )  # fmt: skip
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)
     except TrimError as exc:
         return failure_records(item, "trim-failed", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip
+    except MemoryError:  # confirmed with allow_large, and did not fit after all
+        return failure_records(item, "invalid", "out of memory: the run does not fit in this "
+                               "machine's memory", time.perf_counter() - started)  # fmt: skip
     except FdcError as exc:
         return failure_records(item, "invalid", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip

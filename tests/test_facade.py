@@ -7,11 +7,11 @@ from fdc_cli import simulate
 from fdc_cli.errors import InputFileError
 from fdc_cli.simulation.scenario import Scenario
 
-SHORT = {"initial": {"state": {}}, "time": {"duration": 0.5, "step": 0.01}}
+SHORT = {"initial": {"state": {"H": 1000}}, "time": {"duration": 0.5, "step": 0.01}}
 
 
 def test_a_mapping_a_scenario_and_a_file_give_the_same_run(tmp_path):
-    text = "initial: {state: {}}\ntime: {duration: 0.5, step: 0.01}\n"
+    text = "initial: {state: {H: 1000}}\ntime: {duration: 0.5, step: 0.01}\n"
     path = tmp_path / "short.yaml"
     path.write_text(text)
     runs = [simulate(SHORT), simulate(Scenario.model_validate(SHORT)), simulate(path)]
@@ -31,3 +31,15 @@ def test_table_files_are_relative_to_base_dir(tmp_path):
     assert results["deltae"][-1] == pytest.approx(0.01, abs=1e-15)
     with pytest.raises(InputFileError, match="table file not found"):
         simulate(data)  # relative to the working directory: not there
+
+
+def test_a_run_too_large_is_refused_unless_allowed(monkeypatch):
+    from fdc_cli.simulation import budget
+
+    huge = {**SHORT, "ensemble": {"members": 1_000_000}}
+    with pytest.raises(budget.RunTooLarge, match=r"ensemble\.members"):
+        simulate(huge)
+    monkeypatch.setattr(budget, "MAX_MEMBER_STEPS", 10)  # a small run, now "too long"
+    with pytest.raises(budget.RunTooLarge, match="member-steps"):
+        simulate(SHORT)
+    assert simulate(SHORT, allow_large=True)["V"][0] == 45.0

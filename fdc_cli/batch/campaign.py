@@ -32,106 +32,16 @@ import itertools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import ValidationError
 
-from ..fields import Strict
+from .campaign_schema import CampaignFile
 from .work import WorkItem
 
 #: scenario sections whose numeric fields an ensemble can vary per member
 ENSEMBLE_PREFIXES = ("initial.", "inputs.", "wind.")
 #: fields inside inputs that change the structure of the encoded tables
 STRUCTURAL = re.compile(r"(^|\.)(type|time|value|value_deg|file|file_value_deg|interpolation)$")
-
-
-class GridAxis(Strict):
-    """One axis of the grid: a scenario field and its values."""
-
-    path: str = Field(min_length=1, description="scenario field, as for --set")
-    values: list[Any] = Field(min_length=1, description="the values (any YAML value)")
-
-
-class SampledField(Strict):
-    """A scenario field drawn per sample: uniform, normal or one of a list."""
-
-    path: str = Field(min_length=1, description="scenario field, as for --set")
-    uniform: tuple[float, float] | None = Field(None, description="[low, high]")
-    normal: tuple[float, float] | None = Field(None, description="[mean, standard deviation]")
-    choice: list[Any] | None = Field(None, min_length=1, description="equally likely values")
-    integer: bool = Field(False, description="round the drawn value to an integer")
-
-    @model_validator(mode="after")
-    def _check(self):
-        given = [k for k in ("uniform", "normal", "choice") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ValueError(f"{self.path}: give exactly one of uniform, normal, choice")
-        if self.uniform and self.uniform[0] > self.uniform[1]:
-            raise ValueError(f"{self.path}: uniform low must not exceed high")
-        if self.normal and self.normal[1] < 0:
-            raise ValueError(f"{self.path}: the standard deviation must not be negative")
-        return self
-
-    def value(self, u: float):
-        """The value at the probability u in [0, 1)."""
-        if self.choice is not None:
-            return self.choice[min(int(u * len(self.choice)), len(self.choice) - 1)]
-        if self.uniform is not None:
-            low, high = self.uniform
-            value = low + u * (high - low)
-        else:
-            from statistics import NormalDist
-
-            mean, sigma = self.normal
-            u = min(max(u, 1e-12), 1 - 1e-12)
-            value = mean + sigma * NormalDist().inv_cdf(u) if sigma > 0 else mean
-        return round(value) if self.integer else float(value)
-
-
-class SampleSection(Strict):
-    method: Literal["random", "latin_hypercube"] = Field(
-        description="independent random samples, or a Latin hypercube (stratified per field)"
-    )
-    count: int = Field(ge=1, le=1_000_000, description="number of samples")
-    vary: list[SampledField] = Field(min_length=1, description="the sampled fields")
-
-
-class ExecutionSection(Strict):
-    ensembles: Literal["auto", "never"] = Field(
-        "auto", description="auto: run what an ensemble can express as ensembles; never"
-    )
-    max_members: int = Field(1000, ge=1, description="largest merged ensemble")
-
-
-class CampaignFile(Strict):
-    """A campaign: a base scenario and its variations."""
-
-    description: str = Field("", description="what the campaign shows")
-    scenario: str = Field(description="the base scenario file, relative to the campaign file")
-    set: dict[str, Any] | list[str] = Field(
-        default_factory=dict,
-        description="overrides of the base scenario: {path: value} or ['path=value', ...]",
-    )
-    seed: int = Field(0, ge=0, description="campaign seed (samples and the derived run seeds)")
-    seeds: int | None = Field(
-        None, ge=1, le=1_000_000, description="runs per point, with seeds derived from `seed`"
-    )
-    grid: list[GridAxis] = Field(default_factory=list, description="full-factorial axes")
-    sample: SampleSection | None = Field(None, description="random or Latin-hypercube samples")
-    metrics: list[dict] = Field(default_factory=list, description="summary metrics")
-    checks: list[dict] = Field(default_factory=list, description="more checks for every run")
-    execution: ExecutionSection = Field(default_factory=ExecutionSection)
-
-    @model_validator(mode="after")
-    def _check(self):
-        paths = [a.path for a in self.grid] + [v.path for v in (self.sample.vary if self.sample
-                                                                 else [])]  # fmt: skip
-        repeated = sorted({p for p in paths if paths.count(p) > 1})
-        if repeated:
-            raise ValueError(f"fields varied twice: {', '.join(repeated)}")
-        if "seed" in paths:
-            raise ValueError("vary the seed with `seeds: N`, not as a field")
-        return self
 
 
 @dataclass
@@ -176,7 +86,7 @@ def read_campaign(path: str | Path) -> tuple[CampaignFile, str, Path]:
     """Read and validate a campaign file; InputFileError with lines for every problem."""
     from ..errors import InputFileError
     from ..formats.documents import problems_from_pydantic, read_document
-    from .metrics import Metric
+    from .metrics import Metric, repeated_names
 
     document = read_document(path)
     if not isinstance(document.data, dict):
@@ -194,6 +104,8 @@ def read_campaign(path: str | Path) -> tuple[CampaignFile, str, Path]:
                 document.problem(("metrics", i, *p.field.split(".")), p.message)
                 for p in problems_from_pydantic(document, exc)
             ]
+    repeated = repeated_names(campaign.metrics)
+    problems += [document.problem(("metrics", *at), text) for at, text in repeated]
     if campaign.checks:
         from pydantic import TypeAdapter
 
@@ -358,9 +270,22 @@ def _validate_points(
             Scenario.model_validate(trial)
         except (ValueError, ValidationError, FdcError) as exc:
             where = ", ".join(f"{k}={_yaml_value(v)}" for k, v in point.items())
-            detail = "; ".join(line.strip() for line in str(exc).splitlines()[:4])
-            message = f"point {p + 1} ({where}): {detail}"
+            message = f"point {p + 1} ({where}): {'; '.join(_reasons(exc, trial)[:4])}"
             raise InputFileError([problem(_where(campaign, point), message)]) from None
+
+
+def _reasons(exc: Exception, data: dict) -> list[str]:
+    """What is wrong with a point's scenario, one `field: message` per problem."""
+    from ..errors import FdcError
+    from ..formats.documents import Document, problems_from_pydantic
+    from ..simulation.checks import CHECK_TYPES
+    from ..simulation.pilot_inputs import PIECE_TYPES
+
+    if isinstance(exc, ValidationError):
+        document = Document(Path(""), data, {}, "")
+        found = problems_from_pydantic(document, exc, frozenset(PIECE_TYPES + CHECK_TYPES))
+        return [f"{p.field}: {p.message}" if p.field else p.message for p in found]
+    return exc.messages() if isinstance(exc, FdcError) else [str(exc)]
 
 
 def _groups(campaign: CampaignFile, pts: list[dict], runs: list[dict], scenario,
@@ -423,8 +348,11 @@ def _where(campaign: CampaignFile, point: dict) -> tuple:
 def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
                  progress=None) -> list[dict]:  # fmt: skip
     """Execute a plan; returns the records in run order and writes the summaries
-    (summary.csv, summary.h5 in the output folder)."""
+    (summary.csv, summary.h5 in the output folder). Interrupted (Ctrl-C, SIGTERM): the
+    summaries of the runs that finished, the others 'interrupted', marked incomplete, and
+    CampaignInterrupted carrying the records."""
     from .runner import run_items
+    from .work import unfinished_records
 
     records_by_id: dict[str, dict] = {}
 
@@ -434,10 +362,25 @@ def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
         if progress is not None:
             progress.update(records)
 
-    run_items(plan.items, jobs, done, scheduler)
+    try:
+        run_items(plan.items, jobs, done, scheduler)
+    except KeyboardInterrupt as exc:
+        for record in unfinished_records(plan.items, set(records_by_id)):
+            records_by_id[record["id"]] = record
+        records = [records_by_id[r["id"]] for r in plan.runs if r["id"] in records_by_id]
+        write_campaign_summaries(plan, records, complete=False)
+        raise CampaignInterrupted(records) from exc
     records = [records_by_id[r["id"]] for r in plan.runs if r["id"] in records_by_id]
     write_campaign_summaries(plan, records)
     return records
+
+
+class CampaignInterrupted(KeyboardInterrupt):
+    """Ctrl-C or SIGTERM; `records`: every run, the unfinished ones 'interrupted'."""
+
+    def __init__(self, records: list[dict]):
+        super().__init__("interrupted")
+        self.records = records
 
 
 def campaign_records(plan: Plan, records: list[dict]) -> list[dict]:
@@ -457,11 +400,11 @@ def campaign_records(plan: Plan, records: list[dict]) -> list[dict]:
     return out
 
 
-def write_campaign_summaries(plan: Plan, records: list[dict]) -> None:
+def write_campaign_summaries(plan: Plan, records: list[dict], complete: bool = True) -> None:
     from .summary import write_summary
 
     clean = campaign_records(plan, records)
-    info = plan.info()
+    info = {**plan.info(), "complete": complete}
     write_summary(clean, plan.outdir / "summary.csv", info)
     write_summary(clean, plan.outdir / "summary.h5", info)
 

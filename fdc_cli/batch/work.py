@@ -56,6 +56,7 @@ class WorkItem:
     metrics: list[dict] = field(default_factory=list)  # campaign metrics ({name, signal, ...})
     resume: bool = False  # skip the run when `output` holds results of the same key
     threads: int = 0  # compiled-kernel threads in the worker (0: numba's default)
+    allow_large: bool = False  # run even when the run's estimated size exceeds the limits
 
 
 def run_key(scenario_text: str, item: WorkItem) -> str:
@@ -101,6 +102,18 @@ def failure_records(item: WorkItem, status: str, message: str, wall: float = 0.0
         record.update(status=status, exit_code=int(STATUS_CODES[status]), message=message,
                       wall_time=wall / len(runs), file="")  # fmt: skip
         records.append(record)
+    return records
+
+
+def unfinished_records(items: Iterable[WorkItem], finished: set[str]) -> list[dict]:
+    """'interrupted' records of the runs that did not finish (ids not in `finished`) when a
+    batch or campaign was interrupted."""
+    records = []
+    for item in items:
+        ids = [run["id"] for run in item.runs] if item.runs else [item.id]
+        if not set(ids) <= finished:
+            message = "interrupted before the run finished (no results file)"
+            records += failure_records(item, "interrupted", message)
     return records
 
 
@@ -150,17 +163,25 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     try:
         results = simulate(
             loaded.scenario, loaded.resources, scenario_text=loaded.text,
-            scenario_file=str(loaded.path),
+            scenario_file=str(loaded.path), allow_large=item.allow_large,
         )  # fmt: skip
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)
     except TrimError as exc:
         return failure_records(item, "trim-failed", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip
+    except MemoryError:  # confirmed with allow_large, and did not fit after all
+        return failure_records(item, "invalid", "out of memory: the run does not fit in this "
+                               "machine's memory", time.perf_counter() - started)  # fmt: skip
     except FdcError as exc:
         return failure_records(item, "invalid", "\n".join(exc.messages()),
                                time.perf_counter() - started)  # fmt: skip
-    return _finish(item, results, checks, metrics, key, started)
+    from ..formats.files import OutputError
+
+    try:
+        return _finish(item, results, checks, metrics, key, started)
+    except OutputError as exc:  # a full disk, say: one clear message, no file
+        return failure_records(item, "error", str(exc), time.perf_counter() - started)
 
 
 def _extra_checks(item: WorkItem) -> list:
@@ -186,16 +207,16 @@ def _metrics(item: WorkItem) -> list:
 def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) -> list[dict]:
     from ..formats.hdf5_results import write_results
     from ..simulation.checks import evaluate_checks, outcomes_json
-    from .metrics import key_figures, metric_value
+    from .metrics import key_figures, metric_values
 
     members = results.members
     outcomes = evaluate_checks(checks, results) if checks else []
     records = []
     if item.runs is None:
         record = _base_record(item, None, None)
-        _fill(record, results, outcomes, complete=bool(results.metadata["complete"]))
-        record["figures"] = key_figures(results)
-        record["figures"].update({m.name: metric_value(results, m) for m in metrics})
+        values, errors = metric_values(results, metrics)
+        _fill(record, results, outcomes, bool(results.metadata["complete"]), errors)
+        record["figures"] = {**key_figures(results), **values}
         records.append(record)
     else:
         views = [results] if members is None else [results.member(i) for i in range(members)]
@@ -206,8 +227,8 @@ def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) 
             own = evaluate_checks(checks, view) if checks else []
             reason = str(view.metadata.get("stop_reason", ""))
             complete = bool(view.metadata["complete"]) and not reason.startswith("model validity")
-            _fill(record, view, own, complete)
-            record["figures"] = {m.name: metric_value(view, m) for m in metrics}
+            record["figures"], errors = metric_values(view, metrics)
+            _fill(record, view, own, complete, errors)
             records.append(record)
     wall = time.perf_counter() - started
     for record in records:
@@ -221,15 +242,17 @@ def _finish(item: WorkItem, results, checks, metrics, key: str, started: float) 
     return records
 
 
-def _fill(record: dict, results, outcomes, complete: bool) -> None:
+def _fill(record: dict, results, outcomes, complete: bool, metric_errors=()) -> None:
+    """Status and message of a run: stopped by a guard, failed (a check, or a metric whose
+    signal the run lacks), or passed."""
     failed = [o for o in outcomes if not o.passed]
     metadata = results.metadata
     reason = str(metadata.get("stop_reason", ""))
     if not complete:
         status, message = "stopped", reason
-    elif failed:
+    elif failed or metric_errors:
         status = "failed"
-        message = "; ".join(f"{o.name}: {o.message}" for o in failed)
+        message = "; ".join([*metric_errors, *(f"{o.name}: {o.message}" for o in failed)])
     else:
         status, message = "passed", ""
     record.update(

@@ -83,6 +83,12 @@ def _finish(records: list[dict], quiet: bool, what: str) -> None:
                          STATUS_CODES[worst])  # fmt: skip
 
 
+ALLOW_LARGE = (
+    "run scenarios whose estimated memory (over half the machine's) or length (over 1e10 "
+    "member-steps) is refused otherwise"
+)
+
+
 def _jobs(jobs: int | None) -> int:
     from ..batch.runner import default_jobs
 
@@ -108,18 +114,21 @@ def _jobs(jobs: int | None) -> int:
 @click.option("--scheduler", metavar="URL|FILE",
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
-def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet):
+@click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
+def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large):
     """Run many scenarios (files, folders, glob patterns) in parallel processes.
 
     Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
     status, wall time, checks, key figures) and, with --junit, a JUnit XML report (one test
     case per scenario and per check). A failing or crashing run never stops the batch. Exit
     status: 0 when every run passed, else that of the most serious outcome (1 crash or
-    internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed).
+    internal error, 2 invalid scenario, 3 trim failure, 4 stopped by a guard, 5 check failed);
+    130 on Ctrl-C and 143 on SIGTERM: the workers are stopped and the summary and JUnit report
+    are written for every run (those not finished 'interrupted'), marked incomplete.
     """
     from ..batch.runner import BatchProgress, run_items
     from ..batch.summary import write_summary
-    from ..batch.work import WorkItem
+    from ..batch.work import WorkItem, unfinished_records
 
     summary_path = Path(summary_file) if summary_file else Path(outdir) / "summary.csv"
     if summary_path.suffix.lower() not in (".csv", ".json", ".h5", ".hdf5"):
@@ -132,9 +141,11 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
             scenario=str(path),
             overrides=tuple(overrides),
             output=str(outdir / f"{run_id}.h5"),
+            allow_large=allow_large,
         )
         for run_id, path in zip(run_ids(files), files)
     ]
+    _check_outputs(outdir, {"--summary": summary_path, "--junit": junit}, items, files)
     order = {item.id: k for k, item in enumerate(items)}
     records: list[dict] = []
     progress = BatchProgress(len(items), enabled=not quiet)
@@ -143,17 +154,49 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet)
         records.extend(item_records)
         progress.update(item_records)
 
+    interrupted = None
     try:
         run_items(items, _jobs(jobs), done, scheduler)
+    except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: report the runs that finished
+        interrupted = exc
+        records.extend(unfinished_records(items, {r["id"] for r in records}))
     finally:
         progress.close()
     records.sort(key=lambda r: order.get(r["id"], len(order)))
-    write_summary(records, summary_path)
+    write_summary(records, summary_path, None if interrupted is None else {"complete": False})
     if junit:
         from ..batch.junit import write_junit
 
         write_junit(records, junit, "fdc batch")
+    if interrupted is not None:
+        _stop_interrupted(interrupted, records, f"summary: {summary_path}")
     _finish(records, quiet, "runs")
+
+
+def _check_outputs(outdir: Path, files: dict, items, inputs) -> None:
+    """Before anything runs: the output folder and files can be written and none of them is
+    an input (UsageError)."""
+    from ..formats.outputs import check_output_folder, check_outputs
+
+    check_output_folder("-o", outdir)
+    check_outputs(files, inputs)
+    runs = {f"-o {outdir} (run {item.id}):": item.output for item in items}
+    check_outputs(runs, inputs, writable=False)
+
+
+def _stop_interrupted(exc: BaseException, records: list[dict], written: str) -> None:
+    """Report an interrupted batch or campaign and exit 130 (Ctrl-C) or 143 (SIGTERM)."""
+    from ..batch.summary import counts_line
+    from ..formats.interrupts import interrupt_name, interrupt_status
+
+    finished = sum(r["status"] != "interrupted" for r in records)
+    click.echo(counts_line(records))
+    click.echo(
+        f"fdc: {interrupt_name(exc)}; {finished} of {len(records)} runs finished; {written} "
+        "(marked incomplete)",
+        err=True,
+    )
+    raise SystemExit(int(interrupt_status(exc)))
 
 
 @click.group()
@@ -172,7 +215,9 @@ def campaign():
 @click.option("--no-resume", is_flag=True, help="rerun runs whose results already exist")
 @click.option("--dry-run", is_flag=True, help="validate and print the plan, run nothing")
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
-def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet):
+@click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
+def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet,
+                 allow_large):  # fmt: skip
     """Run a campaign file; write results, summary.csv and summary.h5 into the output folder.
 
     Rerunning skips the runs whose results exist and were made from the same scenario text,
@@ -180,24 +225,34 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
     """
     import time
 
-    from ..batch.campaign import plan_campaign, plan_text, run_campaign
+    from ..batch.campaign import CampaignInterrupted, plan_campaign, plan_text, run_campaign
     from ..batch.runner import BatchProgress
 
     started = time.perf_counter()
     plan = plan_campaign(campaign_file, outdir, resume=not no_resume)
+    for item in plan.items:
+        item.allow_large = allow_large
     if dry_run or not quiet:
         click.echo(plan_text(plan))
     if dry_run:
         return
+    _check_outputs(plan.outdir, {"--junit": junit}, plan.items, [plan.path, plan.items[0].scenario]
+                   if plan.items else [plan.path])  # fmt: skip
     progress = BatchProgress(len(plan.runs), enabled=not quiet)
+    interrupted = None
     try:
         records = run_campaign(plan, _jobs(jobs), scheduler, progress)
+    except CampaignInterrupted as exc:
+        interrupted, records = exc, exc.records
     finally:
         progress.close()
     if junit:
         from ..batch.junit import write_junit
 
         write_junit(records, junit, f"fdc campaign {plan.path.stem}")
+    if interrupted is not None:
+        where = f"summary: {plan.outdir / 'summary.csv'}, {plan.outdir / 'summary.h5'}"
+        _stop_interrupted(interrupted, records, where)
     resumed = sum(bool(r.get("resumed")) for r in records)
     click.echo(
         f"campaign {plan.path.name}: {len(records)} runs in {time.perf_counter() - started:.2f} s"
@@ -231,8 +286,8 @@ def campaign_plot(summary, metric, against, output, bins):
     from pathlib import Path
 
     from ..postprocessing.campaign_plots import campaign_figure
+    from .plot import save_summary_figure
 
-    fig = campaign_figure(data, metric, against, bins)
     output = output or f"{Path(summary).stem}-{metric}.png"
-    fig.savefig(output, dpi=120)
+    save_summary_figure(campaign_figure(data, metric, against, bins), output, summary)
     click.echo(f"figure written to {output}")

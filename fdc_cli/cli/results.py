@@ -13,9 +13,9 @@ from ..errors import UsageError
 def _scenario_description(text: str) -> str:
     """The `description` field of the scenario text (YAML or TOML), '' when unreadable."""
     try:
-        import yaml
+        from ..formats.documents import parse_yaml_text
 
-        data = yaml.safe_load(text)
+        data = parse_yaml_text(text)
     except Exception:
         data = None
     if not isinstance(data, dict):
@@ -187,6 +187,10 @@ def results(
     if export_format and (stats or as_json):
         raise UsageError("--export writes the signals; use --stats or --json separately")
     window = parse_time_window(time_window)
+    if output:
+        from ..formats.outputs import check_outputs
+
+        check_outputs({"-o": output}, [results_file])
     res = read_results(results_file)
     names = _split(signal_args)
     try:

@@ -17,6 +17,7 @@ from ..autopilot.schema import AutopilotSection, check_navaids
 from ..control.graph import navigation_problems
 from ..control.schema import ControlSection
 from ..fields import FieldProblems, NonNegative, Number, Positive, Strict, one_of
+from ..model.constants import TROPOPAUSE
 from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
@@ -65,9 +66,22 @@ class InitialSection(Strict):
         return self
 
 
+#: the shortest integration step [s]: finer steps only accumulate round-off
+MIN_STEP = 1e-6
+#: the longest simulated time [s] (a year); longer runs are refused before any work
+MAX_DURATION = 365 * 86400.0
+#: the final time is kept on the recording grid by searching this many intervals at most
+_GRID_SEARCH = 10_000
+
+
 class TimeSection(Strict):
-    duration: Positive = Field(description="simulated time [s]")
-    step: Positive = Field(0.01, description="integration step [s] (fixed-step integrators)")
+    duration: Positive = Field(
+        description=f"simulated time [s], at most {MAX_DURATION:g} s (a year)"
+    )
+    step: Positive = Field(
+        0.01,
+        description=f"integration step [s] (fixed-step integrators), at least {MIN_STEP:g} s",
+    )
     output_interval: Positive | None = Field(
         None,
         description="recording interval [s], a whole multiple of step (default: "
@@ -76,20 +90,27 @@ class TimeSection(Strict):
 
     @model_validator(mode="after")
     def _check(self):
-        if self.step > self.duration:
-            raise ValueError("the step must not exceed the duration")
-        if not _whole_multiple(self.duration, self.step):
-            raise ValueError(
-                f"duration {self.duration:g} s is not a whole number of steps of {self.step:g} s"
-            )
-        if self.output_interval is not None and not (
+        problems = []
+        if self.duration > MAX_DURATION:
+            problems.append((("duration",), f"{self.duration:g} s is too long (allowed: up to "
+                             f"{MAX_DURATION:g} s, a year)"))  # fmt: skip
+        if self.step < MIN_STEP:
+            problems.append((("step",), f"{self.step:g} s is too small (allowed: {MIN_STEP:g} "
+                             "s up to the duration)"))  # fmt: skip
+        elif self.step > self.duration:
+            problems.append((("step",), "the step must not exceed the duration"))
+        elif not _whole_multiple(self.duration, self.step):
+            problems.append((("duration",), f"{self.duration:g} s is not a whole number of "
+                             f"steps of {self.step:g} s"))  # fmt: skip
+        elif self.output_interval is not None and not (
             _whole_multiple(self.output_interval, self.step)
             and self.output_interval <= self.duration
         ):
-            raise ValueError(
-                f"output_interval {self.output_interval:g} s must be a whole multiple of the "
-                f"step {self.step:g} s and not longer than the duration"
-            )
+            problems.append((("output_interval",), f"{self.output_interval:g} s must be a "
+                             f"whole multiple of the step {self.step:g} s and not longer than "
+                             "the duration"))  # fmt: skip
+        if problems:
+            raise FieldProblems(problems)
         return self
 
     @property
@@ -98,16 +119,20 @@ class TimeSection(Strict):
 
     @property
     def record_every(self) -> int:
-        """Steps between recorded samples."""
+        """Steps between recorded samples: the largest divisor of the step count up to the
+        requested interval, so that the final time is on the recording grid (searched over
+        at most _GRID_SEARCH candidates, else their greatest common divisor)."""
         interval = self.output_interval
         if interval is None:
             interval = (
                 0.1 if _whole_multiple(0.1, self.step) and self.duration >= 0.1 else self.step
             )
-        every = round(interval / self.step)
-        while self.steps % every:  # keep the final time on the recording grid
-            every -= 1
-        return every
+        steps = self.steps
+        every = max(1, min(round(interval / self.step), steps))
+        for candidate in range(every, max(0, every - _GRID_SEARCH), -1):
+            if steps % candidate == 0:
+                return candidate
+        return math.gcd(steps, every)
 
 
 def _whole_multiple(value: float, unit: float) -> bool:
@@ -141,12 +166,31 @@ class StopSection(Strict):
         None, description="stop when |theta| exceeds [deg]"
     )
     phi_abs_above_deg: Positive | None = Field(None, description="stop when |phi| exceeds [deg]")
+    ground: Number | None = Field(
+        0.0,
+        description="altitude of the ground [m]: a run that falls below it stops there (model "
+        "validity: there is no ground-contact model; exit 4, results marked incomplete); "
+        "null for no ground stop",
+    )
 
     @model_validator(mode="after")
     def _check(self):
         if self.airspeed_outside and self.airspeed_outside[0] >= self.airspeed_outside[1]:
             raise ValueError("airspeed_outside: the lower limit must be below the upper limit")
         return self
+
+
+def check_initial_altitude(altitude: float, ground: float | None) -> str | None:
+    """What is wrong with an initial altitude H [m] (None when nothing): below the ground, or
+    outside the atmosphere model (0 to 11 000 m, the troposphere)."""
+    if ground is not None and altitude < ground:
+        return f"the initial altitude {altitude:g} m is below the ground (stop.ground {ground:g} m)"
+    if not 0.0 <= altitude <= TROPOPAUSE:
+        return (
+            f"the initial altitude {altitude:g} m is outside the atmosphere model "
+            f"(0 to {TROPOPAUSE:g} m)"
+        )
+    return None
 
 
 RECORD_GROUPS = tuple(RECORDED)  # the groups of the signal vector, in file order
@@ -257,6 +301,10 @@ class Scenario(Strict):
             self._check_autopilot()
         if self.control is not None:
             self._check_control()
+        if self.initial.state is not None:
+            wrong = check_initial_altitude(self.initial.state.get("H", 0.0), self.stop.ground)
+            if wrong:
+                raise FieldProblems([(("initial", "state", "H"), wrong)])
         return self
 
     def _fixed_step_only(self, section: str, why: str) -> None:

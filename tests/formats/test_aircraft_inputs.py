@@ -48,6 +48,9 @@ def test_inputs_in_another_order_are_an_error_naming_the_section(tmp_path):
     assert "edited.yaml" in message and "inputs:" in message
     assert "deltae, deltaa, deltar, deltaf, n, pz, in this order" in message
     assert "got deltae, deltaa, deltar, deltaf, pz, n" in message
+    (problem,) = info.value.problems  # at the section, with its line
+    assert problem.field == "inputs"
+    assert problem.line == 1 + next(i for i, line in enumerate(lines) if line.startswith("inputs:"))
 
 
 def test_inputs_in_other_units_are_an_error(tmp_path):
@@ -78,7 +81,8 @@ def test_the_section_survives_writing_and_reading(tmp_path):
 def test_recorded_inputs_carry_the_aircraft_s_own_descriptions(tmp_path):
     aircraft = _load_edited(tmp_path, SECTION, "  n: {units: rpm, description: propeller speed}")
     results = simulate(
-        {"initial": {"state": {}}, "time": {"duration": 0.1, "step": 0.01}}, aircraft=aircraft
+        {"initial": {"state": {"H": 1000}}, "time": {"duration": 0.1, "step": 0.01}},
+        aircraft=aircraft,
     )
     assert results.descriptions["inputs"]["n"] == "propeller speed"
     assert results.units["inputs"]["n"] == "rpm"

@@ -244,6 +244,8 @@ def _read(f: h5py.File, path: Path) -> Results:
                 ) from None
             if isinstance(item, h5py.Group):
                 walk(item, f"{prefix}/{name}" if prefix else name)
+            elif prefix and not isinstance(item, h5py.Dataset):  # a named datatype, say
+                raise _problem(path, f"damaged results file: {where} is not a signal dataset")
             elif prefix:
                 groups.setdefault(prefix, {})[name] = item[()]
                 units.setdefault(prefix, {})[name] = _decode(item.attrs.get("units", ""))

@@ -27,6 +27,15 @@ ENV = {**os.environ, "PYTHONPATH": str(ROOT)}  # this checkout's fdc in the subp
 SHORT = "initial: {trim: {speed: 45, altitude: 1000}}\ntime: {duration: 1, step: 0.01}\n"
 
 
+@pytest.fixture
+def python_sigint():
+    """SIGINT raising KeyboardInterrupt in this process, as in an interactive Python, even
+    when the tests run where SIGINT is ignored (a shell's background job)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 class Fdc:
     """`python -m fdc_cli ...` with stderr on a terminal (so that progress is shown)."""
 
@@ -123,7 +132,7 @@ def test_ctrl_c_keeps_a_complete_file_and_writes_the_partial_one_beside_it(tmp_p
         assert not f.attrs["complete"]
 
 
-def test_a_signal_during_the_final_write_is_not_lost(fdc, tmp_path, monkeypatch):
+def test_a_signal_during_the_final_write_is_not_lost(fdc, tmp_path, monkeypatch, python_sigint):
     from fdc_cli.formats import hdf5_results
 
     write = hdf5_results._write
@@ -184,7 +193,7 @@ def test_the_watchdog_ends_a_process_whose_parent_is_gone():
     assert done.returncode == -signal.SIGTERM and time.monotonic() - started < 20
 
 
-def test_deferred_signals_act_after_the_block():
+def test_deferred_signals_act_after_the_block(python_sigint):
     from fdc_cli.formats.interrupts import deferred_signals
 
     steps = []

@@ -64,3 +64,13 @@ def test_the_commands_report_it_in_one_line(fdc, results_file, tmp_path, command
         f"fdc: error: {results_file}: damaged results file: attribute 'stop_reason' is not "
         "valid JSON (Expecting value: line 1 column 1 (char 0))"
     ]
+
+
+def test_a_named_datatype_where_a_signal_should_be(results_file):
+    with h5py.File(results_file, "a") as f:
+        group = next(name for name in f if isinstance(f[name], h5py.Group) and name != "trim")
+        signal = next(name for name in f[group] if name not in ("time", "member"))
+        del f[group][signal]
+        f[group][signal] = np.dtype("f8")  # a committed datatype, not a dataset
+    with pytest.raises(InputFileError, match=f"/{group}/{signal} is not a signal dataset"):
+        read_results(results_file)

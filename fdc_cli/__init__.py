@@ -4,13 +4,21 @@ from fdc_cli import load_aircraft
 ac = load_aircraft("beaver")            # or a path to an aircraft data file
 xdot = ac.derivatives(x, u, wind=None)  # x (12,) or (N, 12); u (6,) or (N, 6)
 out = ac.outputs(x, u)                  # name -> value or (N,) array
+point = trim(ac, speed=45, altitude=609.6)   # a TrimResult, as `fdc trim`
+lin = linearize(point, ac)              # a LinearModel, as `fdc linearize`
+res = simulate("scenarios/oloop1-elevator-block.yaml")   # Results, as `fdc sim`
+res = read_results("run.h5")            # Results of a results file
+
+docs/python-api.md describes these with examples.
 """
 
 from __future__ import annotations
 
+import os
+
 from .version import __version__
 
-__all__ = ["__version__", "load_aircraft", "simulate"]
+__all__ = ["__version__", "linearize", "load_aircraft", "read_results", "simulate", "trim"]
 
 
 def load_aircraft(name_or_path="beaver"):
@@ -18,6 +26,48 @@ def load_aircraft(name_or_path="beaver"):
     from .formats.aircraft_file import load_aircraft as _load
 
     return _load(name_or_path)
+
+
+def _aircraft(aircraft):
+    """An aircraft model as given, or loaded from a bundled name or a data file."""
+    return load_aircraft(aircraft) if isinstance(aircraft, (str, os.PathLike)) else aircraft
+
+
+def trim(aircraft="beaver", *, method="root", **condition):
+    """Trim an aircraft (a model, a bundled name or a data file) as `fdc trim` does.
+
+    condition: the fields of a scenario's `initial.trim` (speed [m/s], altitude [m],
+    gamma_deg, climb_rate [m/s], flaps_deg, heading_deg, turn_rate_deg_s, rpm, pz [inHg], ...);
+    returns an analysis.trim.TrimResult (x, u, state, inputs, converged, warnings).
+    """
+    from .analysis.trim import trim as solve
+    from .analysis.trim_request import ALIASES, FIELDS, condition_from_user
+    from .errors import UsageError
+
+    unknown = [name for name in condition if name not in FIELDS and name not in ALIASES]
+    if unknown:
+        raise UsageError(f"unknown trim field(s) {unknown}; known: {', '.join(FIELDS)}")
+    return solve(_aircraft(aircraft), condition_from_user(condition), method=method)
+
+
+def linearize(point, aircraft="beaver", *, outputs=None):
+    """Linearise an aircraft about a trim (a TrimResult) as `fdc linearize` does.
+
+    Returns the full analysis.linearize.LinearModel (12 states; the 6 controls and 6 wind
+    inputs; outputs: `outputs` or the default 16); `.longitudinal()`, `.lateral()`,
+    `.to_control()` follow.
+    """
+    from .analysis.linearize import DEFAULT_OUTPUTS
+    from .analysis.linearize import linearize as linearise
+
+    return linearise(_aircraft(aircraft), point.x, point.u, outputs=outputs or DEFAULT_OUTPUTS)
+
+
+def read_results(path):
+    """The Results of a results file written by `fdc sim` (InputFileError when it is not one)."""
+    from .formats.hdf5_results import read_results as read
+
+    return read(path)
 
 
 def simulate(scenario, *, base_dir=".", aircraft=None, progress=None, allow_large=False):

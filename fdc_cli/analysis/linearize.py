@@ -184,6 +184,23 @@ class LinearModel:
             dict(info or {}),
         )
 
+    def to_control(self, name: str | None = None):
+        """The model as a named python-control `control.StateSpace` (same as to_statespace)."""
+        return self.to_statespace(name)
+
+    @classmethod
+    def from_control(
+        cls, sys, *, point: dict[str, float] | None = None, info: dict | None = None
+    ) -> LinearModel:
+        """A LinearModel of a continuous-time python-control system (same as from_statespace)."""
+        return cls.from_statespace(sys, point=point, info=info)
+
+    def _repr_html_(self) -> str:
+        """A compact table for notebooks: states, inputs, outputs and the eigenvalues of A."""
+        from .display import linear_html
+
+        return linear_html(self)
+
     def to_dict(self) -> dict:
         """JSON-ready dict (matrices as nested lists, names and units)."""
         return {

@@ -85,6 +85,12 @@ class TrimResult:
         """Flight-path angle [rad] (Ḣ = V sin γ)."""
         return math.asin(max(-1.0, min(1.0, self.xdot[11] / self.x[0])))
 
+    def _repr_html_(self) -> str:
+        """A compact table for notebooks: status, state and inputs with units."""
+        from .display import trim_html
+
+        return trim_html(self)
+
     def to_dict(self) -> dict:
         """JSON-ready: state, inputs, residual (by derivative name), converged, warnings, ..."""
         return {

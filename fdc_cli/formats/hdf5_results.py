@@ -32,6 +32,7 @@ from .files import new_hdf5_file
 
 FORMAT = "fdc-results/1"
 _ROOT_ATTRIBUTES = ("format", "groups", "json_attributes")
+_AXES = ("time", "member")  # the dimension scales, at the root and in every group of signals
 
 
 def write_results(results: Results, path: str | Path, compression: str | None = None) -> None:
@@ -39,14 +40,18 @@ def write_results(results: Results, path: str | Path, compression: str | None = 
     reserved = [key for key in results.metadata if key in _ROOT_ATTRIBUTES]
     if reserved:
         raise ValueError(f"metadata keys {reserved} are reserved by the file format")
+    clashes = [f"{g}/{n}" for g, signals in results.groups.items() for n in signals if n in _AXES]
+    if clashes:
+        raise ValueError(f"signals {clashes}: 'time' and 'member' are the axes of every group")
     with new_hdf5_file(path, _data_size(results), track_order=True) as f:
         _write(f, results, compression)
 
 
 def _data_size(results: Results) -> int:
-    """The bytes of the signals and the time (the bulk of the file)."""
+    """The bytes of the signals and the axes of every group (the bulk of the file)."""
     signals = sum(np.asarray(v).nbytes for group in results.groups.values() for v in group.values())
-    return signals + np.asarray(results.time).nbytes
+    axes = np.asarray(results.time).nbytes + 8 * (results.members or 0)
+    return signals + axes * (1 + len(results.groups))
 
 
 def _write(f: h5py.File, results: Results, compression: str | None) -> None:
@@ -55,25 +60,17 @@ def _write(f: h5py.File, results: Results, compression: str | None) -> None:
     as_json = _write_attributes(f.attrs, results.metadata)
     f.attrs["json_attributes"] = np.array(as_json, dtype=h5py.string_dtype())
 
-    time = f.create_dataset("time", data=results.time)
-    time.attrs["units"] = "s"
-    time.attrs["description"] = "simulation time"
-    time.make_scale("time")
-    member = None
-    if results.members is not None:
-        member = f.create_dataset("member", data=np.arange(results.members, dtype=np.int64))
-        member.attrs["units"] = "1"
-        member.attrs["description"] = "ensemble member index"
-        member.make_scale("member")
-
+    _write_axes(f, results)
     for group_name, signals in results.groups.items():
         group = _require_group(f, group_name)
+        time, member = _write_axes(group, results) if signals else (None, None)
         units = results.units.get(group_name, {})
         descriptions = results.descriptions.get(group_name, {})
         for name, values in signals.items():
             dataset = group.create_dataset(name, data=values, compression=compression)
             dataset.attrs["units"] = units.get(name, "")
             dataset.attrs["description"] = descriptions.get(name, "")
+            dataset.attrs["long_name"] = descriptions.get(name, "") or name
             if member is None:
                 dataset.dims[0].attach_scale(time)
             else:
@@ -93,6 +90,26 @@ def _write(f: h5py.File, results: Results, compression: str | None) -> None:
             _write_attributes(_require_group(trim, str(key)).attrs, value)
         else:
             _write_attributes(trim.attrs, {key: value})
+
+
+def _write_axes(group: h5py.Group, results: Results) -> tuple[h5py.Dataset, h5py.Dataset | None]:
+    """The `time` (and, for an ensemble, `member`) dimension scales of one group: every group
+    holding signals has its own, so netCDF readers (xarray) find the coordinates in it."""
+    time = group.create_dataset("time", data=results.time)
+    _describe_axis(time, "s", "simulation time")
+    time.make_scale("time")
+    if results.members is None:
+        return time, None
+    member = group.create_dataset("member", data=np.arange(results.members, dtype=np.int64))
+    _describe_axis(member, "1", "ensemble member index")
+    member.make_scale("member")
+    return time, member
+
+
+def _describe_axis(dataset: h5py.Dataset, units: str, meaning: str) -> None:
+    dataset.attrs["units"] = units
+    dataset.attrs["description"] = meaning
+    dataset.attrs["long_name"] = meaning
 
 
 def _require_group(parent: h5py.Group, path: str) -> h5py.Group:
@@ -244,7 +261,7 @@ def _read(f: h5py.File, path: Path) -> Results:
                 ) from None
             if isinstance(item, h5py.Group):
                 walk(item, f"{prefix}/{name}" if prefix else name)
-            elif prefix:
+            elif prefix and not (name in _AXES and item.is_scale):  # a group's own axes
                 groups.setdefault(prefix, {})[name] = item[()]
                 units.setdefault(prefix, {})[name] = _decode(item.attrs.get("units", ""))
                 descriptions.setdefault(prefix, {})[name] = _decode(

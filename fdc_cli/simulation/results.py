@@ -5,6 +5,7 @@
     res.time                       # (n,) [s]
     res.units_of("V")              # "m/s"
     res.member(3)                  # a single-run view of member 3
+    res.to_xarray("states"), res.to_dataframe("states")   # with xarray / pandas installed
 
 Results are data only: reading and writing files is the formats layer's job
 (`fdc_cli.formats.hdf5_results.write_results(res, "run.h5")`, `read_results("run.h5")`), so this
@@ -179,6 +180,28 @@ class Results:
             dict(self.trim),
             metadata,
         )
+
+    # -- interop (xarray, pandas, notebooks; simulation/interop.py) ---------------------------
+
+    def to_xarray(self, group: str | None = None):
+        """An xarray.Dataset with coordinates time [s] (and member): one group's signals by
+        bare name, or every group's as 'group/name'; attributes units and long_name."""
+        from .interop import to_xarray
+
+        return to_xarray(self, group)
+
+    def to_dataframe(self, group: str | None = None):
+        """A pandas.DataFrame indexed by time [s] (ensembles: by member and time); one column
+        per signal (bare names for a group, else 'group/name'); units in df.attrs['units']."""
+        from .interop import to_dataframe
+
+        return to_dataframe(self, group)
+
+    def _repr_html_(self) -> str:
+        """A compact table for notebooks: the run, then each group and its signals."""
+        from .interop import results_html
+
+        return results_html(self)
 
     # -- comparison ----------------------------------------------------------------------------
 

@@ -34,10 +34,11 @@ def test_oloop1_file_layout(fdc, tmp_path):
         assert len(f.attrs["scenario_sha256"]) == 64 and len(f.attrs["aircraft_sha256"]) == 64
         assert f["time"].shape == (1201,)
         for group, count in (("states", 12), ("inputs", 6), ("wind", 9), ("outputs", 66)):
-            assert len(f[group]) == count
+            assert len(f[group]) == count + 1  # the signals and the group's time axis
             for name, ds in f[group].items():
                 assert ds.attrs["units"] and ds.attrs["description"], name
-                assert ds.dims[0][0].name == "/time"
+                if name != "time":
+                    assert ds.dims[0][0].name == f"/{group}/time"
         deltae = f["inputs/deltae"][:]
         trim = f["trim"].attrs  # the initial trim is stored
         assert "json" in trim

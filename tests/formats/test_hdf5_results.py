@@ -161,14 +161,15 @@ def test_layout_for_plain_h5py(tmp_path):
         ds = f["states/alpha"]
         assert ds.shape == (N_SAMPLES,)
         assert ds.attrs["units"] == "rad" and ds.attrs["description"] == "angle of attack"
-        assert ds.dims[0][0].name == "/time"
-        assert f["navigation/ils1/u"].dims[0][0].name == "/time"
+        assert ds.dims[0][0].name == "/states/time"  # each group has its own axes
+        assert f["navigation/ils1/u"].dims[0][0].name == "/navigation/ils1/time"
         assert f["trim/state"].attrs["V"] == 45.0 and "json" in f["trim"].attrs
         assert "member" not in f
     with h5py.File(tmp_path / "e.h5", "r") as f:
         ds = f["outputs/u"]
         assert ds.shape == (3, N_SAMPLES)
-        assert ds.dims[0][0].name == "/member" and ds.dims[1][0].name == "/time"
+        assert ds.dims[0][0].name == "/outputs/member"
+        assert ds.dims[1][0].name == "/outputs/time"
         np.testing.assert_array_equal(f["member"][()], [0, 1, 2])
         assert list(f.attrs["member_stop_reason"]) == ensemble.metadata["member_stop_reason"]
         np.testing.assert_array_equal(

@@ -43,3 +43,32 @@ def test_a_run_too_large_is_refused_unless_allowed(monkeypatch):
     with pytest.raises(budget.RunTooLarge, match="member-steps"):
         simulate(SHORT)
     assert simulate(SHORT, allow_large=True)["V"][0] == 45.0
+
+
+def test_trim_and_linearize_are_those_of_the_cli(beaver):
+    import math
+
+    from fdc_cli import linearize, trim
+    from fdc_cli.analysis.linearize import linearize as linearise
+    from fdc_cli.analysis.trim import trim as solve
+    from fdc_cli.analysis.trim_condition import TrimCondition
+    from fdc_cli.errors import UsageError
+
+    point = trim("beaver", speed=45, altitude=609.6, gamma_deg=2.0)
+    same = solve(beaver, TrimCondition(speed=45.0, altitude=609.6, gamma=math.radians(2.0)))
+    np.testing.assert_array_equal(point.x, same.x)
+    assert point.gamma == pytest.approx(math.radians(2.0), abs=1e-12)
+    lin = linearize(point, beaver, outputs=("V", "Hdot"))
+    np.testing.assert_array_equal(lin.A, linearise(beaver, same.x, same.u).A)
+    assert lin.outputs == ("V", "Hdot")
+    with pytest.raises(UsageError, match="unknown trim field"):
+        trim(beaver, sped=45)
+
+
+def test_read_results_reads_what_write_results_wrote(tmp_path):
+    from fdc_cli import read_results
+    from fdc_cli.formats.hdf5_results import write_results
+
+    results = simulate(SHORT)
+    write_results(results, tmp_path / "run.h5")
+    assert read_results(tmp_path / "run.h5") == results

@@ -118,14 +118,56 @@ def _split(values) -> list[str] | None:
     return names or None
 
 
+BINARY_FORMATS = ("mat", "netcdf", "parquet")
+SUFFIXES = {".csv": "csv", ".json": "json", ".mat": "mat", ".nc": "netcdf",
+            ".parquet": "parquet"}  # fmt: skip
+
+
+def _export_format(export_format: str | None, output: str | None, other: bool) -> str | None:
+    """The export format from --export or the suffix of -o (UsageError when unclear)."""
+    if output and not export_format:
+        export_format = SUFFIXES.get(Path(output).suffix.lower())
+        if export_format is None:
+            raise UsageError(
+                f"-o {output}: the export is written as {', '.join(SUFFIXES)} (or --export)"
+            )
+    if export_format and other:
+        raise UsageError("--export writes the signals; use --stats or --json separately")
+    if export_format in BINARY_FORMATS and not output:
+        raise UsageError(f"--export {export_format} writes a file: give -o FILE")
+    return export_format
+
+
+def _export(fmt: str, res, names, output: str | None, options: dict) -> None:
+    """Write the export to `output` (binary formats) or print it (csv, json without -o)."""
+    from ..formats.files import write_text_atomic
+    from ..postprocessing import export
+
+    if fmt in BINARY_FORMATS:
+        from ..postprocessing import export_files
+
+        export_files.write(fmt, res, output, names, **options)
+    else:
+        if fmt == "csv":
+            text = export.to_csv(res, names, **options)
+        else:
+            data = export.to_json_data(res, names, **options)
+            text = json.dumps(data, indent=1, allow_nan=False) + "\n"
+        if not output:
+            click.echo(text, nl=False)
+            return
+        write_text_atomic(output, text)
+    click.echo(f"wrote {output}", err=True)
+
+
 @click.command("results")
 @click.argument("results_file", type=click.Path(dir_okay=False))
 @click.option("--stats", is_flag=True, help="min, max, mean, final value, times of min and max")
 @click.option(
     "--export",
     "export_format",
-    type=click.Choice(["csv", "json"]),
-    help="export the signals (to -o FILE, else to standard output)",
+    type=click.Choice(["csv", "json", "mat", "netcdf", "parquet"]),
+    help="export the signals (to -o FILE; csv and json also to standard output)",
 )
 @click.option(
     "--signals",
@@ -139,7 +181,15 @@ def _split(values) -> list[str] | None:
     "-o",
     "--output",
     type=click.Path(dir_okay=False),
-    help="export file (.csv or .json; implies --export by its suffix)",
+    help="export file (.csv, .json, .mat, .nc, .parquet; implies --export by its suffix)",
+)
+@click.option(
+    "--mat-names",
+    type=click.Choice(["signals", "fdc"]),
+    default="signals",
+    show_default=True,
+    help="MAT: a variable per signal (states_V, ...), or FDC's workspace names (time, y, In, "
+    "V, alpha, ...)",
 )
 @click.option(
     "--units",
@@ -151,7 +201,9 @@ def _split(values) -> list[str] | None:
 )
 @click.option("--time", "time_window", metavar="START:END", help="time window [s] for stats/export")
 @click.option("--per-member", is_flag=True, help="ensembles: statistics of each member")
-@click.option("--deg", is_flag=True, help="statistics table: angles in degrees")
+@click.option(
+    "--deg", is_flag=True, help="statistics table and export: angles in degrees (labelled deg)"
+)
 @click.option(
     "--json", "as_json", is_flag=True, help="print metadata, signals (and --stats) as JSON"
 )
@@ -162,6 +214,7 @@ def results(
     signal_args,
     output,
     unit_style,
+    mat_names,
     time_window,
     per_member,
     deg,
@@ -172,20 +225,12 @@ def results(
     Without options: the scenario, fdc version, aircraft, seed, whether the run completed (and
     why it stopped), the time span, and every signal with units and meaning.
     """
-    from ..formats.files import write_text_atomic
     from ..formats.hdf5_results import read_results
-    from ..postprocessing import export
     from ..postprocessing.plots import select_signals
     from ..postprocessing.statistics import format_statistics, signal_statistics
     from .plot import parse_time_window, signal_error
 
-    if output and not export_format:
-        suffix = Path(output).suffix.lower()
-        if suffix not in (".csv", ".json"):
-            raise UsageError(f"-o {output}: the export is written as .csv or .json (or --export)")
-        export_format = suffix[1:]
-    if export_format and (stats or as_json):
-        raise UsageError("--export writes the signals; use --stats or --json separately")
+    export_format = _export_format(export_format, output, stats or as_json)
     window = parse_time_window(time_window)
     if output:
         from ..formats.outputs import check_outputs
@@ -195,16 +240,12 @@ def results(
     names = _split(signal_args)
     try:
         if export_format:
+            options = {"time_window": window, "deg": deg}
             if export_format == "csv":
-                text = export.to_csv(res, names, units=unit_style, time_window=window)
-            else:
-                data = export.to_json_data(res, names, time_window=window)
-                text = json.dumps(data, indent=1, allow_nan=False) + "\n"
-            if output:
-                write_text_atomic(output, text)
-                click.echo(f"wrote {output}", err=True)
-            else:
-                click.echo(text, nl=False)
+                options["units"] = unit_style
+            elif export_format == "mat":
+                options["names"] = mat_names
+            _export(export_format, res, names, output, options)
             return
         selected = None if names is None else select_signals(res, names)
         rows = (

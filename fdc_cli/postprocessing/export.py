@@ -1,4 +1,5 @@
-"""Export of recorded signals to CSV and JSON (and reading the CSV back).
+"""Export of recorded signals to CSV and JSON (and reading the CSV back); MAT, netCDF and
+Parquet files are written by export_files.py from the same `columns`.
 
 CSV (`to_csv`): one column per signal named 'group/name', after 'time' (and, for an ensemble,
 a first column 'member': one block of rows per member). The units are either a second row
@@ -35,6 +36,31 @@ def _selection(results, signals, time_window):
     return names, time_mask(results.time, time_window)
 
 
+@dataclass
+class Column:
+    """One exported signal: its name ('group/name'), units, description and values ((n,), or
+    (members, n) for an ensemble), after the time window and the optional degree conversion."""
+
+    name: str
+    units: str
+    description: str
+    values: np.ndarray
+
+
+def columns(results, signals=None, *, time_window=None, deg: bool = False):
+    """(time [s], [Column]) of the signals (names or globs; default all). With deg=True the
+    angles (rad, rad/s, rad/s^2, 1/rad) are converted to degrees and labelled so."""
+    from .selection import display_units
+
+    names, mask = _selection(results, signals, time_window)
+    out = []
+    for name in names:
+        units, factor = display_units(results.units_of(name), deg)
+        values = np.asarray(results[name], dtype=float)[..., mask]
+        out.append(Column(name, units, results.description_of(name), values * factor))
+    return results.time[mask], out
+
+
 def _text(value: float) -> str:
     return repr(value) if math.isfinite(value) else ("nan" if value != value else repr(value))
 
@@ -45,23 +71,23 @@ def to_csv(
     *,
     units: str = "row",
     time_window=None,
+    deg: bool = False,
 ) -> str:
     """The signals (names or globs; default all) as CSV text; see the module docstring."""
     if units not in UNIT_STYLES:
         raise ValueError(f"units {units!r}: expected one of {', '.join(UNIT_STYLES)}")
-    names, mask = _selection(results, signals, time_window)
-    t = results.time[mask]
+    t, selected = columns(results, signals, time_window=time_window, deg=deg)
     ensemble = results.members is not None
-    columns = (["member"] if ensemble else []) + ["time", *names]
-    unit_list = ([""] if ensemble else []) + ["s"] + [results.units_of(n) for n in names]
+    headers = (["member"] if ensemble else []) + ["time", *(c.name for c in selected)]
+    unit_list = ([""] if ensemble else []) + ["s"] + [c.units for c in selected]
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     if units == "header":
-        writer.writerow([f"{c} [{u}]" if u else c for c, u in zip(columns, unit_list)])
+        writer.writerow([f"{c} [{u}]" if u else c for c, u in zip(headers, unit_list)])
     else:
-        writer.writerow(columns)
+        writer.writerow(headers)
         writer.writerow(unit_list)
-    data = [np.asarray(results[n], dtype=float)[..., mask] for n in names]
+    data = [c.values for c in selected]
     if not ensemble:
         table = np.column_stack([t, *data]) if data else t[:, None]
         for row in table.tolist():
@@ -94,24 +120,21 @@ def to_json_data(
     *,
     time_window=None,
     metadata: bool = True,
+    deg: bool = False,
 ) -> dict:
     """The signals (names or globs; default all) as a JSON-ready dict."""
-    names, mask = _selection(results, signals, time_window)
+    t, selected = columns(results, signals, time_window=time_window, deg=deg)
     data: dict[str, Any] = {
         "format": EXPORT_FORMAT,
         "members": results.members,
-        "time": _jsonable(results.time[mask]),
+        "time": _jsonable(t),
     }
     if metadata:
         data["metadata"] = _jsonable(dict(results.metadata))
         data["trim"] = _jsonable(dict(results.trim))
     data["signals"] = {
-        name: {
-            "units": results.units_of(name),
-            "description": results.description_of(name),
-            "values": _jsonable(np.asarray(results[name], dtype=float)[..., mask]),
-        }
-        for name in names
+        c.name: {"units": c.units, "description": c.description, "values": _jsonable(c.values)}
+        for c in selected
     }
     return data
 
@@ -165,4 +188,13 @@ def read_csv(source: str | Path) -> Table:
     return Table(time, signals, {n: u for n, u in units.items() if n != "member"}, count)
 
 
-__all__ = ["EXPORT_FORMAT", "UNIT_STYLES", "Table", "read_csv", "to_csv", "to_json_data"]
+__all__ = [
+    "EXPORT_FORMAT",
+    "UNIT_STYLES",
+    "Column",
+    "Table",
+    "columns",
+    "read_csv",
+    "to_csv",
+    "to_json_data",
+]

@@ -99,7 +99,7 @@ def test_errors_exit_2_with_clear_messages(fdc, result_files, tmp_path):
     r = fdc("results", result_files["single"], "--export", "csv", "--signals", "nope/*")
     assert r.code == 2 and "no signal matches" in r.err
     r = fdc("results", result_files["single"], "-o", tmp_path / "x.txt")
-    assert r.code == 2 and ".csv or .json" in r.err
+    assert r.code == 2 and ".csv, .json, .mat, .nc, .parquet" in r.err
     r = fdc("results", result_files["single"], "--export", "csv", "--stats")
     assert r.code == 2
     r = fdc("results", result_files["single"], "--stats", "--time", "5:1")

@@ -45,6 +45,29 @@ def format_modes(analysis, title: str) -> str:
     return "\n".join(lines)
 
 
+def format_matrices(lin, width: int = 12) -> str:
+    """A, B, C, D as labelled tables (rows and columns by signal name, with units; SI, rad)."""
+    from ..analysis.linearize import units
+
+    def label(name: str) -> str:
+        unit = units(name)
+        return f"{name} [{unit}]" if unit else name
+
+    blocks = []
+    shapes = {"A": ("states", "states"), "B": ("states", "inputs"),
+              "C": ("outputs", "states"), "D": ("outputs", "inputs")}  # fmt: skip
+    for key, (rows, cols) in shapes.items():
+        matrix, row_names, col_names = getattr(lin, key), getattr(lin, rows), getattr(lin, cols)
+        first = max([len(key), *(len(label(n)) for n in row_names)]) + 2
+        lines = [f"{key} ({matrix.shape[0]}x{matrix.shape[1]}: rows {rows}, columns {cols})"]
+        lines.append(" " * first + "".join(f"{n:>{width}}" for n in col_names))
+        for name, row in zip(row_names, matrix):
+            cells = "".join(f"{v:>{width}.4g}" for v in row)
+            lines.append(f"{label(name):<{first}}{cells}")
+        blocks.append("\n".join(lines))
+    return "\n\n".join(blocks)
+
+
 def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     from ..postprocessing.analysis_plots import linear_model_figures
     from ..postprocessing.plots import FORMATS
@@ -103,7 +126,15 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     metavar="NAMES",
     help="comma-separated output signals (default: the 12 states, Hdot, pb2V, qc_V, rb2V)",
 )
-@click.option("--json", "as_json", is_flag=True, help="print modes and matrices as JSON")
+@click.option(
+    "--matrices", is_flag=True, help="print A, B, C, D (labelled, SI and rad) before the modes"
+)
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="print the linear model and its modes as JSON (the layout of -o FILE.json)",
+)
 @click.option(
     "--plot",
     type=click.Path(dir_okay=False),
@@ -131,6 +162,7 @@ def linearize(
     output,
     subset,
     output_names,
+    matrices,
     as_json,
     plot,
     bode_pairs,
@@ -181,7 +213,7 @@ def linearize(
         output,
         subset,
         output_names,
-        as_json,
+        "json" if as_json else ("matrices" if matrices else "modes"),
         plot,
         bode_pairs,
         step_inputs,
@@ -222,19 +254,20 @@ def _analyse(
     output,
     subset,
     output_names,
-    as_json,
+    show,
     plot,
     bode_pairs,
     step_inputs,
     warnings,
 ):
-    """Linearise about (x, u), print the modes, write the files asked for."""
+    """Linearise about (x, u), print the modes (show: 'modes', 'matrices' with A, B, C, D
+    first, 'json'), write the files asked for."""
     import numpy as np
 
     from ..analysis.linearize import DEFAULT_OUTPUTS
     from ..analysis.linearize import linearize as linearise
     from ..analysis.modes import analyse
-    from ..formats.linear_file import write_linear
+    from ..formats.linear_file import linear_document, write_linear
 
     outputs = DEFAULT_OUTPUTS
     if output_names:
@@ -254,28 +287,26 @@ def _analyse(
         f"modes of the {subset} linear model ({len(lin.states)} states: "
         f"{', '.join(lin.states)}) about {trimfile}"
     )
-    extra = {"modes": analysis.to_dict(), "trim_file": str(trimfile), "subset": subset}
+    extra = {
+        **analysis.to_dict(),
+        "subset": subset,
+        "trim_file": str(trimfile),
+        "residual_norm": residual,
+        "warnings": warnings,
+    }
+    if (bode_pairs or step_inputs) and not plot:
+        raise UsageError("--bode and --step need --plot FILE")
     if output:
         write_linear(output, lin, extra)
+        click.echo(f"wrote {output}", err=True)
     if plot:
         _plot(plot, lin, analysis, f"{subset} model about {trimfile}", bode_pairs, step_inputs)
-    elif bode_pairs or step_inputs:
-        raise UsageError("--bode and --step need --plot FILE")
-    if as_json:
-        click.echo(
-            json.dumps(
-                {
-                    "subset": subset,
-                    "trim_file": str(trimfile),
-                    "residual_norm": residual,
-                    "warnings": warnings,
-                    **analysis.to_dict(),
-                    "linear_model": lin.to_dict(),
-                },
-                indent=1,
-            )
-        )
+        click.echo(f"wrote {plot}", err=True)
+    if show == "json":
+        click.echo(json.dumps(linear_document(lin, extra), indent=1))
     else:
+        if show == "matrices":
+            click.echo(format_matrices(lin) + "\n")
         click.echo(format_modes(analysis, title))
     for warning in warnings:
         click.echo(f"fdc: warning: {warning}", err=True)

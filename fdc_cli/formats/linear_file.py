@@ -3,8 +3,11 @@
 - HDF5 (.h5, .hdf5): datasets A, B, C, D; each with attributes `rows` and `columns` (signal
   names) and `row_units` / `column_units`; datasets `states`, `inputs`, `outputs` (names),
   `operating_point` (values, attribute `names`); root attributes fdc_version, description.
-- JSON (.json): {"states", "inputs", "outputs", "units", "A", "B", "C", "D",
-  "operating_point", "y0", "info", ...} with matrices as row lists.
+- JSON (.json): `linear_document`: {"format": "fdc-linear/1", "fdc_version", "states",
+  "inputs", "outputs", "units", "A", "B", "C", "D", "operating_point", "y0", "info", ...the
+  extra keys (from `fdc linearize`: "eigenvalues", "modes", "controllability_rank",
+  "observability_rank", "order", "subset", "trim_file", "residual_norm", "warnings")} with
+  matrices as row lists; `fdc linearize --json` prints the same document.
 - MATLAB (.mat, scipy.io.savemat): FDC's names Aac, Bac, Cac, Dac, the trim as xinco (12×1),
   uaero0 (4×1), uprop0 (2×1), and the names as cell arrays states, inputs, outputs.
 All values SI and rad, deviations from the operating point.
@@ -42,11 +45,18 @@ def write_linear(path: str | Path, model, extra: dict | None = None) -> None:
         {".json": _write_json, ".mat": _write_mat}.get(suffix, _write_h5)(tmp, model, extra or {})
 
 
-def _write_json(path: Path, model, extra: dict) -> None:
+def linear_document(model, extra: dict | None = None) -> dict:
+    """The JSON document of a linear model (what .json files hold and `--json` prints)."""
     from ..version import __version__
 
-    data = {"format": "fdc-linear/1", "fdc_version": __version__, **model.to_dict(), **extra}
-    path.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    data = {"format": "fdc-linear/1", "fdc_version": __version__, **model.to_dict()}
+    data.update({k: v for k, v in (extra or {}).items() if k not in data})
+    return data
+
+
+def _write_json(path: Path, model, extra: dict) -> None:
+    text = json.dumps(linear_document(model, extra), indent=1)
+    path.write_text(text + "\n", encoding="utf-8")
 
 
 def _write_mat(path: Path, model, extra: dict) -> None:
@@ -167,4 +177,4 @@ def read_linear(path: str | Path):
     )
 
 
-__all__ = ["SUFFIXES", "read_linear", "write_linear"]
+__all__ = ["SUFFIXES", "linear_document", "read_linear", "write_linear"]

@@ -115,7 +115,7 @@ def test_linearize_hdf5_json_and_subset(capsys, tmp_path):
     assert {"short period", "phugoid", "Dutch roll", "roll subsidence", "spiral"} <= names
     sp = next(m for m in data["modes"] if m["name"] == "short period")
     assert sp["eigenvalue"][0] < 0 and sp["wn"] > 3
-    assert np.array(data["linear_model"]["A"]).shape == (12, 12)
+    assert np.array(data["A"]).shape == (12, 12)
 
 
 def test_linearize_fdc_tri_warns_not_equilibrium(capsys):
@@ -171,9 +171,7 @@ def test_linearize_with_trim_options_equals_the_trim_file_route(capsys, tmp_path
     code2, out2, _ = run(capsys, "linearize", "--speed", "45", "--altitude", "609.6", "--json")
     assert code == code2 == 0
     direct = json.loads(out2)
-    np.testing.assert_allclose(
-        direct["linear_model"]["A"], from_file["linear_model"]["A"], rtol=1e-9, atol=1e-12
-    )
+    np.testing.assert_allclose(direct["A"], from_file["A"], rtol=1e-9, atol=1e-12)
     assert "level flight at 45 m/s" in direct["trim_file"]
 
 
@@ -195,3 +193,38 @@ def test_cli_pull_up_and_pitch_rate_are_one_option(capsys):
     assert results[0]["state"] == results[1]["state"]
     # a steady pull-up at θ̇ with wings level: q = θ̇ (06 §6.1)
     assert results[0]["state"]["q"] == pytest.approx(math.radians(2.0), rel=1e-12)
+
+
+def test_linearize_json_is_the_layout_of_the_json_file(capsys, tmp_path):
+    from fdc_cli.formats.linear_file import read_linear
+
+    out = tmp_path / "lin.json"
+    code, printed, err = run(capsys, "linearize", DATA / "test.lin", "--subset", "lateral",
+                             "--json", "-o", out)  # fmt: skip
+    assert code == 0 and f"wrote {out}" in err
+    written = json.loads(out.read_text())
+    assert json.loads(printed) == written
+    assert written["format"] == "fdc-linear/1" and written["subset"] == "lateral"
+    assert {m["name"] for m in written["modes"]} >= {"Dutch roll", "spiral"}
+    model = read_linear(out)
+    np.testing.assert_array_equal(model.A, np.array(written["A"]))
+
+
+def test_linearize_matrices_prints_labelled_a_b_c_d(capsys, tmp_path):
+    from fdc_cli.formats.linear_file import read_linear
+
+    mat = tmp_path / "lon.mat"
+    code, out, err = run(capsys, "linearize", DATA / "test.lin", "--subset", "longitudinal",
+                         "--matrices", "-o", mat)  # fmt: skip
+    assert code == 0 and f"wrote {mat}" in err
+    model = read_linear(mat)
+    lines = out.splitlines()
+    for key in "ABCD":
+        start = next(i for i, line in enumerate(lines) if line.startswith(f"{key} ("))
+        matrix = getattr(model, key)
+        columns = lines[start + 1].split()
+        assert columns == list(model.inputs if key in "BD" else model.states)
+        rows = lines[start + 2 : start + 2 + matrix.shape[0]]
+        values = np.array([[float(v) for v in row.split()[2:]] for row in rows])
+        np.testing.assert_allclose(values, matrix, rtol=1e-3, atol=1e-300)
+    assert "short period" in out

@@ -223,21 +223,14 @@ def linearize(
 
 def _from_trim_file(trimfile, aircraft):
     """The model, state, inputs and warnings of a trim file."""
-    from pathlib import Path
-
     import numpy as np
 
     from ..formats.aircraft_file import load_aircraft
-    from ..formats.trim_file import read_trim
+    from ..formats.trim_file import read_trim, trim_aircraft
 
     point = read_trim(trimfile)
     warnings = []
-    if aircraft is None:
-        if point.aircraft_file and Path(point.aircraft_file).exists():
-            aircraft = point.aircraft_file
-        else:
-            aircraft = point.aircraft_name or "beaver"
-    model = load_aircraft(aircraft)
+    model = load_aircraft(trim_aircraft(point) if aircraft is None else aircraft)
     if point.aircraft_sha256 and model.file_sha256 and point.aircraft_sha256 != model.file_sha256:
         warnings.append(
             f"the aircraft file {model.file} has changed since the trim was made "

@@ -2,7 +2,8 @@
 
     format: fdc-trim/1
     fdc_version: 0.1.0
-    aircraft: {name: beaver, file: /path/beaver.yaml, sha256: be42...}
+    aircraft: {name: DHC-2 Beaver, bundled: beaver, sha256: be42...}   # a bundled aircraft
+    aircraft: {name: My Beaver, file: ../aircraft/mine.yaml, sha256: ...}  # or a file
     condition: {kind: wings-level, description: ..., speed: 45.0, speed_type: true,
                 altitude: 609.6, heading_deg: 0.0, flaps_deg: 0.0, rpm: 1800.0, ...}
     state: {V: 45.0, alpha: 0.126026, ..., H: 609.6}          # SI units, rad
@@ -17,11 +18,19 @@ what the user asked for, as a trim request (fdc_cli.analysis.trim_request: the f
 scenario's initial.trim) with `_deg` / `_deg_s` names for angles and rates. Unset condition
 fields are omitted. FDC `.tri` and `.lin` files are read too (state
 and inputs only). Reading validates with pydantic and reports one problem per field.
+
+The aircraft reference is portable: a bundled aircraft by its name (`bundled`) with the
+checksum of its data file, any other aircraft file by its path relative to the trim file's
+folder. Files written before this (an absolute `file`) are still read: the path when it
+exists, else the bundled aircraft whose data file has that checksum or that file name
+(`trim_aircraft`).
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -41,7 +50,8 @@ FDC_SUFFIXES = (".tri", ".lin")
 
 class AircraftRef(Strict):
     name: str = ""
-    file: str | None = None
+    bundled: str | None = None  # a bundled aircraft's name (fdc_cli/data/aircraft/<name>.yaml)
+    file: str | None = None  # relative to the trim file's folder (absolute in older files)
     sha256: str | None = None
 
 
@@ -90,6 +100,7 @@ class TrimPoint:
     aircraft_name: str = ""
     aircraft_file: str | None = None
     aircraft_sha256: str | None = None
+    aircraft_bundled: str | None = None
     derivatives: list[float] | None = None
     warnings: list[str] = field(default_factory=list)
     description: str = ""
@@ -109,22 +120,76 @@ def condition_from_file(spec: ConditionSpec, path: str = "") -> dict:
         raise InputFileError([Problem(path, "condition", str(exc))]) from None
 
 
-def trim_to_dict(result, aircraft) -> dict:
-    """The file content for a TrimResult of `aircraft` (plain data, JSON/YAML/TOML-ready)."""
+def _bundled_dir() -> Path:
+    from .aircraft_file import BUNDLED_DIR
+
+    return BUNDLED_DIR
+
+
+def aircraft_reference(aircraft, trim_path: str | Path | None = None) -> dict:
+    """The trim file's `aircraft` table: a bundled aircraft by name, another file by its path
+    relative to the folder of `trim_path` (absolute when that is impossible)."""
+    ref = {"name": aircraft.name}
+    file = getattr(aircraft, "file", None)
+    if file:
+        path = Path(file).resolve()
+        if path.parent == _bundled_dir().resolve():
+            ref["bundled"] = path.stem
+        elif trim_path is not None:
+            try:
+                ref["file"] = Path(os.path.relpath(path, Path(trim_path).resolve().parent))
+            except ValueError:  # another drive (Windows)
+                ref["file"] = path
+            ref["file"] = ref["file"].as_posix()
+        else:
+            ref["file"] = str(path)
+    if getattr(aircraft, "file_sha256", None):
+        ref["sha256"] = aircraft.file_sha256
+    return ref
+
+
+def _bundled_match(file: str, sha256: str | None) -> str | None:
+    """The bundled aircraft an old trim file's missing absolute path stands for: the one whose
+    data file has the checksum, else the one with that file name in a data/aircraft folder."""
+    candidates = sorted(_bundled_dir().glob("*.yaml"))
+    if sha256:
+        for candidate in candidates:
+            text = candidate.read_text(encoding="utf-8")
+            if hashlib.sha256(text.encode()).hexdigest() == sha256:
+                return candidate.stem
+    path = Path(file.replace("\\", "/"))
+    if path.parent.parts[-2:] == ("data", "aircraft"):
+        for candidate in candidates:
+            if candidate.name == path.name:
+                return candidate.stem
+    return None
+
+
+def trim_aircraft(point: TrimPoint) -> str:
+    """What to load for the aircraft a trim point names (a path or a bundled name); the Beaver
+    when it names none. InputFileError when its file is gone and no bundled aircraft matches."""
+    if point.aircraft_bundled:
+        return point.aircraft_bundled
+    if not point.aircraft_file:
+        return "beaver"
+    if Path(point.aircraft_file).exists():
+        return point.aircraft_file
+    bundled = _bundled_match(point.aircraft_file, point.aircraft_sha256)
+    if bundled is None:
+        problem = f"{point.aircraft_file}: aircraft file not found (give --aircraft FILE)"
+        raise InputFileError([Problem(point.path, "aircraft.file", problem)])
+    return bundled
+
+
+def trim_to_dict(result, aircraft, path: str | Path | None = None) -> dict:
+    """The file content for a TrimResult of `aircraft` (plain data, JSON/YAML/TOML-ready), to
+    be written to `path` (the aircraft file is named relative to its folder)."""
     from ..version import __version__
 
     return {
         "format": FORMAT,
         "fdc_version": __version__,
-        "aircraft": {
-            k: v
-            for k, v in (
-                ("name", aircraft.name),
-                ("file", aircraft.file),
-                ("sha256", aircraft.file_sha256),
-            )
-            if v is not None
-        },
+        "aircraft": aircraft_reference(aircraft, path),
         "condition": condition_to_file(result.condition, result.method),
         "state": result.state,
         "inputs": result.inputs,
@@ -161,7 +226,7 @@ def write_trim(path: str | Path, result, aircraft) -> None:
         raise UsageError(
             f"{path}: unknown trim file type {path.suffix!r} (allowed: {', '.join(SUFFIXES)})"
         )
-    write_text_atomic(path, dumps_trim(trim_to_dict(result, aircraft), path.suffix))
+    write_text_atomic(path, dumps_trim(trim_to_dict(result, aircraft, path), path.suffix))
 
 
 def _read_json(path: Path) -> Document:
@@ -207,6 +272,9 @@ def read_trim(path: str | Path) -> TrimPoint:
     except ValidationError as exc:
         raise InputFileError(problems_from_pydantic(document, exc)) from None
     condition = condition_from_file(spec.condition, str(path)) if spec.condition else None
+    aircraft_file = spec.aircraft.file
+    if aircraft_file and not Path(aircraft_file).is_absolute():
+        aircraft_file = str(path.parent / aircraft_file)
     derivatives = None
     if spec.derivatives is not None:
         values = [getattr(spec.derivatives, n) for n in DERIVATIVE_NAMES]
@@ -217,8 +285,9 @@ def read_trim(path: str | Path) -> TrimPoint:
         path=str(path),
         condition=condition,
         aircraft_name=spec.aircraft.name,
-        aircraft_file=spec.aircraft.file,
+        aircraft_file=aircraft_file,
         aircraft_sha256=spec.aircraft.sha256,
+        aircraft_bundled=spec.aircraft.bundled,
         derivatives=derivatives,
         warnings=list(spec.warnings),
         description=(spec.condition.description or "") if spec.condition else "",
@@ -256,10 +325,12 @@ __all__ = [
     "FORMAT",
     "TrimFile",
     "TrimPoint",
+    "aircraft_reference",
     "condition_from_file",
     "condition_to_file",
     "dumps_trim",
     "read_trim",
+    "trim_aircraft",
     "trim_to_dict",
     "write_trim",
 ]

@@ -228,3 +228,14 @@ def test_linearize_matrices_prints_labelled_a_b_c_d(capsys, tmp_path):
         values = np.array([[float(v) for v in row.split()[2:]] for row in rows])
         np.testing.assert_allclose(values, matrix, rtol=1e-3, atol=1e-300)
     assert "short period" in out
+
+
+def test_linearize_a_trim_file_moved_elsewhere(capsys, tmp_path):
+    made = tmp_path / "made.yaml"
+    assert run(capsys, "trim", "--speed", "45", "-o", made)[0] == 0
+    moved = tmp_path / "elsewhere" / "moved.yaml"
+    moved.parent.mkdir()
+    made.rename(moved)
+    code, out, err = run(capsys, "linearize", moved)
+    assert code == 0, err
+    assert "short period" in out and "warning" not in err

@@ -51,3 +51,50 @@ def test_validation_messages(tmp_path):
 def test_unknown_suffix(tmp_path):
     with pytest.raises(InputFileError, match="unknown trim file type"):
         read_trim(tmp_path / "x.txt")
+
+
+def test_trim_files_name_the_aircraft_portably(beaver, tmp_path):
+    import shutil
+
+    from fdc_cli.formats.aircraft_file import BUNDLED_DIR, load_aircraft
+    from fdc_cli.formats.trim_file import trim_aircraft
+
+    result = trim(beaver, TrimCondition(speed=45.0, altitude=600.0))
+    first, mine = tmp_path / "a", tmp_path / "a" / "aircraft"
+    mine.mkdir(parents=True)
+    shutil.copy(BUNDLED_DIR / "beaver.yaml", mine / "mine.yaml")
+    write_trim(first / "bundled.yaml", result, beaver)
+    own = load_aircraft(mine / "mine.yaml")
+    write_trim(first / "own.yaml", result, own)
+    text = (first / "bundled.yaml").read_text()
+    assert "bundled: beaver" in text and str(BUNDLED_DIR) not in text
+    assert "file: aircraft/mine.yaml" in (first / "own.yaml").read_text()
+    moved = tmp_path / "elsewhere" / "b"
+    moved.parent.mkdir()
+    shutil.move(first, moved)  # the trim files and the aircraft folder beside them
+    assert trim_aircraft(read_trim(moved / "bundled.yaml")) == "beaver"
+    point = read_trim(moved / "own.yaml")
+    assert load_aircraft(trim_aircraft(point)).file_sha256 == point.aircraft_sha256
+
+
+def test_old_trim_files_with_absolute_paths_are_still_read(beaver, tmp_path):
+    from fdc_cli.formats.trim_file import trim_aircraft
+
+    result = trim(beaver, TrimCondition(speed=45.0, altitude=600.0))
+    path = tmp_path / "t.yaml"
+    write_trim(path, result, beaver)
+    text = path.read_text()
+    gone = "/old/checkout/fdc_cli/data/aircraft/beaver.yaml"
+    old = tmp_path / "old.yaml"
+    old.write_text(text.replace("bundled: beaver", f"file: {gone}"))
+    assert trim_aircraft(read_trim(old)) == "beaver"  # by checksum
+    old.write_text(text.replace("bundled: beaver", f"file: {gone}").replace(
+        beaver.file_sha256, "f" * 64))  # fmt: skip
+    assert trim_aircraft(read_trim(old)) == "beaver"  # by the bundled file name
+    here = tmp_path / "here.yaml"
+    here.write_text(text.replace("bundled: beaver", f"file: {beaver.file}"))
+    assert trim_aircraft(read_trim(here)) == beaver.file  # an absolute path that exists
+    old.write_text(text.replace("bundled: beaver", "file: /nowhere/x.yaml").replace(
+        beaver.file_sha256, "f" * 64))  # fmt: skip
+    with pytest.raises(InputFileError, match="aircraft file not found"):
+        trim_aircraft(read_trim(old))

@@ -393,6 +393,10 @@ class NavaidsSection(RootModel[dict[str, Navaid]]):
         "under navigation/<name>",
     )
 
+    def types(self) -> dict[str, str]:
+        """{aid name: type} in the section's order ('ils', 'vor', 'dme', 'vordme')."""
+        return {name: aid.type for name, aid in self.root.items()}
+
     @model_validator(mode="before")
     @classmethod
     def _check_entries(cls, data: Any) -> Any:

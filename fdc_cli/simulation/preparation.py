@@ -197,7 +197,7 @@ def prepare_control(member: Member, aircraft, cache: dict | None = None) -> None
 
     scenario = member.scenario
     section = scenario.control
-    aids = {name: aid.type for name, aid in scenario.navaids.root.items()}
+    aids = scenario.navaids.types()
     if reads_navigation(section) and member.navaids is None:  # placed as for the autopilot
         member.navaids = encode_navaids(scenario.navaids, member.x0)
     noisy = any(block.type == "noise" for block in section.blocks.values())

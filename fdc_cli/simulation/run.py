@@ -12,6 +12,7 @@ linearisation, adaptive integrators).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -185,11 +186,13 @@ class PreparedRun:
         from ..autopilot import stack_autopilots
 
         encoded = [m.autopilot for m in self.members]
-        return stack_autopilots(encoded, [m.navaids for m in self.members], self._nav_noise())
+        return stack_autopilots(encoded, [m.navaids for m in self.members], self.nav_noise)
 
-    def _nav_noise(self) -> list:
-        """The noise tables of the members' navaids, identical to the noise of the recorded
-        navigation signals (same seed and sample time)."""
+    @cached_property
+    def nav_noise(self) -> list:
+        """The noise tables of the members' navaids (shared by the autopilot and the control
+        blocks), identical to the noise of the recorded navigation signals (same seed and
+        sample time)."""
         from ..navigation.signals import noise_sequences
 
         duration = self.scenario.time.duration
@@ -203,7 +206,7 @@ class PreparedRun:
         encoded = [m.control for m in self.members]
         if not encoded[0].aids:
             return stack_controls(encoded)
-        return stack_controls(encoded, [m.navaids for m in self.members], self._nav_noise())
+        return stack_controls(encoded, [m.navaids for m in self.members], self.nav_noise)
 
     def _noise_sampling(self) -> tuple[int, float]:
         """(steps per white-noise sample, intensity of the held noise): a sample every step

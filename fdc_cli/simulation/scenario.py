@@ -334,7 +334,7 @@ class Scenario(Strict):
                     f"control.outputs: the autopilot drives {', '.join(both)} already; "
                     "give each input one controller"
                 )
-        kinds = {name: aid.type for name, aid in self.navaids.root.items()}
+        kinds = self.navaids.types()
         problems = navigation_problems(section, kinds)
         if problems:
             raise FieldProblems([(("control", *loc), message) for loc, message in problems])
@@ -350,7 +350,7 @@ class Scenario(Strict):
     def _check_autopilot(self) -> None:
         section = self.autopilot
         self._fixed_step_only("autopilot", "the autopilot's discrete logic runs once per step")
-        kinds = {name: aid.type for name, aid in self.navaids.root.items()}
+        kinds = self.navaids.types()
         try:
             check_navaids(section, kinds)
         except ValueError as exc:

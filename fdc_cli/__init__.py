@@ -92,9 +92,14 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None, allow_larg
         resources = loaded.resources
         if aircraft is not None:
             resources = replace(resources, aircraft=aircraft)
-        return run(loaded.scenario, resources, scenario_text=loaded.text,
-                   scenario_file=str(loaded.path), progress=progress,
-                   allow_large=allow_large)  # fmt: skip
+        from .simulation.engine import UnknownSignals
+
+        try:
+            return run(loaded.scenario, resources, scenario_text=loaded.text,
+                       scenario_file=str(loaded.path), progress=progress,
+                       allow_large=allow_large)  # fmt: skip
+        except UnknownSignals as exc:  # a check's signal, with its line in the file
+            raise loaded.problems(exc) from None
     if not isinstance(scenario, Scenario):
         from copy import deepcopy
 

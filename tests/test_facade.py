@@ -72,3 +72,15 @@ def test_read_results_reads_what_write_results_wrote(tmp_path):
     results = simulate(SHORT)
     write_results(results, tmp_path / "run.h5")
     assert read_results(tmp_path / "run.h5") == results
+
+
+def test_a_check_of_a_signal_the_run_will_not_record_is_refused_before_the_run():
+    from fdc_cli.simulation.engine import UnknownSignals
+
+    scenario = {
+        "initial": {"trim": {"speed": 45, "altitude": 300}},
+        "time": {"duration": 600, "step": 0.01},
+        "checks": [{"name": "typo", "type": "max_abs", "signal": "thetaa_deg", "limit": 5}],
+    }
+    with pytest.raises(UnknownSignals, match=r"checks\[0\]\.signal: no signal 'thetaa_deg'"):
+        simulate(scenario)

@@ -4,8 +4,9 @@
 
 stat: max, min, max_abs, mean, rms, std, final, initial, range (max - min). A signal name ending
 in `_deg` is an angle in degrees, as in checks. NaN samples are left out; a metric without
-samples is NaN. A metric of a signal the run does not have fails the run, as a check of it
-does (metric_values: the message suggests the names meant). A metric's name is a summary
+samples is NaN. A metric of a signal the run will not record is refused before the run
+(engine.simulate's `signals`); metric_values reports one on results read back (NaN, with a
+message suggesting the names meant). A metric's name is a summary
 column: it must not be one of the built-in columns, start like the parameter and check
 columns, contain '/' (an HDF5 group) or repeat another metric's name.
 """

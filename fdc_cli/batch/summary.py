@@ -146,11 +146,17 @@ def write_summary_h5(records: list[dict], path: str | Path, info: dict | None = 
                 group.create_dataset(column, data=text, dtype=h5py.string_dtype())
 
 
-def read_summary_h5(path: str | Path) -> tuple[dict, dict]:
-    """({column: numpy array}, root attributes) of an HDF5 summary."""
+def read_summary_h5(path: str | Path, *, guard: bool = True) -> tuple[dict, dict]:
+    """({column: numpy array}, root attributes) of an HDF5 summary; guard: read it first in
+    a child process with a time limit (a damaged file can make the HDF5 library loop)."""
     import h5py
 
     from ..errors import InputFileError, Problem
+
+    if guard:
+        from ..formats.hdf5_guard import check_readable
+
+        check_readable(path, lambda: read_summary_h5(path, guard=False), "summary file")
 
     try:
         with h5py.File(path, "r") as f:

@@ -158,13 +158,19 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
         stored = stored_records(item.output, key)
         if stored is not None:
             return stored
-    from ..simulation.engine import SimulationInterrupted, simulate
+    from ..simulation.engine import SimulationInterrupted, UnknownSignals, simulate
 
     try:
         results = simulate(
             loaded.scenario, loaded.resources, scenario_text=loaded.text,
             scenario_file=str(loaded.path), allow_large=item.allow_large,
+            signals=_named_signals(checks[len(loaded.scenario.checks):], metrics),
         )  # fmt: skip
+    except UnknownSignals as exc:  # a check or metric of a signal the run does not record
+        own = [(at, why) for at, why in exc.problems if at[0] == "checks"]
+        lines = [str(p) for p in loaded.problems(own).problems]
+        lines += [f"{_where(at)}: {why}" for at, why in exc.problems if at[0] != "checks"]
+        return failure_records(item, "invalid", "\n".join(lines), time.perf_counter() - started)
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)
     except TrimError as exc:
@@ -196,6 +202,20 @@ def _extra_checks(item: WorkItem) -> list:
         return list(TypeAdapter(list[Check]).validate_python(item.checks))
     except ValidationError as exc:
         raise UsageError(f"campaign checks: {exc}") from None
+
+
+def _named_signals(extra_checks: list, metrics: list) -> dict[tuple, str]:
+    """Every signal the campaign's checks and metrics will look up, by where it was given
+    (the scenario's own checks are the engine's)."""
+    named = {("campaign check", c.name, "signal"): c.signal
+             for c in extra_checks if getattr(c, "signal", None)}  # fmt: skip
+    named.update({("metric", m.name, "signal"): m.signal for m in metrics})
+    return named
+
+
+def _where(location: tuple) -> str:
+    kind, name, field_name = location
+    return f"{kind} {name!r}: {field_name}"
 
 
 def _metrics(item: WorkItem) -> list:

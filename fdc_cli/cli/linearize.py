@@ -8,7 +8,7 @@ import math
 import click
 
 from ..errors import UsageError
-from .trim import CONDITION_NAMES, condition_from_options, condition_options
+from .trim import CONDITION_NAMES, check_condition, condition_from_options, condition_options
 
 
 def _num(value, fmt="{:.4f}", width=10) -> str:
@@ -195,7 +195,9 @@ def linearize(
         from ..analysis.trim import trim as solve
 
         model = load_aircraft(aircraft or "beaver")
-        result = solve(model, condition_from_options(**condition))
+        request = condition_from_options(**condition)
+        check_condition(model, request)
+        result = solve(model, request)
         x, u, warnings = result.x, result.u, list(result.warnings)
         source = result.condition.describe()
     elif given:

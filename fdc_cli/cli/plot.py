@@ -201,9 +201,14 @@ def _is_summary(path: str) -> bool:
         import h5py
 
         from ..batch.summary import SUMMARY_FORMAT
+        from ..formats.hdf5_guard import check_readable
 
-        with h5py.File(path, "r") as f:
-            return f.attrs.get("format") == SUMMARY_FORMAT
+        def read_format():
+            with h5py.File(path, "r") as f:
+                return f.attrs.get("format")
+
+        check_readable(path, read_format)  # a damaged file can make the HDF5 library loop
+        return read_format() == SUMMARY_FORMAT
     except (OSError, ValueError):
         return False
 

@@ -236,7 +236,7 @@ def results(
         from ..formats.outputs import check_outputs
 
         check_outputs({"-o": output}, [results_file])
-    res = read_results(results_file)
+    res = read_results(results_file, guard=True)
     names = _split(signal_args)
     try:
         if export_format:

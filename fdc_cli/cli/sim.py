@@ -92,7 +92,7 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
     from ..formats.outputs import check_outputs
     from ..formats.scenario_file import read_scenario
     from ..simulation.budget import check_size
-    from ..simulation.engine import SimulationInterrupted, simulate
+    from ..simulation.engine import SimulationInterrupted, UnknownSignals, simulate
 
     loaded = read_scenario(scenario_file, overrides)
     size = check_size(loaded.scenario, allow_large, str(loaded.path))
@@ -111,6 +111,9 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
             progress=progress,
             allow_large=True,  # checked above
         )
+    except UnknownSignals as exc:  # a check of a signal the run does not record
+        progress.close()
+        raise loaded.problems(exc) from None
     except SimulationInterrupted as stop:
         progress.close()
         write_interrupted(stop.results, out)

@@ -213,6 +213,16 @@ def condition_options(function):
 CONDITION_NAMES = tuple(OPTION_FIELDS)
 
 
+def check_condition(model, condition) -> None:
+    """UsageError naming the option of every requested value outside the aircraft's
+    atmosphere model or limits."""
+    from ..analysis.trim import condition_problems
+
+    problems = condition_problems(model, condition)
+    if problems:  # the condition's fields altitude, flaps, rpm, pz are the options' names
+        raise UsageError("; ".join(f"--{field}: {message}" for field, message in problems))
+
+
 def condition_from_options(**options):
     """The TrimCondition of the command-line options (converted as a trim request's fields)."""
     from ..analysis.trim_request import condition_from_user
@@ -288,6 +298,7 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
         for row in failed:
             click.echo(f"fdc: warning: {name} = {row[name]:g}: {row['error']}", err=True)
         return
+    check_condition(model, condition)
     result = solve(model, condition, method=method)
     if output:
         write_trim(output, result, model)

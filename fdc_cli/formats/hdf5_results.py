@@ -181,9 +181,23 @@ def _problem(path: Path, message: str) -> InputFileError:
     return InputFileError([Problem(str(path), "", message)])
 
 
-def read_results(path: str | Path) -> Results:
-    """Read a results file; InputFileError for a missing, non-HDF5 or non-fdc file."""
+def read_results(path: str | Path, *, guard: bool = False) -> Results:
+    """Read a results file; InputFileError for a missing, non-HDF5 or non-fdc file.
+
+    guard: read it first in a child process with a time limit (formats/hdf5_guard.py), for
+    files of unknown origin: a damaged file on which the HDF5 library would loop forever is
+    then an InputFileError too."""
     path = Path(path)
+    if guard and path.is_file():
+        from .hdf5_guard import check_readable
+
+        # the child reads the signals' values too, up to a size where that would cost time
+        small = path.stat().st_size <= 256 * 2**20
+        check_readable(path, lambda: _read_file(path, data=small), "results file")
+    return _read_file(path)
+
+
+def _read_file(path: Path, data: bool = True) -> Results:
     if not path.is_file():
         raise _problem(path, "file not found")
     try:
@@ -194,7 +208,7 @@ def read_results(path: str | Path) -> Results:
         raise _problem(path, "not an HDF5 file (expected an fdc results file, fdc-results/1)")
     try:
         with h5py.File(path, "r") as f:
-            return _read(f, path)
+            return _read(f, path, data)
     except OSError as exc:
         raise _problem(path, f"cannot be read ({exc})") from None
     except (KeyError, RuntimeError) as exc:  # h5py: a damaged object header, a bad checksum
@@ -224,7 +238,7 @@ def _json_attribute(path: Path, key: str, value):
         ) from None
 
 
-def _read(f: h5py.File, path: Path) -> Results:
+def _read(f: h5py.File, path: Path, data: bool = True) -> Results:
     fmt = _decode(f.attrs.get("format"))
     if fmt is None:
         raise _problem(
@@ -264,7 +278,8 @@ def _read(f: h5py.File, path: Path) -> Results:
             elif prefix and not isinstance(item, h5py.Dataset):  # a named datatype, say
                 raise _problem(path, f"damaged results file: {where} is not a signal dataset")
             elif prefix and not (name in _AXES and item.is_scale):  # a group's own axes
-                groups.setdefault(prefix, {})[name] = item[()]
+                values = item[()] if data else np.zeros(item.shape, item.dtype)
+                groups.setdefault(prefix, {})[name] = values
                 units.setdefault(prefix, {})[name] = _decode(item.attrs.get("units", ""))
                 descriptions.setdefault(prefix, {})[name] = _decode(
                     item.attrs.get("description", "")

@@ -132,19 +132,10 @@ def read_linear(path: str | Path):
         names = {k: tuple(data[k]) for k in ("states", "inputs", "outputs")}
         point = dict(data.get("operating_point", {}))
     elif suffix in (".h5", ".hdf5"):
-        import h5py
+        from .hdf5_guard import check_readable
 
-        with h5py.File(path, "r") as f:
-            arrays = {k: f[k][()] for k in "ABCD"}
-            names = {
-                k: tuple(s.decode() if isinstance(s, bytes) else str(s) for s in f[k][()])
-                for k in ("states", "inputs", "outputs")
-            }
-            op_names = [
-                s.decode() if isinstance(s, bytes) else str(s)
-                for s in f["operating_point"].attrs["names"]
-            ]
-            point = dict(zip(op_names, map(float, f["operating_point"][()])))
+        check_readable(path, lambda: _read_h5(path), "linear-model file")
+        arrays, names, point = _read_h5(path)
     elif suffix == ".mat":
         from scipy.io import loadmat
 
@@ -175,6 +166,22 @@ def read_linear(path: str | Path):
         names["outputs"],
         point,
     )
+
+
+def _read_h5(path: Path):
+    """(matrices, names, operating point) of an HDF5 linear model."""
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        arrays = {k: f[k][()] for k in "ABCD"}
+        names = {k: tuple(_text(s) for s in f[k][()]) for k in ("states", "inputs", "outputs")}
+        op_names = [_text(s) for s in f["operating_point"].attrs["names"]]
+        point = dict(zip(op_names, map(float, f["operating_point"][()])))
+    return arrays, names, point
+
+
+def _text(value) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)
 
 
 __all__ = ["SUFFIXES", "linear_document", "read_linear", "write_linear"]

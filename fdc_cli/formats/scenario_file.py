@@ -6,6 +6,7 @@ Reference: docs/scenario-file.md; the JSON Schema is `fdc schema`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from pathlib import Path
 
 from pydantic import ValidationError
@@ -20,7 +21,13 @@ from ..simulation.resources import Resources
 from ..simulation.scenario import Scenario
 from .aircraft_file import BUNDLED_DIR, _is_bundled_name
 from .controller_file import WithController, include_controller
-from .documents import Document, parse_yaml_text, problems_from_pydantic, read_document
+from .documents import (
+    Document,
+    format_location,
+    parse_yaml_text,
+    problems_from_pydantic,
+    read_document,
+)
 from .resources import resolve_resources
 
 
@@ -32,10 +39,21 @@ class ScenarioFile:
     path: Path
     text: str  # the file's text, plus the --set overrides as comment lines
     resources: Resources  # the aircraft model, trim points and input tables
+    document: Document | None = dataclass_field(default=None, repr=False, compare=False)
 
     @property
     def base_dir(self) -> Path:
         return self.path.parent
+
+    def problems(self, error) -> InputFileError:
+        """An engine.UnknownSignals (or any [(location, message)]) as the problems of this
+        file, with their lines."""
+        located = error.problems if hasattr(error, "problems") else error
+        if self.document is None:
+            return InputFileError(
+                [Problem(str(self.path), format_location(at), why) for at, why in located]
+            )
+        return InputFileError([self.document.problem(at, why) for at, why in located])
 
 
 def parse_override(item: str) -> tuple[str, object]:
@@ -96,7 +114,7 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
         text += "".join(f"\n# --set {item}" for item in overrides) + "\n"
     resources = resolve_resources(scenario, document.path.parent, str(document.path))
     _check_trim(scenario, resources, document)
-    return ScenarioFile(scenario, document.path, text, resources)
+    return ScenarioFile(scenario, document.path, text, resources, document)
 
 
 def _check_trim(scenario: Scenario, resources: Resources, document: Document) -> None:

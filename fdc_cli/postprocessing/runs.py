@@ -20,7 +20,8 @@ class Run:
     def from_path(cls, path: str | Path, label: str | None = None) -> Run:
         from ..formats.hdf5_results import read_results
 
-        return cls(read_results(path), label or Path(path).name, str(path))
+        # a file handed to a plot may come from anywhere: read with a time limit
+        return cls(read_results(path, guard=True), label or Path(path).name, str(path))
 
     @property
     def scenario(self) -> str:

@@ -210,6 +210,16 @@ def _signal(results, name: str) -> tuple[np.ndarray, str]:
         raise
 
 
+def missing_signal(results, name: str) -> str | None:
+    """Why `name` (a signal, or an angle's `_deg` name) cannot be looked up in `results`,
+    or None when it can (e.g. before a run, on a results skeleton)."""
+    try:
+        _signal(results, name)
+    except KeyError as exc:
+        return str(exc.args[0]) if exc.args else str(exc)
+    return None
+
+
 def _window(results, check) -> tuple[np.ndarray, np.ndarray, str]:
     """(time, values, units) of the check's signal in its window, finite samples only."""
     values, units = _signal(results, check.signal)

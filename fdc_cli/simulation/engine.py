@@ -10,7 +10,7 @@ scenario names are read beforehand, into `resources` (fdc_cli.formats.resources)
 from __future__ import annotations
 
 import time as wallclock
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 import numpy as np
 
@@ -20,8 +20,25 @@ from .assembly import RunInfo, assemble_results
 from .budget import check_size
 from .preparation import Member
 from .resources import Resources
+from .results import Results
 from .run import PreparedRun
 from .scenario import ADAPTIVE, Scenario
+
+
+class UnknownSignals(FdcError):
+    """Signals that checks or metrics name and the run will not record, found before any
+    integration: `problems` is [(where the name was given, message)]."""
+
+    exit_status = ExitStatus.USAGE
+
+    def __init__(self, problems: list[tuple[tuple, str]]):
+        super().__init__("\n".join(f"{_where(at)}: {message}" for at, message in problems))
+        self.problems = problems
+
+
+def _where(location: tuple) -> str:
+    return "".join(f"[{p}]" if isinstance(p, int) else (f".{p}" if k else p)
+                   for k, p in enumerate(location))  # fmt: skip
 
 
 class SimulationInterrupted(FdcError):
@@ -42,6 +59,7 @@ def simulate(
     scenario_file: str = "",
     progress: Callable[[float], None] | None = None,
     allow_large: bool = False,
+    signals: Mapping[tuple, str] | None = None,
 ):
     """Run a scenario and return its Results (see fdc_cli.simulation.results).
 
@@ -50,10 +68,15 @@ def simulate(
     between chunks. A run stopped by a model-validity guard returns results marked
     incomplete; Ctrl-C raises SimulationInterrupted carrying partial results. A run too large
     for memory (or days long) raises budget.RunTooLarge before any work, unless allow_large.
+    signals: more signal names the caller will look up in the results (checks, metrics),
+    by where they were given (e.g. ("metric", "theta_max", "signal")); these and those of
+    the scenario's checks raise UnknownSignals before the integration when the run will not
+    record one.
     """
     check_size(scenario, allow_large, scenario_file)
     started = wallclock.perf_counter()
     run = PreparedRun(scenario, resources)
+    check_signals(run, {**checked_signals(scenario), **(signals or {})})
     interrupted = False
     integration_started = wallclock.perf_counter()
     try:
@@ -77,6 +100,34 @@ def simulate(
     if interrupted:
         raise SimulationInterrupted(results)
     return results
+
+
+def checked_signals(scenario: Scenario) -> dict[tuple, str]:
+    """Where each of the scenario's checks names a signal -> that name."""
+    return {("checks", k, "signal"): check.signal
+            for k, check in enumerate(scenario.checks)
+            if getattr(check, "signal", None)}  # fmt: skip
+
+
+def check_signals(run: PreparedRun, signals: Mapping[tuple, str]) -> None:
+    """UnknownSignals for every name in `signals` the run will not record."""
+    if not signals:
+        return
+    from ..navigation.signals import SIGNALS_OF
+    from .checks import missing_signal
+
+    shape = (1,)
+    skeleton = Results(time=np.zeros(1), members=None, groups={}, units={}, descriptions={})
+    for column in run.columns:
+        skeleton.add_group(column.group, {column.signal.name: np.zeros(shape)}, [column.signal])
+    if run.scenario.navaids.root and "navigation" in run.scenario.record:
+        for aid, kind in run.scenario.navaids.types().items():
+            info = SIGNALS_OF[kind]
+            skeleton.add_group(f"navigation/{aid}", {s.name: np.zeros(shape) for s in info}, info)
+    problems = [(at, why) for at, name in signals.items()
+                if (why := missing_signal(skeleton, name)) is not None]  # fmt: skip
+    if problems:
+        raise UnknownSignals(problems)
 
 
 def preload_kernels(aircraft) -> None:

@@ -15,7 +15,7 @@ from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
 from .pilot_inputs import encode_inputs
 from .resources import Resources
-from .scenario import Scenario, check_initial_altitude
+from .scenario import Scenario, check_initial_altitude, invalid_member
 
 
 @dataclass
@@ -64,12 +64,11 @@ def member_scenarios(scenario: Scenario) -> tuple[list[Scenario], dict[str, np.n
                 set_path(data, path, float(values[i]))
             except ValueError as exc:
                 raise UsageError(f"ensemble.vary: {exc}") from None
-        try:
-            members.append(Scenario.model_validate(data))
-        except Exception as exc:
-            raise UsageError(
-                f"ensemble member {i}: the varied scenario is invalid: {exc}"
-            ) from None
+        why = invalid_member(data)
+        if why:
+            values = ", ".join(f"{path} = {drawn[path][i]:.6g}" for path in drawn)
+            raise UsageError(f"ensemble member {i} ({values}) {why}")
+        members.append(Scenario.model_validate(data))
     return members, drawn
 
 

@@ -7,6 +7,7 @@ docs/scenario-file.md. SI units and radians, except where a field name says othe
 
 from __future__ import annotations
 
+import copy
 import math
 from typing import Annotated, Literal
 
@@ -301,11 +302,35 @@ class Scenario(Strict):
             self._check_autopilot()
         if self.control is not None:
             self._check_control()
+        if self.ensemble is not None and self.ensemble.vary:
+            self._check_vary()
         if self.initial.state is not None:
             wrong = check_initial_altitude(self.initial.state.get("H", 0.0), self.stop.ground)
             if wrong:
                 raise FieldProblems([(("initial", "state", "H"), wrong)])
         return self
+
+    def _check_vary(self) -> None:
+        """Every varied path names a number field of the scenario, and a member with a
+        typical value (the first value, the mean, the low end) is a valid scenario."""
+        from .overrides import set_path
+
+        base = self.model_dump(exclude_none=True, exclude={"ensemble"})
+        problems = []
+        for k, item in enumerate(self.ensemble.vary):
+            value = item.values[0] if item.values else (item.normal or item.uniform)[0]
+            data = copy.deepcopy(base)
+            try:
+                set_path(data, item.path, float(value))
+            except ValueError as exc:
+                problems.append((("ensemble", "vary", k, "path"), str(exc)))
+                continue
+            why = invalid_member(data)
+            if why:
+                problems.append((("ensemble", "vary", k, "path"),
+                                 f"a member with {item.path} = {value:g} {why}"))  # fmt: skip
+        if problems:
+            raise FieldProblems(problems)
 
     def _fixed_step_only(self, section: str, why: str) -> None:
         if self.integrator.method in ADAPTIVE:
@@ -357,3 +382,19 @@ class Scenario(Strict):
             raise ValueError(f"autopilot: {exc}") from None
         if section.fcc.type == "discrete":
             self._whole_samples("autopilot.fcc", section.fcc.sample_rate)
+
+
+def invalid_member(data: dict) -> str:
+    """'' when `data` (an ensemble member's scenario fields) is a valid Scenario, else why
+    not, in one line ("is not a valid scenario: initial.trim.speed: ...")."""
+    from pydantic import ValidationError
+
+    try:
+        Scenario.model_validate(data)
+    except ValidationError as exc:
+        found = [
+            f"{'.'.join(str(p) for p in error['loc'])}: {error['msg']}"
+            for error in exc.errors(include_url=False)[:3]
+        ]
+        return "is not a valid scenario: " + "; ".join(found)
+    return ""

@@ -3,8 +3,6 @@ a metric of a signal the run lacks fails the run, as a check of it does."""
 
 from __future__ import annotations
 
-import csv
-
 import pytest
 
 from fdc_cli.batch.campaign import plan_campaign, read_campaign, run_campaign
@@ -47,16 +45,14 @@ def test_metric_names_that_clash_with_the_summary_are_refused(tmp_path):
     assert "also the name of metric 4" in found[3][2]
 
 
-def test_a_metric_of_an_unknown_signal_fails_the_run_with_a_suggestion(tmp_path):
+def test_a_metric_of_an_unknown_signal_is_refused_before_the_run_with_a_suggestion(tmp_path):
     path = _campaign(
         tmp_path,
         "  - {name: theta_max, signal: theta_deg, stat: max_abs}\n"
         "  - {name: speed, signal: Vv, stat: max}\n",
     )
     records = run_campaign(plan_campaign(path, tmp_path / "out"), 1)
-    assert [r["status"] for r in records] == ["failed", "failed"]
-    assert "metric speed: no signal 'Vv'; did you mean" in records[0]["message"]
-    assert records[0]["exit_code"] == 5
-    with open(tmp_path / "out" / "summary.csv") as handle:
-        rows = list(csv.DictReader(handle))
-    assert rows[0]["speed"] == "nan" and float(rows[0]["theta_max"]) > 0
+    assert [r["status"] for r in records] == ["invalid", "invalid"]
+    assert "metric 'speed': signal: no signal 'Vv'; did you mean" in records[0]["message"]
+    assert records[0]["exit_code"] == 2
+    assert not (tmp_path / "out" / "runs").exists() or not any((tmp_path / "out").rglob("*.h5"))

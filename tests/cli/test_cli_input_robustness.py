@@ -207,3 +207,45 @@ def test_a_confirmed_run_that_does_not_fit_is_a_message_not_a_traceback(fdc, mon
     assert_clean_failure(result)
     assert "out of memory" in result.err and "--dry-run" in result.err
     assert not (tmp_path / "x.h5").exists()
+
+
+def test_an_impossible_trim_request_names_its_options(fdc):
+    result = fdc("trim", "--altitude", "-300", "--rpm", "9000")
+    assert_clean_failure(result)
+    assert "--altitude: altitude -300 m is outside the atmosphere model" in result.err
+    assert "--rpm: the requested engine-speed n = 9000 rpm is outside its limits" in result.err
+    result = fdc("linearize", "--altitude", "12000")
+    assert_clean_failure(result)
+    assert "--altitude: altitude 12000 m" in result.err
+
+
+def test_ensemble_variations_of_missing_or_invalid_fields_have_their_lines(fdc, tmp_path):
+    path = tmp_path / "vary.yaml"
+    path.write_text(
+        "initial: {trim: {speed: 45, altitude: 600}}\n"
+        "time: {duration: 10, step: 0.01}\n"
+        "inputs: {deltae: [{type: block, start: 0, duration: 2, amplitude_deg: 3}]}\n"
+        "ensemble:\n"
+        "  members: 5\n"
+        "  vary:\n"
+        "    - {path: 'inputs.deltae[3].amplitude_deg', normal: [3.0, 1.0]}\n"
+        "    - {path: initial.trim.sped, uniform: [40.0, 50.0]}\n"
+        "    - {path: time.step, uniform: [-1, 0]}\n"
+        "    - {path: initial.trim.speed, uniform: [40, 50]}\n"
+    )
+    result = fdc("sim", path, "--dry-run")
+    assert_clean_failure(result)
+    lines = result.err.strip().splitlines()
+    assert len(lines) == 3, result.err
+    assert (
+        f"{path}:7: ensemble.vary[0].path: inputs.deltae[3].amplitude_deg: there is no"
+        in (lines[0])
+    )
+    assert (
+        ":8: ensemble.vary[1].path: a member with initial.trim.sped = 40 is not a valid"
+        in (lines[1])
+    )
+    assert (
+        ":9: ensemble.vary[2].path: a member with time.step = -1 is not a valid scenario: "
+        in (lines[2])
+    )

@@ -177,3 +177,24 @@ def test_schema_is_json_schema_of_scenarios(fdc):
     assert schema["title"] == "fdc scenario"
     for key in ("aircraft", "initial", "time", "inputs", "wind", "stop", "ensemble", "model"):
         assert key in schema["properties"]
+
+
+def test_a_check_of_a_signal_the_run_does_not_record_is_refused_before_the_run(fdc, tmp_path):
+    text = GOOD.format(aircraft="beaver") + (
+        "checks:\n"
+        "  - {name: pitch, type: max_abs, signal: theta_deg, limit: 20}\n"
+        "  - {name: typo, type: max_abs, signal: thetaa_deg, limit: 20}\n"
+        "  - {name: not recorded, type: max_abs, signal: alpha_deg, limit: 20}\n"
+        "record: [states]\n"
+    )
+    path = write(tmp_path, text)
+    out = tmp_path / "r.h5"
+    result = fdc("sim", path, "-o", out)
+    assert result.code == 2, result.err
+    lines = result.err.strip().splitlines()
+    # states hold alpha; the outputs (not recorded here) would not be needed for it
+    assert len(lines) == 1, result.err
+    assert f"{path}:10: checks[1].signal: no signal 'thetaa_deg'; did you mean" in lines[0]
+    assert not out.exists()
+    result = fdc("sim", path, "-o", out, "--set", "checks[2].signal=pitch_deg")
+    assert result.code == 2 and "checks[2].signal: no signal 'pitch_deg'" in result.err

@@ -270,6 +270,13 @@ def linearize(
         minus = F[1 + (2 * j + 1) * k : 1 + (2 * j + 2) * k]
         estimates.append(((plus - minus) / (2.0 * f * h[:, None])).T)
     J = estimates[0] if len(estimates) == 1 else (4.0 * estimates[1] - estimates[0]) / 3.0
+    if not np.all(np.isfinite(J)):
+        bad = [n for n, ok in zip((*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES),
+                                  np.isfinite(J).all(axis=0)) if not ok]  # fmt: skip
+        raise UsageError(
+            "the model has no finite derivatives at this operating point (with respect to "
+            f"{', '.join(bad)}): a state or input is outside the range the model covers"
+        )
     A, B = J[:12, :12], J[:12, 12:]
     C, D = J[12:, :12], J[12:, 12:]
     # outputs that are states are exact identities: remove differencing round-off

@@ -65,9 +65,11 @@ def repeated_names(metrics: list[dict]) -> list[tuple[tuple, str]]:
     problems = []
     for i, metric in enumerate(metrics):
         name = metric.get("name") if isinstance(metric, dict) else None
+        if not isinstance(name, str):  # not a name at all: the metric's own validation says so
+            continue
         if name in seen:
             problems.append(((i, "name"), f"{name!r} is also the name of metric {seen[name] + 1}"))
-        elif name is not None:
+        else:
             seen[name] = i
     return problems
 

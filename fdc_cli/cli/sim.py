@@ -214,7 +214,8 @@ def summary(results, path: Path) -> str:
         f"Simulated {simulated:g} s ({who}{m['steps']} steps of {m['step']:g} s, "
         f"{m['integrator']}, {m['model']} model) in {wall:.3g} s wall time "
         f"(integration {integration:.3g} s: {m['member_steps'] / integration:,.0f} "
-        f"member-steps/s, {members * simulated / integration:,.0f}× real time). "
+        f"member-steps/s, {members * simulated / integration:,.0f}× real time"
+        f"{_compiling(m.get('compile_time', 0.0))}). "
         f"Stop: {m['stop_reason']}. Results: {path} "
         f"({'complete' if m['complete'] else 'INCOMPLETE'}, "
         f"{len(results.time)} samples every {m['output_interval']:g} s)."
@@ -222,6 +223,13 @@ def summary(results, path: Path) -> str:
     import textwrap
 
     return "\n".join(textwrap.wrap(text, 100))
+
+
+def _compiling(seconds: float) -> str:
+    """'; compiling the kernels 62 s (once)' when the run had to compile them."""
+    from ..simulation.compilation import NOTICE_AFTER
+
+    return f"; compiling the kernels {seconds:.3g} s (once)" if seconds > NOTICE_AFTER else ""
 
 
 def warn(results) -> None:

@@ -211,7 +211,9 @@ def _read_file(path: Path, data: bool = True) -> Results:
             return _read(f, path, data)
     except OSError as exc:
         raise _problem(path, f"cannot be read ({exc})") from None
-    except (KeyError, RuntimeError) as exc:  # h5py: a damaged object header, a bad checksum
+    except (KeyError, RuntimeError, ValueError, TypeError) as exc:
+        # h5py: a damaged object header, a bad checksum, a datatype numpy has no type for;
+        # Results: signals whose shapes disagree
         raise _problem(path, f"damaged results file: {_reason(exc)}") from None
 
 

@@ -271,6 +271,7 @@ def read_trim(path: str | Path) -> TrimPoint:
         spec = TrimFile.model_validate(document.data)
     except ValidationError as exc:
         raise InputFileError(problems_from_pydantic(document, exc)) from None
+    _check_point(spec, document)
     condition = condition_from_file(spec.condition, str(path)) if spec.condition else None
     aircraft_file = spec.aircraft.file
     if aircraft_file and not Path(aircraft_file).is_absolute():
@@ -292,6 +293,22 @@ def read_trim(path: str | Path) -> TrimPoint:
         warnings=list(spec.warnings),
         description=(spec.condition.description or "") if spec.condition else "",
     )
+
+
+def _check_point(spec: TrimFile, document) -> None:
+    """A flight condition the model covers: a positive airspeed, an altitude in the
+    atmosphere model (one problem each, at its line)."""
+    from ..model.constants import TROPOPAUSE
+
+    problems = []
+    if not spec.state.V > 0.0:
+        problems.append(document.problem(("state", "V"), f"{spec.state.V:g} m/s: the "
+                                         "airspeed must be positive"))  # fmt: skip
+    if not 0.0 <= spec.state.H <= TROPOPAUSE:
+        problems.append(document.problem(("state", "H"), f"{spec.state.H:g} m is outside the "
+                                         f"atmosphere model (0 to {TROPOPAUSE:g} m)"))  # fmt: skip
+    if problems:
+        raise InputFileError(problems)
 
 
 def _read_fdc(path: Path) -> TrimPoint:

@@ -23,8 +23,9 @@ class RunInfo:
     scenario_text: str = ""  # the scenario file's text (default: the scenario as JSON)
     scenario_file: str = ""
     wall_time: float = 0.0  # [s] preparation and integration
-    integration_time: float = 0.0  # [s]
+    integration_time: float = 0.0  # [s] the integration alone
     interrupted: bool = False
+    compile_time: float = 0.0  # [s] compiling or loading the kernels (compilation.prepare)
 
 
 def member_outcomes(run: PreparedRun, interrupted: bool) -> tuple[list[str], list[float], bool]:
@@ -119,6 +120,7 @@ def _metadata(run: PreparedRun, info: RunInfo, times, stop_reason: str, complete
         "member_steps": round(sum(times) / run.h),
         "wall_time": info.wall_time,
         "integration_time": info.integration_time,
+        "compile_time": info.compile_time,
         "complete": complete,
         "stop_reason": stop_reason,
         "warnings": json.dumps(sorted({w for m in run.members for w in m.warnings})),

@@ -15,7 +15,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from ..errors import ExitStatus, FdcError
-from . import integrators
+from . import compilation, integrators
 from .assembly import RunInfo, assemble_results
 from .budget import check_size
 from .preparation import Member
@@ -78,6 +78,8 @@ def simulate(
     run = PreparedRun(scenario, resources)
     check_signals(run, {**checked_signals(scenario), **(signals or {})})
     interrupted = False
+    # Ctrl-C while compiling: nothing computed, nothing to keep
+    compile_time = compilation.prepare(run, scenario.integrator.method in ADAPTIVE)
     integration_started = wallclock.perf_counter()
     try:
         if scenario.integrator.method in ADAPTIVE:
@@ -93,6 +95,7 @@ def simulate(
         finished - started,
         finished - integration_started,
         interrupted,
+        compile_time,
     )
     results = assemble_results(run, info)
     if scenario.navaids.root and "navigation" in scenario.record and "states" in results.groups:

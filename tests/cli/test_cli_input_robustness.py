@@ -249,3 +249,40 @@ def test_ensemble_variations_of_missing_or_invalid_fields_have_their_lines(fdc, 
         ":9: ensemble.vary[2].path: a member with time.step = -1 is not a valid scenario: "
         in (lines[2])
     )
+
+
+def test_a_trim_file_outside_the_model_is_refused_at_its_line(fdc, tmp_path):
+    text = (CORPUS / "trim-level.yaml").read_text()
+    high = tmp_path / "high.yaml"
+    high.write_text(text.replace("  H: 600.0", "  H: 1.0e+300"))
+    result = fdc("linearize", high)
+    assert_clean_failure(result)
+    assert f"{high}:33: state.H: 1e+300 m is outside the atmosphere model" in result.err
+    steep = tmp_path / "steep.yaml"
+    lines = [
+        "  alpha: 1.0e+300" if line.startswith("  alpha:") else line for line in text.splitlines()
+    ]
+    steep.write_text("\n".join(lines))
+    result = fdc("linearize", steep, "--json")
+    assert result.code == 2 and "no finite derivatives at this operating point" in result.out
+
+
+def test_a_metric_named_by_a_list_is_a_validation_error(fdc, tmp_path):
+    campaign = tmp_path / "c.yaml"
+    campaign.write_text(
+        f"scenario: {ROOT / 'scenarios' / 'oloop2-dryden.yaml'}\n"
+        "seeds: 2\n"
+        "metrics:\n"
+        "  - {name: V_min, signal: V, stat: min}\n"
+        "  - {name: [V_min], signal: V, stat: max}\n"
+    )
+    result = fdc("campaign", "run", campaign, "--dry-run", "-o", tmp_path / "out")
+    assert_clean_failure(result)
+    assert f"{campaign}:5: metrics[1].name: Input should be a valid string" in result.err
+
+
+def test_a_results_file_with_a_damaged_datatype_is_a_damaged_file(fdc):
+    damaged = ROOT / "tests" / "data" / "damaged" / "results-float-datatype.h5"
+    result = fdc("results", damaged)
+    assert_clean_failure(result)
+    assert "damaged results file: Insufficient precision in available types" in result.err

@@ -1,0 +1,127 @@
+"""Compiling a run's kernels before its integration, visibly, and timing it apart.
+
+numba compiles a kernel the first time it is called with new argument types and keeps the
+machine code in its cache (fdc_cli.model._jit: one cache per version of the sources). The
+first run of a kind (plain, with the autopilot, with control blocks, with turbulence, an
+ensemble) after an install or an edit of the kernel sources therefore compiles for a minute
+or more, where a cached run loads its kernels in a fraction of a second. `prepare(run)`
+compiles (or loads) the kernels of a run before its integration starts, so that the
+integration time is the integration's own; when it takes longer than NOTICE_AFTER seconds,
+`notify` is told once, with an estimate from the last compile of the same kind.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import threading
+import time
+from collections.abc import Callable, Sequence
+
+from ..model._jit import JIT_ENABLED, cache_base
+from . import kernel
+from .run import PreparedRun
+
+#: seconds of loading after which a compile is announced (loading a cached kernel is faster)
+NOTICE_AFTER = 1.5
+#: the estimate for a kind of run never compiled on this machine [s]
+FIRST_ESTIMATE = 60.0
+TIMES_FILE = "compile-times.json"
+
+
+def _to_stderr(message: str) -> None:
+    sys.stderr.write(f"fdc: note: {message}\n")
+    sys.stderr.flush()
+
+
+#: called with the announcement when a compile takes a while (default: a line on stderr,
+#: for the command line and Python users alike); None: silent
+notify: Callable[[str], None] | None = _to_stderr
+
+
+def kind_of(run: PreparedRun) -> str:
+    """The kind of a run, as far as its compiled code differs: e.g. 'autopilot, ensemble'."""
+    parts = [
+        name
+        for name, present in (
+            ("linear model", run.linear),
+            ("autopilot", run.has_autopilot),
+            ("control laws", run.has_control),
+            ("turbulence", run.turbulent),
+        )
+        if present
+    ]
+    return ", ".join(parts) or "plain"
+
+
+def prepare(run: PreparedRun, adaptive: bool = False) -> float:
+    """Compile or load the kernels `run` calls; the seconds it took."""
+    if not JIT_ENABLED:
+        return 0.0
+    if adaptive:
+        member = run.member_arrays(0)
+        calls = [(kernel.derivative_one, (0.0, run.state[0], run.config, run.model, member,
+                                          None, None, 0, run.noise_at(0, 0.0)))]  # fmt: skip
+    else:
+        chunk = (run.steps_done, run.steps_done, run.h, run.state, *run.loop_arrays,
+                 run.stop_table, run.status, run.history, run.rec_cols, run.records)  # fmt: skip
+        calls = [(kernel.start_members, run.start_arguments()), (kernel.run_chunk, chunk)]
+    return compile_calls(calls, kind_of(run))
+
+
+def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:
+    """Compile (or load from the cache) each numba dispatcher for its arguments' types; the
+    seconds it took. A compile that takes long is announced and its time remembered."""
+    import numba
+
+    started = time.perf_counter()
+    timer = threading.Timer(NOTICE_AFTER, _announce, (kind,))
+    timer.daemon = True
+    timer.start()
+    try:
+        for dispatcher, arguments in calls:
+            dispatcher.compile(tuple(numba.typeof(a) for a in arguments))
+    finally:
+        timer.cancel()
+    seconds = time.perf_counter() - started
+    if seconds > NOTICE_AFTER:
+        _remember(kind, seconds)
+    return seconds
+
+
+def _announce(kind: str) -> None:
+    if notify is None:
+        return
+    estimate = _times().get(kind, FIRST_ESTIMATE)
+    where = cache_base()
+    cached = f"; cached in {where}" if where is not None else ""
+    notify(
+        f"compiling the simulation kernels for this kind of run ({kind}): first use after "
+        f"an install or an update, about {_duration(estimate)}{cached}"
+    )
+
+
+def _duration(seconds: float) -> str:
+    return f"{seconds:.0f} s" if seconds < 90 else f"{seconds / 60:.0f} min"
+
+
+def _times() -> dict[str, float]:
+    base = cache_base()
+    try:
+        data = json.loads((base / TIMES_FILE).read_text()) if base is not None else {}
+    except (OSError, ValueError):
+        return {}
+    return {k: float(v) for k, v in data.items() if isinstance(v, (int, float))}
+
+
+def _remember(kind: str, seconds: float) -> None:
+    base = cache_base()
+    if base is None:
+        return
+    times = _times()
+    times[kind] = round(seconds, 1)
+    try:
+        base.mkdir(parents=True, exist_ok=True)
+        (base / TIMES_FILE).write_text(json.dumps(times, indent=1, sort_keys=True))
+    except OSError:  # a read-only cache folder: estimates stay the defaults
+        pass

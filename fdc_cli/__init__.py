@@ -8,6 +8,7 @@ point = trim(ac, speed=45, altitude=609.6)   # a TrimResult, as `fdc trim`
 lin = linearize(point, ac)              # a LinearModel, as `fdc linearize`
 res = simulate("scenarios/oloop1-elevator-block.yaml")   # Results, as `fdc sim`
 res = read_results("run.h5")            # Results of a results file
+sim = Simulation("scenarios/oloop1-elevator-block.yaml")   # stepped: sim.step(), sim.run(until=…)
 
 docs/python-api.md describes these with examples.
 """
@@ -18,7 +19,24 @@ import os
 
 from .version import __version__
 
-__all__ = ["__version__", "linearize", "load_aircraft", "read_results", "simulate", "trim"]
+__all__ = [
+    "Simulation",
+    "__version__",
+    "linearize",
+    "load_aircraft",
+    "read_results",
+    "simulate",
+    "trim",
+]
+
+
+def __getattr__(name: str):
+    """Simulation, imported on first use (the command line never needs it)."""
+    if name == "Simulation":
+        from .stepping import Simulation
+
+        return Simulation
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def load_aircraft(name_or_path="beaver"):

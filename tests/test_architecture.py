@@ -33,6 +33,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("control", ("fdc_cli.control",)),
     ("simulation", ("fdc_cli.simulation",)),
     ("formats", ("fdc_cli.formats",)),
+    ("stepping", ("fdc_cli.stepping",)),
     ("batch, postprocessing", ("fdc_cli.batch", "fdc_cli.postprocessing")),
     ("cli", ("fdc_cli.cli",)),
     ("facade", ("fdc_cli", "fdc_cli.__main__")),

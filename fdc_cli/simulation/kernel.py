@@ -115,6 +115,7 @@ class EnsembleArrays(NamedTuple):
     wind: np.ndarray  # (N, n_components, width) wind components (wind.py)
     turbulence: np.ndarray  # (N, 3, width) turbulence filter rows (turbulence.py)
     linear: np.ndarray  # (N, 12, LINEAR_ROW.size) linear model (linear runs)
+    command: np.ndarray  # (N, 6) external commands added to the inputs (zero: none)
 
 
 class MemberArrays(NamedTuple):
@@ -128,6 +129,7 @@ class MemberArrays(NamedTuple):
     wind: np.ndarray
     turbulence: np.ndarray
     linear: np.ndarray
+    command: np.ndarray
 
 
 class Work(NamedTuple):
@@ -159,6 +161,7 @@ def member_arrays(ensemble, i):
         e.wind[i],
         e.turbulence[i],
         e.linear[i],
+        e.command[i],
     )
 
 
@@ -213,6 +216,9 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
         autopilot_deflections(y, config.autopilot_offset, autopilot.prm[i], work.deflections)
         for j in range(N_AP_DEFLECTIONS):
             u[j] += work.deflections[j]
+    for j in range(N_INPUTS):  # external commands add as the control laws' outputs do
+        if member.command[j] != 0.0:
+            u[j] += member.command[j]
     n_gusts = config.gusts
     gusts = y[FIRST_GUST : FIRST_GUST + n_gusts]
     if config.wind != 0:
@@ -344,112 +350,90 @@ def _starting(method, history):
 
 
 @parallel_kernel
-def run_chunk(
-    k0,
-    k1,
-    h,
-    Y,
-    config,
-    model,
-    ensemble,
-    autopilot,
-    control,
-    noise,
-    stops,
-    status,
-    history,
-    rec_cols,
-    records,
-):
+def run_chunk(k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops, status,
+              history, rec_cols, records):  # fmt: skip
     """Advance every running member from step k0 to step k1 (time k h), recording as it goes.
 
     Y (N, ny) states, updated in place; noise (N, n_samples, 3); history (N, 3, ny)
     derivative history of the Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
     """
-    n_members, ny = Y.shape
+    for i in prange(Y.shape[0]):
+        if status[i, ST_REASON] == 0:
+            advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise,
+                           stops, status, history, rec_cols, records)  # fmt: skip
+
+
+@kernel
+def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
+                   status, history, rec_cols, records):  # fmt: skip
+    """Advance running member i from step k0 to step k1 (run_chunk's arguments)."""
+    ny = Y.shape[1]
     method, every, noise_every = config.method, config.record_every, config.noise_every
-    for i in prange(n_members):
-        if status[i, ST_REASON] != 0:
-            continue
-        member = member_arrays(ensemble, i)
-        sig = np.empty(N_SIGNALS + config.control_signals)
-        no_out = np.empty(0)
-        work = new_work(config)
-        y = Y[i]
-        f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
-        tmp = np.empty(ny)
-        hist = history[i]
-        # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
-        derivative(
-            k0 * h,
-            y,
-            f1,
-            config,
-            model,
-            member,
-            autopilot,
-            control,
-            i,
-            noise_row(noise, i, k0, noise_every),
-            work,
-            no_out,
-        )
-        for k in range(k0, k1):
-            t = k * h
-            n_k = noise_row(noise, i, k, noise_every)
-            if _starting(method, status[i, ST_HISTORY]):
-                for j in range(ny):
-                    tmp[j] = y[j] + 0.5 * h * f1[j]
-                derivative(t + 0.5 * h, tmp, f2, config, model, member, autopilot, control, i,
-                           n_k, work, no_out)  # fmt: skip
-                for j in range(ny):
-                    tmp[j] = y[j] + 0.5 * h * f2[j]
-                derivative(t + 0.5 * h, tmp, f3, config, model, member, autopilot, control, i,
-                           n_k, work, no_out)  # fmt: skip
-                for j in range(ny):
-                    tmp[j] = y[j] + h * f3[j]
-                derivative(t + h, tmp, f4, config, model, member, autopilot, control, i, n_k,
-                           work, no_out)  # fmt: skip
-                if method != RK4:  # keep f(t_k) for the multistep methods
-                    _push(hist, f1)
-                    status[i, ST_HISTORY] += 1
-                for j in range(ny):
-                    y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
-            elif method == EULER:
-                for j in range(ny):
-                    y[j] += h * f1[j]
-            else:
+    member = member_arrays(ensemble, i)
+    sig = np.empty(N_SIGNALS + config.control_signals)
+    no_out = np.empty(0)
+    work = new_work(config)
+    y = Y[i]
+    f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
+    tmp = np.empty(ny)
+    hist = history[i]
+    # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
+    derivative(k0 * h, y, f1, config, model, member, autopilot, control, i,
+               noise_row(noise, i, k0, noise_every), work, no_out)  # fmt: skip
+    for k in range(k0, k1):
+        t = k * h
+        n_k = noise_row(noise, i, k, noise_every)
+        if _starting(method, status[i, ST_HISTORY]):
+            for j in range(ny):
+                tmp[j] = y[j] + 0.5 * h * f1[j]
+            derivative(t + 0.5 * h, tmp, f2, config, model, member, autopilot, control, i,
+                       n_k, work, no_out)  # fmt: skip
+            for j in range(ny):
+                tmp[j] = y[j] + 0.5 * h * f2[j]
+            derivative(t + 0.5 * h, tmp, f3, config, model, member, autopilot, control, i,
+                       n_k, work, no_out)  # fmt: skip
+            for j in range(ny):
+                tmp[j] = y[j] + h * f3[j]
+            derivative(t + h, tmp, f4, config, model, member, autopilot, control, i, n_k,
+                       work, no_out)  # fmt: skip
+            if method != RK4:  # keep f(t_k) for the multistep methods
                 _push(hist, f1)
                 status[i, ST_HISTORY] += 1
-                if method == AB2:
-                    for j in range(ny):
-                        y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
-                else:
-                    for j in range(ny):
-                        y[j] += (
-                            h * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j]) / 12.0
-                        )
-            reason = stop_reason(y, stops)
-            # with the noise sample of the step that starts here
-            n_next = noise_row(noise, i, k + 1, noise_every)
-            if reason == 0:
-                # the discrete logic at t_k+1 before the sample is recorded, so that a sample
-                # shows the modes in force from that instant on; f1 of the next step
-                changed = step_boundary((k + 1) * h, y, f1, config, model, member, autopilot,
-                                        control, i, n_next, work, no_out)  # fmt: skip
-                if changed & CHANGED_MODE and method >= AB2:
-                    status[i, ST_HISTORY] = 0  # states were reset: restart the history
-            if reason != NOT_FINITE and (k + 1) % every == 0:
-                # also the sample where a stop condition was met
-                signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
-                              n_next, sig)  # fmt: skip
-                row = (k + 1) // every
-                for c in range(rec_cols.shape[0]):
-                    records[i, row, c] = sig[rec_cols[c]]
-            if reason != 0:
-                status[i, ST_REASON] = reason
-                status[i, ST_STEP] = k + 1
-                break
+            for j in range(ny):
+                y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
+        elif method == EULER:
+            for j in range(ny):
+                y[j] += h * f1[j]
+        else:
+            _push(hist, f1)
+            status[i, ST_HISTORY] += 1
+            if method == AB2:
+                for j in range(ny):
+                    y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
+            else:
+                for j in range(ny):
+                    y[j] += h * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j]) / 12.0
+        reason = stop_reason(y, stops)
+        # with the noise sample of the step that starts here
+        n_next = noise_row(noise, i, k + 1, noise_every)
+        if reason == 0:
+            # the discrete logic at t_k+1 before the sample is recorded, so that a sample
+            # shows the modes in force from that instant on; f1 of the next step
+            changed = step_boundary((k + 1) * h, y, f1, config, model, member, autopilot,
+                                    control, i, n_next, work, no_out)  # fmt: skip
+            if changed & CHANGED_MODE and method >= AB2:
+                status[i, ST_HISTORY] = 0  # states were reset: restart the history
+        if reason != NOT_FINITE and (k + 1) % every == 0:
+            # also the sample where a stop condition was met
+            signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
+                          n_next, sig)  # fmt: skip
+            row = (k + 1) // every
+            for c in range(rec_cols.shape[0]):
+                records[i, row, c] = sig[rec_cols[c]]
+        if reason != 0:
+            status[i, ST_REASON] = reason
+            status[i, ST_STEP] = k + 1
+            return
 
 
 @kernel

@@ -158,6 +158,7 @@ class PreparedRun:
             wind=wind,
             turbulence=np.array([m.turbulence for m in members]),
             linear=linear,
+            command=np.zeros((n, len(members[0].u0))),
         )
 
     def _initial_state(self) -> np.ndarray:

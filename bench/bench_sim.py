@@ -17,8 +17,9 @@ ROOT = Path(__file__).resolve().parent.parent
 OLOOP1 = ROOT / "scenarios" / "oloop1-elevator-block.yaml"
 
 
-def jsbsim_steps_per_second(steps: int = 72_000) -> float | None:
-    """Steps per second of JSBSim's c172p in a Python loop of fdm.run() (None if missing)."""
+def jsbsim_c172p(dt: float | None = None):
+    """JSBSim's c172p trimmed level at 3000 ft, 100 kt (its step: dt [s], default 1/120 s);
+    None without JSBSim."""
     try:
         import jsbsim
     except ImportError:
@@ -26,12 +27,22 @@ def jsbsim_steps_per_second(steps: int = 72_000) -> float | None:
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
     fdm.load_model("c172p")
+    if dt is not None:
+        fdm.set_dt(dt)
     fdm["ic/h-sl-ft"] = 3000.0
     fdm["ic/vc-kts"] = 100.0
     fdm["ic/gamma-deg"] = 0.0
     fdm.run_ic()
     fdm["propulsion/set-running"] = -1
     fdm.do_trim(1)
+    return fdm
+
+
+def jsbsim_steps_per_second(steps: int = 72_000) -> float | None:
+    """Steps per second of JSBSim's c172p in a Python loop of fdm.run() (None if missing)."""
+    fdm = jsbsim_c172p()
+    if fdm is None:
+        return None
     best = 0.0
     for _ in range(3):
         start = time.perf_counter()

@@ -11,10 +11,13 @@ against JSBSim's Python loop in the same process. Prints measurements; asserts n
 from __future__ import annotations
 
 import math
+import sys
 import time
 from pathlib import Path
 
-import numpy as np
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_sim import jsbsim_c172p
 
 ROOT = Path(__file__).resolve().parent.parent
 OLOOP1 = ROOT / "scenarios" / "oloop1-elevator-block.yaml"
@@ -22,12 +25,13 @@ DURATION = 600.0  # [s] simulated per measurement
 
 
 def best(function, repeat: int = 3) -> float:
-    """The best wall time [s] of `repeat` calls."""
+    """The best wall time [s] of `repeat` calls of function(), which returns the time of the
+    part it measures (or None: all of it)."""
     times = []
     for _ in range(repeat):
         start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
+        measured = function()
+        times.append(time.perf_counter() - start if measured is None else measured)
     return min(times)
 
 
@@ -63,8 +67,10 @@ def fdc_figures() -> tuple[float, float]:
     def controlled():
         sim.reset()
         hold = PitchHold(sim.signals["theta"] + math.radians(2.0), 1 / 50)
+        start = time.perf_counter()
         sim.run(until=DURATION, rate_hz=50,
                 controller=lambda t, s: {"deltae": hold.command(s["theta"], s["q"])})  # fmt: skip
+        return time.perf_counter() - start
 
     return per_step, steps / best(controlled)
 
@@ -79,26 +85,9 @@ def _long(path: Path):
 def jsbsim_figures() -> tuple[float, float] | None:
     """(seconds per fdm.run() at 120 Hz, steps per second with the controller at 50 Hz over
     100 Hz), or None without JSBSim."""
-    try:
-        import jsbsim
-    except ImportError:
+    fdm = jsbsim_c172p()
+    if fdm is None:
         return None
-
-    def trimmed(dt: float | None = None):
-        fdm = jsbsim.FGFDMExec(None)
-        fdm.set_debug_level(0)
-        fdm.load_model("c172p")
-        if dt is not None:
-            fdm.set_dt(dt)
-        fdm["ic/h-sl-ft"] = 3000.0
-        fdm["ic/vc-kts"] = 100.0
-        fdm["ic/gamma-deg"] = 0.0
-        fdm.run_ic()
-        fdm["propulsion/set-running"] = -1
-        fdm.do_trim(1)
-        return fdm
-
-    fdm = trimmed()
     steps = round(DURATION * 120)
 
     def stepping():
@@ -110,13 +99,15 @@ def jsbsim_figures() -> tuple[float, float] | None:
     model_steps = round(DURATION * 100)
 
     def controlled():
-        plant = trimmed(0.01)
+        plant = jsbsim_c172p(0.01)
         hold = PitchHold(plant["attitude/theta-rad"] + math.radians(2.0), 1 / 50)
+        start = time.perf_counter()
         for k in range(model_steps):
             if k % 2 == 0:
                 command = hold.command(plant["attitude/theta-rad"], plant["velocities/q-rad_sec"])
-                plant["fcs/elevator-cmd-norm"] = float(np.clip(command / 0.4, -1, 1))  # ±0.4 rad
+                plant["fcs/elevator-cmd-norm"] = min(1.0, max(-1.0, command / 0.4))  # ±0.4 rad
             plant.run()
+        return time.perf_counter() - start
 
     return per_step, model_steps / best(controlled)
 

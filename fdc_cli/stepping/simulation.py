@@ -205,18 +205,20 @@ class Simulation:
             self._advance(k_end)
             return
         every = self._controller_steps(rate_hz)
-        k, status = run.steps_done, run.status
+        k, h, status, command = run.steps_done, run.h, run.status, run.ensemble.command
+        step, signals = self._step, step_kernel.SIGNALS
         while True:
             if k % every == 0 and k != self._controlled_at:
-                self.set_commands(controller(k * run.h, self.signals))
+                if apply_commands(command, controller(k * h, self.signals)):
+                    self._rerecord, self._fresh = step_kernel.RERECORD, False
                 self._controlled_at = k
             if k >= k_end or status[:, kernel.ST_REASON].all():  # (all stopped)
                 break
             k1 = min((k // every + 1) * every, k_end)
-            flags = self._rerecord | (step_kernel.SIGNALS if k1 % every == 0 else 0)
-            self._step(k, k1, flags)
+            flags = self._rerecord | (signals if k1 % every == 0 else 0)
+            step(k, k1, flags)
             run.steps_done = k = k1
-            self._rerecord, self._fresh = 0, bool(flags & step_kernel.SIGNALS)
+            self._rerecord, self._fresh = 0, bool(flags & signals)
         if self._rerecord:  # the commands of the last instant, in its sample
             self._step(k, k, self._rerecord)
             self._rerecord = 0

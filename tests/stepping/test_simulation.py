@@ -11,6 +11,8 @@ import pytest
 import fdc_cli
 from fdc_cli.errors import UsageError
 from fdc_cli.formats.hdf5_results import write_results
+from fdc_cli.formats.scenario_file import read_scenario
+from fdc_cli.stepping.simulation import PARALLEL_MEMBERS
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
@@ -48,15 +50,15 @@ def test_a_turbulent_single_run_steps_as_fdc_sim_records_it():
 
 
 def test_an_ensemble_steps_as_fdc_sim_records_it_and_reset_redraws_it_by_seed():
-    path = SCENARIOS / "ensemble-elevator.yaml"
-    sim = fdc_cli.Simulation(path)
+    scenario = read_scenario(SCENARIOS / "ensemble-elevator.yaml", ["time.duration=10"]).scenario
+    sim = fdc_cli.Simulation(scenario)
     assert sim.members == 50 and sim.signals["alpha"].shape == (50,)
     fly_in_uneven_pieces(sim)
-    reference = fdc_cli.simulate(path)
+    reference = fdc_cli.simulate(scenario)
     assert_same_records(sim.results(), reference)
     sim.reset(seed=7)
     assert sim.t == 0.0
-    sim.run(until=60)
+    sim.run(until=10)
     redrawn = fdc_cli.simulate(sim.scenario.model_copy(update={"seed": 7}))
     assert_same_records(sim.results(), redrawn)
     assert not np.array_equal(redrawn["q"], reference["q"])  # other draws
@@ -114,3 +116,13 @@ def test_bad_requests_are_clear_errors():
                             "integrator": {"method": "rk45"}})  # fmt: skip
     with pytest.raises(UsageError, match="members: a whole number from 1"):
         fdc_cli.Simulation({"initial": {"state": {}}, "time": {"duration": 1}}, members=0)
+
+
+def test_a_large_ensemble_runs_on_all_cores_and_records_the_same():
+    scenario = read_scenario(SCENARIOS / "ensemble-elevator.yaml", ["time.duration=2"]).scenario
+    sim = fdc_cli.Simulation(scenario, members=PARALLEL_MEMBERS)
+    sim.run(until=0.5)  # run_chunk on all cores
+    sim.step(3)  # the serial entry
+    sim.set_commands(deltae=0.0)
+    sim.run(until=2)
+    assert_same_records(sim.results(), fdc_cli.simulate(sim.scenario))

@@ -24,7 +24,8 @@ def test_the_page_covers_the_library_operations():
     code = "\n".join(blocks())
     for call in ("load_aircraft(", "fdc_cli.trim(", "fdc_cli.linearize(", ".to_control()",
                  "fdc_cli.simulate(", "read_scenario(", "read_results(", ".to_xarray(",
-                 "xr.open_dataset(", ".to_dataframe("):  # fmt: skip
+                 "xr.open_dataset(", ".to_dataframe(", "fdc_cli.Simulation(", "controller=",
+                 ".set_state(", ".reset(", ".results()"):  # fmt: skip
         assert call in code, call
 
 

@@ -19,12 +19,13 @@ RATE_HZ = 20.0
 
 def pitch_hold_scenario(with_blocks: bool) -> dict:
     """pitch-attitude-hold-20hz.yaml with its controller's elevator output direct (no
-    actuator: a Python controller commands the elevator itself); with_blocks False: without
-    the control section."""
+    actuator: a Python controller commands the elevator itself), recording every step;
+    with_blocks False: without the control section."""
     scenario = yaml.safe_load((CONTROL / "pitch-attitude-hold-20hz.yaml").read_text())
     controller = yaml.safe_load((CONTROL / "controllers" / "pitch-attitude-hold.yaml").read_text())
     del controller["actuators"], controller["description"]
     scenario["control"] = {**controller, "sample_rate_hz": RATE_HZ} if with_blocks else None
+    scenario["time"]["output_interval"] = scenario["time"]["step"]  # every step recorded
     return scenario
 
 

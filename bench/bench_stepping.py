@@ -48,8 +48,9 @@ class PitchHold:
         return self.kp * error + self.integral + self.kq * q
 
 
-def fdc_figures() -> tuple[float, float]:
-    """(seconds per sim.step() of one aircraft, model steps per second with the controller)."""
+def fdc_figures() -> tuple[float, float, float]:
+    """(seconds per sim.step() of one aircraft, model steps per second with the controller
+    reading floats, the same with the controller on (members,) arrays)."""
     import fdc_cli
 
     sim = fdc_cli.Simulation(_long(OLOOP1))
@@ -64,15 +65,25 @@ def fdc_figures() -> tuple[float, float]:
 
     per_step = best(stepping) / steps
 
-    def controlled():
+    def controlled(scalar: bool):
         sim.reset()
-        hold = PitchHold(sim.signals["theta"] + math.radians(2.0), 1 / 50)
+        hold = PitchHold(sim.signals["theta"][0] + math.radians(2.0), 1 / 50)
+
+        def vectorised(t, s):  # on (members,) arrays
+            return {"deltae": hold.command(s["theta"], s["q"])}
+
+        def one_value(t, s):  # on floats, as with JSBSim's properties
+            return {"deltae": hold.command(s["theta"][0], s["q"][0])}
+
         start = time.perf_counter()
-        sim.run(until=DURATION, rate_hz=50,
-                controller=lambda t, s: {"deltae": hold.command(s["theta"], s["q"])})  # fmt: skip
+        sim.run(until=DURATION, rate_hz=50, controller=one_value if scalar else vectorised)
         return time.perf_counter() - start
 
-    return per_step, steps / best(controlled)
+    return (
+        per_step,
+        steps / best(lambda: controlled(scalar=True)),
+        steps / best(lambda: controlled(scalar=False)),
+    )
 
 
 def _long(path: Path):
@@ -113,18 +124,22 @@ def jsbsim_figures() -> tuple[float, float] | None:
 
 
 def main() -> None:
-    step, controlled = fdc_figures()
+    step, scalar, vectorised = fdc_figures()
     reference = jsbsim_figures()
     line = f"stepping: sim.step(), one aircraft, RK4 100 Hz   {step * 1e6:8.2f} µs per call"
     if reference:
         line += f"   JSBSim fdm.run() {reference[0] * 1e6:.2f} µs (target: ≤ JSBSim's)"
     print(line)
-    line = f"stepping: Python controller 50 Hz over 100 Hz   {controlled:12,.0f} model steps/s"
+    line = f"stepping: Python controller 50 Hz over 100 Hz   {scalar:12,.0f} model steps/s"
     if reference:
         line += f"   JSBSim the same way {reference[1]:,.0f} steps/s (target: ≥ JSBSim's)"
     else:
         line += "   (JSBSim not installed: no reference)"
     print(line)
+    print(
+        f"stepping: the same controller on (members,) arrays {vectorised:12,.0f} model steps/s "
+        "(numpy's cost per operation on a one-element array)"
+    )
 
 
 if __name__ == "__main__":

@@ -76,6 +76,8 @@ def apply_commands(command: np.ndarray, commands: Mapping | None) -> bool:
             raise UsageError(f"command {name!r}: not an input; the inputs are {known}")
         if type(value) is float:  # the common cases first: a number, an array per member
             finite = math.isfinite(value)
+        elif type(value) is np.ndarray and value.shape == (members,) and value.dtype == float:
+            finite = math.isfinite(value[0]) if members == 1 else bool(np.isfinite(value).all())
         else:
             value = np.asarray(value, dtype=float)
             if value.shape not in ((), (1,), (members,)):

@@ -266,6 +266,7 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
 @click.argument("summary", type=click.Path(dir_okay=False, exists=True))
 @click.argument("metric")
 @click.option("--against", metavar="COLUMN", help="scatter against a parameter (param.PATH)")
+@click.option("--color", metavar="COLUMN", help="colour the scatter by a second column")
 @click.option(
     "-o",
     "--output",
@@ -273,21 +274,9 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
     help="image file (.png, .pdf, .svg; default: SUMMARY-METRIC.png)",
 )
 @click.option("--bins", type=int, default=30, show_default=True, help="histogram bins")
-def campaign_plot(summary, metric, against, output, bins):
+def campaign_plot(summary, metric, against, color, output, bins):
     """Histogram of a metric of a campaign summary (.h5 or .csv), or a scatter against a
-    parameter with --against."""
-    from ..batch.summary import read_summary_columns
+    parameter with --against (the same figure as `fdc plot SUMMARY METRIC`)."""
+    from .plot import plot_summary
 
-    data = read_summary_columns(summary)
-    for name in (metric, against):
-        if name and name not in data:
-            options = ", ".join(k for k in data if not k.startswith("check.")) or "none"
-            raise UsageError(f"{summary}: no column {name!r} (columns: {options})")
-    from pathlib import Path
-
-    from ..postprocessing.campaign_plots import campaign_figure
-    from .plot import save_summary_figure
-
-    output = output or f"{Path(summary).stem}-{metric}.png"
-    save_summary_figure(campaign_figure(data, metric, against, bins), output, summary)
-    click.echo(f"figure written to {output}")
+    plot_summary(summary, metric, against, color, output, bins)

@@ -58,21 +58,29 @@ def _show(figures) -> bool:
     return True
 
 
+def _preset_help() -> str:
+    from ..postprocessing.presets import PRESET_SUMMARIES
+
+    return "; ".join(f"{name}: {text}" for name, text in PRESET_SUMMARIES.items())
+
+
+def angles_in_degrees(deg: bool, rad: bool, config) -> bool:
+    """--deg / --rad, else the configured default (degrees unless config.toml says rad)."""
+    if deg and rad:
+        raise UsageError("give --deg or --rad, not both")
+    return True if deg else False if rad else config.degrees
+
+
 @click.command("plot")
 @click.argument("results_file", type=click.Path(dir_okay=False))
 @click.argument("signals", nargs=-1)
-@click.option(
-    "--preset",
-    metavar="NAME",
-    help="fdc (default: FDC's four figures), longitudinal, lateral, controls, airdata, wind, "
-    "navigation, autopilot, approach, control (your control laws)",
-)
+@click.option("--preset", metavar="NAME", help=_preset_help())
 @click.option(
     "-o",
     "--output",
     type=click.Path(dir_okay=False),
     help="image file: .png or .svg (several figures as a grid), .pdf (one page per figure); "
-    "default RESULTS name with .png in the current folder",
+    "default RESULTS name with .png (or the configured format) in the current folder",
 )
 @click.option(
     "--compare",
@@ -82,7 +90,8 @@ def _show(figures) -> bool:
     metavar="OTHER.h5",
     help="overlay another results file (repeatable; extra .h5 arguments do the same)",
 )
-@click.option("--deg", is_flag=True, help="show signals in rad, rad/s, rad/s^2 in degrees")
+@click.option("--deg", is_flag=True, help="angles in degrees (the default; see --rad)")
+@click.option("--rad", is_flag=True, help="angles in rad, rad/s (as in the file)")
 @click.option("--time", "time_window", metavar="START:END", help="time window [s], e.g. 0:30")
 @click.option(
     "--members",
@@ -104,33 +113,33 @@ def _show(figures) -> bool:
     metavar="COLUMN",
     help="campaign summaries: scatter the metric against this column (e.g. a param.PATH)",
 )
-def plot(
-    results_file,
-    signals,
-    preset,
-    output,
-    compare,
-    deg,
-    time_window,
-    members,
-    percentiles,
-    show,
-    against,
-):
-    """Plot signals of a results file written by `fdc sim`.
+@click.option("--color", metavar="COLUMN", help="campaign summaries: colour the scatter by it")
+@click.option("--bins", type=int, default=30, show_default=True,
+              help="campaign summaries: histogram bins")  # fmt: skip
+def plot(results_file, signals, preset, output, compare, deg, rad, time_window, members,
+         percentiles, show, against, color, bins):  # fmt: skip
+    """Plot signals of a results file written by `fdc sim`, or a campaign summary.
 
     Without SIGNALs: FDC's four standard figures (V α β H; p q r; ψ θ φ; δe δa δr and
     uw vw ww), or those of --preset. SIGNALs are names (V, alpha, outputs/Hdot) or globs
     (outputs/C*, 'wind/*'). Several results files (--compare, or more .h5 arguments) are
-    overlaid with a legend; ensembles are drawn as the mean with a band. Works without a
-    display; --show also opens a window when one exists.
+    overlaid with a legend; ensembles are drawn as the mean with a band. Angles are shown in
+    degrees unless --rad (or `angles = "rad"` in ~/.config/fdc/config.toml). A summary
+    (summary.h5, summary.csv) and one METRIC: its histogram, or its scatter --against a
+    column. Works without a display; --show also opens a window when one exists.
     """
     from ..postprocessing import plots
 
+    config = user_config()
+    degrees = angles_in_degrees(deg, rad, config)
     if _is_summary(results_file):
-        return _plot_summary(results_file, signals, against, output)
-    if against:
-        raise UsageError("--against applies to campaign summaries (fdc campaign run --summary)")
+        if len(signals) > 1:
+            raise UsageError(f"{results_file} is a summary: name one metric column to plot")
+        return plot_summary(results_file, signals[0] if signals else None, against, color,
+                            output, bins)  # fmt: skip
+    if against or color:
+        raise UsageError("--against and --color apply to campaign summaries "
+                         "(fdc campaign run writes summary.h5)")  # fmt: skip
     files = [results_file, *compare]
     names = []
     for item in signals:
@@ -154,16 +163,25 @@ def plot(
     if output is not None and Path(output).suffix.lower() not in plots.FORMATS:
         raise UsageError(f"-o {output}: figures are written as {', '.join(plots.FORMATS)}")
     runs = [plots.Run.from_path(path) for path in files]
-    options = {"deg": deg, "time_window": window, "members": members, "percentiles": (low, high)}
+    options = {"deg": degrees, "time_window": window, "members": members,
+               "percentiles": (low, high), "width": config.width_in}  # fmt: skip
     displayed = show and has_display()
     if show and not displayed:
         click.echo("fdc: warning: no display; --show ignored (writing a file instead)", err=True)
+    default_output = Path(f"{Path(results_file).stem}.{config.figure_format}")
     if output is None and not displayed:
-        output = Path(Path(results_file).stem + ".png")
+        output = default_output
     if output is not None:
         from ..formats.outputs import check_outputs
 
         check_outputs({"-o": output}, files)
+    with figure_style(config):
+        _draw_and_save(plots, runs, names, preset, options, output, displayed, config,
+                       default_output, files[0])  # fmt: skip
+
+
+def _draw_and_save(plots, runs, names, preset, options, output, displayed, config, default,
+                   first) -> None:  # fmt: skip
     pdf = output is not None and Path(output).suffix.lower() == ".pdf"
     try:
         if names:
@@ -173,24 +191,23 @@ def plot(
         else:
             figures = [plots.figure_grid(runs, preset or "fdc", **options)]
     except KeyError as exc:
-        raise signal_error(files[0], exc) from None
+        raise signal_error(first, exc) from None
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     if output is not None:
         if displayed and not pdf and len(figures) > 1:
             image = plots.figure_grid(runs, preset or "fdc", **options)
-            plots.save_figures(image, output)
+            plots.save_figures(image, output, dpi=config.dpi)
         else:
-            plots.save_figures(figures, output)
+            plots.save_figures(figures, output, dpi=config.dpi)
         count = f" ({len(figures)} pages)" if pdf and len(figures) > 1 else ""
         click.echo(f"wrote {output}{count}")
     if displayed and not _show(figures):
         click.echo("fdc: warning: no interactive matplotlib backend; --show ignored", err=True)
         if output is None:
-            output = Path(Path(results_file).stem + ".png")
             grid = plots.figure_grid(runs, preset or "fdc", **options) if not names else figures[0]
-            plots.save_figures(grid, output)
-            click.echo(f"wrote {output}")
+            plots.save_figures(grid, default, dpi=config.dpi)
+            click.echo(f"wrote {default}")
 
 
 def _is_summary(path: str) -> bool:
@@ -208,30 +225,65 @@ def _is_summary(path: str) -> bool:
         return False
 
 
-def _plot_summary(path, signals, against, output) -> None:
-    """Histogram of a summary's metric (the first SIGNAL), or its scatter --against a column."""
-    from ..batch.summary import read_summary_columns
+def read_summary(path) -> tuple[dict, dict]:
+    """({column: values}, attributes) of a summary .h5 (attributes {} for a .csv)."""
+    from ..batch.summary import read_summary_columns, read_summary_h5
+
+    if str(path).lower().endswith((".h5", ".hdf5")):
+        return read_summary_h5(path)
+    return read_summary_columns(path), {}
+
+
+def plot_summary(path, metric, against=None, color=None, output=None, bins=30) -> None:
+    """`fdc plot SUMMARY METRIC` and `fdc campaign plot`: the histogram of a summary's metric,
+    or its scatter --against a column (--color a second one); 'wrote FILE'."""
     from ..postprocessing.campaign_plots import campaign_figure
 
-    columns = read_summary_columns(path)
-    if len(signals) != 1:
-        metrics = ", ".join(k for k in columns if not k.startswith("check.")) or "none"
+    columns, attrs = read_summary(path)
+    metrics = ", ".join(k for k in columns if not k.startswith("check.")) or "none"
+    if not metric:
         raise UsageError(f"{path} is a summary: name one metric column to plot ({metrics})")
-    for name in (signals[0], against):
+    for option, name in (("", metric), ("--against ", against), ("--color ", color)):
         if name and name not in columns:
-            raise UsageError(f"{path}: no column {name!r}")
-    output = output or f"{Path(path).stem}-{signals[0]}.png"
-    save_summary_figure(campaign_figure(columns, signals[0], against), output, path)
+            raise UsageError(f"{path}: {option}no column {name!r} (columns: {metrics})")
+    if color and not against:
+        raise UsageError("--color colours the scatter of --against COLUMN")
+    if bins < 1:
+        raise UsageError(f"--bins {bins}: expected at least 1")
+    config = user_config()
+    output = output or f"{Path(path).stem}-{metric}.{config.figure_format}"
+    with figure_style(config):
+        figure = campaign_figure(columns, metric, against, bins, color=color, attrs=attrs,
+                                 path=path)  # fmt: skip
+        save_summary_figure(figure, output, path, config.dpi)
     click.echo(f"wrote {output}")
 
 
-def save_summary_figure(figure, output, summary) -> None:
+def save_summary_figure(figure, output, summary, dpi: int = 120) -> None:
     """Save a figure of a campaign summary (never over the summary itself)."""
     from ..formats.outputs import check_outputs
     from ..postprocessing.figure_files import save_figures
 
     check_outputs({"-o": output}, [summary])
     try:
-        save_figures(figure, output)
+        save_figures(figure, output, dpi=dpi)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+
+
+def user_config():
+    """The user's defaults (config.toml; InputFileError for a bad file)."""
+    from ..postprocessing.user_config import load_config
+
+    return load_config()
+
+
+def figure_style(config):
+    """A context in which figures take the configured matplotlib style."""
+    import contextlib
+
+    if not config.style:
+        return contextlib.nullcontext()
+    import matplotlib.style
+
+    return matplotlib.style.context(config.style)

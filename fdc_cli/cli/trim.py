@@ -142,13 +142,15 @@ def _write_sweep(path, rows) -> None:
     write_text_atomic(path, buffer.getvalue())
 
 
-def _plot_sweep(path, name, rows) -> None:
-    from ..postprocessing.analysis_plots import trim_curve_from_rows
+def _plot_sweep(path, name, rows, condition, model) -> None:
+    from ..postprocessing.analysis_plots import sweep_title, trim_curve_from_rows
     from ..postprocessing.plots import FORMATS, save_figures
 
     if not str(path).lower().endswith(FORMATS):
         raise UsageError(f"--plot {path}: images are written as {', '.join(FORMATS)}")
-    save_figures(trim_curve_from_rows(rows, name), path)
+    rpm = condition.rpm if condition.rpm is not None else model.nominal.input("n")
+    title = sweep_title(name, condition.altitude, rpm, model.name)
+    save_figures(trim_curve_from_rows(rows, name, title=title), path)
 
 
 _CONDITION_OPTIONS = [
@@ -275,7 +277,7 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
         if output:
             _write_sweep(output, rows)
         if plot:
-            _plot_sweep(plot, name, rows)
+            _plot_sweep(plot, name, rows, condition, model)
         failed = [r for r in rows if not r["converged"]]
         none = None
         if len(failed) == len(rows):

@@ -82,6 +82,19 @@ def trim_curve_from_rows(rows: Sequence[dict], name: str, *, title: str | None =
     return trim_curve(x, de, xlabel=xlabel, deltae_in_degrees=True, title=title)
 
 
+def sweep_title(name: str, altitude: float | None = None, rpm: float | None = None,
+                aircraft: str = "") -> str:  # fmt: skip
+    """'elevator trim curve over speed at 1000 m, 1800 rpm (DHC-2 Beaver)': what is swept
+    and the altitude [m] and engine speed [rpm] held (those not swept)."""
+    held = []
+    if altitude is not None and name != "altitude":
+        held.append(f"H {altitude:g} m")
+    if rpm is not None and name != "rpm":
+        held.append(f"n {rpm:g} rpm")
+    where = f" at {', '.join(held)}" if held else ""
+    return f"elevator trim curve over {name}{where}" + (f" ({aircraft})" if aircraft else "")
+
+
 # -- pole map ---------------------------------------------------------------------------------
 
 
@@ -354,6 +367,7 @@ __all__ = [
     "pole_map",
     "response",
     "step_response",
+    "sweep_title",
     "trim_curve",
     "trim_curve_from_rows",
 ]

@@ -25,15 +25,19 @@ import warnings
 from collections.abc import Sequence
 
 import numpy as np
-from matplotlib.figure import Figure
+from matplotlib.figure import Figure, SubFigure
 
 from .events import Event, events_of
 from .figure_files import FORMATS, save_figures
+from .labels import Label, finish_figure, queue_label
+from .mode_bands import draw_timeline, is_timeline_signal, timeline_rows
 from .presets import FDC_FIGURES, PRESETS, FigureSpec, available_specs
 from .runs import Run, RunsLike, as_runs, describe
-from .selection import axis_label, display_units, select_signals, time_mask
+from .selection import SYMBOLS, axis_label, display_units, select_signals, time_mask
+from .ticks import format_value_axis
 
 MEMBER_MODES = ("band", "percentile", "all")
+ONE_COLUMN = 5  # figures of up to this many axes have one column, more two
 
 
 def _quiet(function, *args, **kwargs):
@@ -73,33 +77,20 @@ def _draw_signal(ax, t, values, *, color, label, members, percentiles):
     return 1
 
 
-def _mark_events(ax, run_events, color, top: bool):
+def _mark_events(ax, run_events, color, labelled_axes: bool, skip_modes: bool) -> None:
+    """Event lines (and their labels on the labelled axes; see labels.py); crosses where
+    ensemble members stopped."""
     labelled = False
     for event, value in run_events:
         if event.member is None:
+            if skip_modes and event.kind == "mode":
+                continue
             ax.axvline(event.time, color=color, linestyle="--", linewidth=1.0, alpha=0.8)
-            if top:
-                ax.annotate(
-                    event.label,
-                    (event.time, 1.0),
-                    xycoords=("data", "axes fraction"),
-                    xytext=(-3, -3),
-                    textcoords="offset points",
-                    ha="right",
-                    va="top",
-                    fontsize=7,
-                    color=color,
-                )
+            if labelled_axes:
+                queue_label(ax, Label(event.time, event.label, color))
         elif value is not None and np.isfinite(value):
-            ax.plot(
-                [event.time],
-                [value],
-                marker="x",
-                color="red",
-                markersize=6,
-                linestyle="",
-                label=None if labelled else "member stopped",
-            )
+            ax.plot([event.time], [value], marker="x", color="red", markersize=6, linestyle="",
+                    label=None if labelled else "member stopped")  # fmt: skip
             labelled = True
 
 
@@ -108,6 +99,110 @@ def _member_value(values, member, t, time):
     row = values[member]
     ok = np.nonzero(np.isfinite(row) & (t <= time + 1e-9))[0]
     return float(row[ok[-1]]) if len(ok) else None
+
+
+CONTROLLER_GROUPS = ("autopilot", "control")
+
+
+def reference_target(name: str, names: Sequence[str]) -> str | None:
+    """The response a reference is drawn over: 'autopilot/theta_ref' -> 'states/theta' (and
+    'control/H_ref' -> 'states/H') when that response is among `names`, else None."""
+    group, _, bare = name.rpartition("/")
+    if group.split("/")[0] not in CONTROLLER_GROUPS or not bare.endswith("_ref"):
+        return None
+    for other in names:
+        other_group, _, other_bare = other.rpartition("/")
+        if other_bare == bare[:-4] and other_group.split("/")[0] not in CONTROLLER_GROUPS:
+            return other
+    return None
+
+
+TIMELINE = "#modes"  # the slot of the mode bands among the axes of a figure
+
+
+def axes_plan(names: Sequence[str]) -> tuple[list[str], dict[str, list[str]]]:
+    """(what each axes shows: TIMELINE or a signal, {response: references drawn over it}).
+
+    The autopilot's mode, phase and capture signals become one band axes (first); a
+    reference shares the axes of its response."""
+    rest = [n for n in names if not is_timeline_signal(n)]
+    overlays: dict[str, list[str]] = {}
+    for name in rest:
+        target = reference_target(name, rest)
+        if target is not None:
+            overlays.setdefault(target, []).append(name)
+    paired = {r for refs in overlays.values() for r in refs}
+    slots = [n for n in rest if n not in paired]
+    if len(rest) < len(names):
+        slots.insert(0, TIMELINE)
+    return slots, overlays
+
+
+def _draw_timeline(ax, runs, names, time_window) -> None:
+    rows = []
+    for run in runs:
+        mask = time_mask(run.results.time, time_window)
+        found = timeline_rows(run.results, names, mask)
+        prefix = f"{run.label}: " if len(runs) > 1 else ""
+        rows += [(prefix + row, segs) for row, segs in found]
+    note = "member 1" if runs[0].results.members is not None else ""
+    draw_timeline(ax, rows or [("modes", [])], note)
+
+
+def _signal_axes(ax, runs, name, references, options, labelled: bool, skip_modes: bool):
+    """Draw one signal (and the references over it) of every run on ax."""
+    deg, time_window = options["deg"], options["time_window"]
+    colors = [f"C{k % 10}" for k in range(len(runs))]
+    compare = len(runs) > 1
+    units_shown, low, high = None, np.inf, -np.inf
+    for run, color in zip(runs, colors):
+        res = run.results
+        if name not in res:
+            continue
+        mask = time_mask(res.time, time_window)
+        t = res.time[mask]
+        units, factor = display_units(res.units_of(name), deg)
+        units_shown = units if units_shown is None else units_shown
+        values = np.asarray(res[name], dtype=float)[..., mask] * factor
+        label = run.label if compare or res.members is not None or not references else None
+        _draw_signal(ax, t, values, color=color, label=label or axis_label(name, ""),
+                     members=options["members"], percentiles=options["percentiles"])  # fmt: skip
+        drawn = [values]
+        for ref in references:
+            if ref in res:
+                ref_values = np.asarray(res[ref], dtype=float)[..., mask] * factor
+                ref_values = ref_values[0] if ref_values.ndim == 2 else ref_values
+                ax.plot(
+                    t,
+                    ref_values,
+                    color="k" if not compare else color,
+                    linestyle="--",
+                    linewidth=1.1,
+                    label=_reference_label(ref, run.label if compare else ""),
+                )
+                drawn.append(ref_values)
+        finite = np.concatenate([np.ravel(v)[np.isfinite(np.ravel(v))] for v in drawn])
+        if finite.size:
+            low, high = min(low, finite.min()), max(high, finite.max())
+        marks = []
+        for event in events_of(res):
+            if mask.any() and t[0] - 1e-9 <= event.time <= t[-1] + 1e-9:
+                value = None
+                if event.member is not None:
+                    value = _member_value(values, event.member, t, event.time)
+                marks.append((event, value))
+        _mark_events(ax, marks, "red" if not compare else color, labelled, skip_modes)
+    ax.set_ylabel(axis_label(name, units_shown or ""))
+    ax.grid(True, alpha=0.4)
+    format_value_axis(ax, units_shown or "", (low, high) if low <= high else None)
+    if compare or runs[0].results.members is not None or references:
+        ax.legend(fontsize=7, loc="best")
+
+
+def _reference_label(name: str, run_label: str) -> str:
+    bare = name.rpartition("/")[2][:-4]
+    text = f"{SYMBOLS.get(bare, bare)} reference"
+    return f"{run_label}: {text}" if run_label else text
 
 
 def draw_time_history(
@@ -122,11 +217,15 @@ def draw_time_history(
     title: str | None = None,
     ncols: int | None = None,
     strict: bool = True,
+    finish: bool = True,
 ) -> list:
     """Draw the signals of the runs into a Figure or SubFigure, one axes per signal.
 
     Signals are names or globs, selected in the first run (the others are drawn where they
-    have them). Returns the axes.
+    have them). Autopilot modes and captures are drawn as named bands on one axes, references
+    (autopilot/theta_ref, control/H_ref) over their responses. finish: place the event labels
+    now (False: the caller calls labels.finish_figure once the whole figure is drawn).
+    Returns the axes.
     """
     runs = as_runs(runs)
     if members not in MEMBER_MODES:
@@ -136,60 +235,43 @@ def draw_time_history(
         names += [n for n in select_signals(run.results, signals, strict=False) if n not in names]
     if not names:
         raise KeyError(f"none of the signals {', '.join(signals)} is in the results")
-    ncols = ncols or (1 if len(names) <= 4 else 2)
-    nrows = math.ceil(len(names) / ncols)
+    slots, overlays = axes_plan(names)
+    ncols = ncols or (1 if len(slots) <= ONE_COLUMN else 2)
+    nrows = math.ceil(len(slots) / ncols)
     axes = container.subplots(nrows, ncols, sharex=True, squeeze=False)
     flat = list(axes.T.flat) if ncols > 1 else list(axes.flat)  # fill columns first
-    colors = [f"C{k % 10}" for k in range(len(runs))]
-    compare = len(runs) > 1
-    for k, name in enumerate(names):
-        ax = flat[k]
-        units_shown = None
-        for run, color in zip(runs, colors):
-            res = run.results
-            if name not in res:
-                continue
-            mask = time_mask(res.time, time_window)
-            t = res.time[mask]
-            units, factor = display_units(res.units_of(name), deg)
-            units_shown = units if units_shown is None else units_shown
-            values = np.asarray(res[name], dtype=float)[..., mask] * factor
-            _draw_signal(
-                ax,
-                t,
-                values,
-                color=color,
-                label=run.label,
-                members=members,
-                percentiles=percentiles,
-            )
-            marks = []
-            for event in events_of(res):
-                if not mask.any() or not (t[0] - 1e-9 <= event.time <= t[-1] + 1e-9):
-                    continue
-                value = (
-                    _member_value(values, event.member, t, event.time)
-                    if event.member is not None
-                    else None
-                )
-                marks.append((event, value))
-            _mark_events(ax, marks, "red" if not compare else color, top=k == 0)
-        ax.set_ylabel(axis_label(name, units_shown or ""))
-        ax.grid(True, alpha=0.4)
-        if k == 0 and (compare or runs[0].results.members is not None):
-            ax.legend(fontsize=7, loc="best")
-    finish_time_grid(flat, len(names), nrows, ncols)
+    options = {"deg": deg, "time_window": time_window, "members": members,
+               "percentiles": percentiles}  # fmt: skip
+    first_signal = next((k for k, slot in enumerate(slots) if slot != TIMELINE), -1)
+    for k, slot in enumerate(slots):
+        if slot == TIMELINE:
+            _draw_timeline(flat[k], runs, names, time_window)
+        else:
+            _signal_axes(flat[k], runs, slot, overlays.get(slot, []), options,
+                         labelled=k == first_signal, skip_modes=TIMELINE in slots)  # fmt: skip
+    finish_time_grid(flat, len(slots), nrows, ncols)
     heading = title or "time history"
-    container.suptitle(f"{heading} — {describe(runs)}", fontsize=10)
-    return flat[: len(names)]
+    if isinstance(container, SubFigure) and title:  # a subfigure of figure_grid: its figure's title names the run
+        container.suptitle(heading, fontsize=10)
+    else:
+        container.suptitle(f"{heading} — {describe(runs)}", fontsize=10)
+    if finish:
+        finish_figure(container)
+    return flat[: len(slots)]
 
 
-def _figure(fig, n_axes: int, ncols: int | None = None) -> Figure:
+def _slot_count(runs: list[Run], signals, strict: bool = False) -> int:
+    """The number of axes the signals take (mode bands share one, references their response)."""
+    return len(axes_plan(select_signals(runs[0].results, signals, strict=strict))[0])
+
+
+def _figure(fig, n_axes: int, ncols: int | None = None, width: float | None = None) -> Figure:
     if fig is not None:
         return fig
-    ncols = ncols or (1 if n_axes <= 4 else 2)
+    ncols = ncols or (1 if n_axes <= ONE_COLUMN else 2)
     rows = math.ceil(n_axes / ncols)
-    return Figure(figsize=(8.0 if ncols == 1 else 11.0, 1.0 + 1.9 * rows), layout="constrained")
+    width = width or (8.0 if ncols == 1 else 11.0)
+    return Figure(figsize=(width, 1.0 + 1.9 * rows), layout="constrained")
 
 
 def time_history(
@@ -203,16 +285,17 @@ def time_history(
     percentiles: tuple[float, float] = (5.0, 95.0),
     title: str | None = None,
     ncols: int | None = None,
+    width: float | None = None,
 ) -> Figure:
     """A figure with one axes per signal (names or globs) against time; see draw_time_history.
 
     runs: Results, (label, Results), Run or a list of them (overlaid, with a legend).
     members (ensembles): 'band' mean with min–max band, 'percentile' mean with the
-    `percentiles` band, 'all' every member and the mean.
+    `percentiles` band, 'all' every member and the mean. width: figure width [in].
     """
     first = as_runs(runs)
-    count = len(select_signals(first[0].results, signals))
-    fig = _figure(fig, count, ncols)
+    count = _slot_count(first, signals, strict=True)
+    fig = _figure(fig, count, ncols, width)
     draw_time_history(
         fig,
         first,
@@ -228,7 +311,11 @@ def time_history(
 
 
 def preset_figures(
-    runs: RunsLike, preset: str | Sequence[FigureSpec] = "fdc", **options
+    runs: RunsLike,
+    preset: str | Sequence[FigureSpec] = "fdc",
+    *,
+    width: float | None = None,
+    **options,
 ) -> list[Figure]:
     """One figure per FigureSpec of a preset (figures without any signal present are left out).
 
@@ -238,8 +325,8 @@ def preset_figures(
     runs = as_runs(runs)
     figures = []
     for spec in available_specs(runs, preset):
-        count = len(select_signals(runs[0].results, spec.signals, strict=False))
-        fig = _figure(None, count, options.get("ncols"))
+        count = _slot_count(runs, spec.signals)
+        fig = _figure(None, count, options.get("ncols"), width)
         draw_time_history(fig, runs, spec.signals, title=spec.title, strict=False, **options)
         figures.append(fig)
     return figures
@@ -256,21 +343,25 @@ def figure_grid(
     *,
     columns: int = 2,
     title: str | None = None,
+    width: float | None = None,
     **options,
 ) -> Figure:
-    """All figures of a preset side by side in one Figure (a grid of subfigures), for PNG/SVG."""
+    """All figures of a preset side by side in one Figure (a grid of subfigures), for PNG/SVG;
+    width: the whole figure's width [in] (default 7.5 per column)."""
     runs = as_runs(runs)
     specs = available_specs(runs, preset)
     columns = min(columns, len(specs))
     rows = math.ceil(len(specs) / columns)
-    counts = [len(select_signals(runs[0].results, s.signals, strict=False)) for s in specs]
-    tallest = max(math.ceil(c / (options.get("ncols") or (1 if c <= 4 else 2))) for c in counts)
-    fig = Figure(figsize=(7.5 * columns, rows * (1.2 + 1.7 * tallest) + 0.6), layout="constrained")
+    counts = [_slot_count(runs, s.signals) for s in specs]
+    tallest = max(math.ceil(c / (options.get("ncols") or (1 if c <= ONE_COLUMN else 2))) for c in counts)
+    height = rows * (1.2 + 1.7 * tallest) + 0.6
+    fig = Figure(figsize=(width or 7.5 * columns, height), layout="constrained")
     subfigures = np.atleast_1d(fig.subfigures(rows, columns, squeeze=False)).ravel()
     for spec, sub in zip(specs, subfigures):
-        draw_time_history(sub, runs, spec.signals, title=spec.title, strict=False, **options)
-    if title is not None or len(specs) > 1:
-        fig.suptitle(title or describe(runs), fontsize=12, fontweight="bold")
+        draw_time_history(sub, runs, spec.signals, title=spec.title, strict=False, finish=False,
+                          **options)  # fmt: skip
+    fig.suptitle(title or describe(runs), fontsize=12, fontweight="bold")
+    finish_figure(fig)
     return fig
 
 

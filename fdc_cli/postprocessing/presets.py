@@ -65,14 +65,11 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
     "navigation": (FigureSpec("navigation", ("navigation/*", "navigation/*/*")),),
     "autopilot": (
         FigureSpec(
-            "autopilot modes and captures",
+            "autopilot modes, references and response",
             ("autopilot/sym_mode", "autopilot/sym_phase", "autopilot/asym_mode",
              "autopilot/asym_phase", "autopilot/loc_captured", "autopilot/gs_captured",
-             "autopilot/nav_captured", "autopilot/alt_captured"),
-        ),
-        FigureSpec(
-            "autopilot references and response",
-            ("theta", "autopilot/theta_ref", "H", "autopilot/H_ref", "phi", "autopilot/phi_ref",
+             "autopilot/nav_captured", "autopilot/alt_captured",
+             "theta", "autopilot/theta_ref", "H", "autopilot/H_ref", "phi", "autopilot/phi_ref",
              "psi", "autopilot/psi_ref"),
         ),
         FigureSpec(
@@ -99,6 +96,20 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
         ),
     ),
 }  # fmt: skip
+
+
+PRESET_SUMMARIES = {
+    "fdc": "FDC's four figures (the default)",
+    "longitudinal": "V α q θ H γ δe pz",
+    "lateral": "β p r φ ψ Ay δa δr",
+    "controls": "every input",
+    "airdata": "V Vc Ve M qdyn ρ α β",
+    "wind": "wind and turbulence",
+    "navigation": "ILS, VOR and DME signals",
+    "autopilot": "modes and captures, references over the response, commands and actuators",
+    "control": "your control laws: references over responses, commands, blocks",
+    "approach": "ILS currents, modes, height, airspeed, bank, elevator",
+}
 
 
 def _specs(preset: str | Sequence[FigureSpec]) -> Sequence[FigureSpec]:

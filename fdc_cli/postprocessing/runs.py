@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ..units import RAD_TO_DEG
+
 
 @dataclass
 class Run:
@@ -53,11 +55,41 @@ def as_runs(runs: RunsLike) -> list[Run]:
     return out
 
 
+def trim_text(trim: dict) -> str:
+    """'trim 45 m/s, 300 m, 1800 rpm, γ 3°': a run's trim condition, '' when not trimmed."""
+    condition = (trim or {}).get("condition") or {}
+    if not isinstance(condition, dict) or condition.get("speed") is None:
+        return ""
+    parts = [f"{condition['speed']:g} m/s"]
+    if condition.get("speed_type") not in (None, "true"):
+        parts[0] += f" {condition['speed_type']}"
+    if condition.get("altitude") is not None:
+        parts.append(f"{condition['altitude']:g} m")
+    if condition.get("rpm") is not None:
+        parts.append(f"{condition['rpm']:g} rpm")
+    for key, symbol, factor, unit in (
+        ("gamma", "γ", RAD_TO_DEG, "°"), ("climb_rate", "Ḣ", 1.0, " m/s"),
+        ("bank", "φ", RAD_TO_DEG, "°"), ("turn_rate", "ψ̇", RAD_TO_DEG, "°/s"),
+        ("flaps", "δf", RAD_TO_DEG, "°"),
+    ):  # fmt: skip
+        value = condition.get(key)
+        if isinstance(value, (int, float)) and value:
+            parts.append(f"{symbol} {value * factor:.3g}{unit}")
+    return "trim " + ", ".join(parts)
+
+
 def describe(runs: Sequence[Run]) -> str:
-    """Text naming the scenario and file(s), for figure titles."""
+    """Text naming the scenario and file(s), the trim condition and the seed, for titles."""
     if len(runs) == 1:
         run = runs[0]
         name = Path(run.path).name if run.path else run.label
         scenario = run.scenario
-        return f"{scenario} ({name})" if scenario and scenario != name else name
+        text = f"{scenario} ({name})" if scenario and scenario != name else name
+        meta = run.results.metadata
+        extra = [trim_text(run.results.trim)]
+        if meta.get("seed") is not None:
+            extra.append(f"seed {meta['seed']}")
+        if run.results.members is not None:
+            extra.append(f"{run.results.members} members")
+        return " · ".join([text, *(e for e in extra if e)])
     return " vs ".join(r.label for r in runs)

@@ -251,7 +251,7 @@ def draw_time_history(
                          labelled=k == first_signal, skip_modes=TIMELINE in slots)  # fmt: skip
     finish_time_grid(flat, len(slots), nrows, ncols)
     heading = title or "time history"
-    if isinstance(container, SubFigure) and title:  # a subfigure of figure_grid: its figure's title names the run
+    if isinstance(container, SubFigure) and title:  # in figure_grid, whose title names the run
         container.suptitle(heading, fontsize=10)
     else:
         container.suptitle(f"{heading} — {describe(runs)}", fontsize=10)
@@ -353,7 +353,8 @@ def figure_grid(
     columns = min(columns, len(specs))
     rows = math.ceil(len(specs) / columns)
     counts = [_slot_count(runs, s.signals) for s in specs]
-    tallest = max(math.ceil(c / (options.get("ncols") or (1 if c <= ONE_COLUMN else 2))) for c in counts)
+    per_column = [options.get("ncols") or (1 if c <= ONE_COLUMN else 2) for c in counts]
+    tallest = max(math.ceil(c / n) for c, n in zip(counts, per_column))
     height = rows * (1.2 + 1.7 * tallest) + 0.6
     fig = Figure(figsize=(width or 7.5 * columns, height), layout="constrained")
     subfigures = np.atleast_1d(fig.subfigures(rows, columns, squeeze=False)).ravel()

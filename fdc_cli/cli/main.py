@@ -38,6 +38,8 @@ COMMANDS = {
              "Plot signals of results files (FDC's figures, presets, comparisons)."),
     "results": ("fdc_cli.cli.results", "results",
                 "Describe a results file; statistics; export to CSV or JSON."),
+    "report": ("fdc_cli.cli.report", "report",
+               "One self-contained HTML page of a run, a batch or a campaign."),
     "batch": ("fdc_cli.cli.batch", "batch",
               "Run many scenarios in parallel: summary, checks, JUnit report."),
     "campaign": ("fdc_cli.cli.batch", "campaign",

@@ -65,8 +65,13 @@ def table(
 
 
 def key_values(pairs: Iterable[tuple[str, object]]) -> str:
-    """A two-column table of names and values."""
-    return table(("", ""), [(k, v) for k, v in pairs if v not in (None, "")])
+    """A table of names (row headers) and values; empty values are left out."""
+    rows = [
+        element("tr", element("th", text(k), scope="row") + element("td", text(v)))
+        for k, v in pairs
+        if v not in (None, "")
+    ]
+    return element("table", element("tbody", "".join(rows)))
 
 
 def verdict(passed: bool | None, error: bool = False) -> tuple[str, str]:

@@ -35,6 +35,12 @@ def trim_point(model_x_u_name: str = "test.lin"):
     return trim.x.copy(), trim.u.copy()
 
 
+@pytest.fixture(autouse=True)
+def _no_user_config(monkeypatch):
+    """The tests see fdc's own defaults, not the configuration file of whoever runs them."""
+    monkeypatch.setenv("FDC_CONFIG", "")
+
+
 @dataclass
 class CliResult:
     code: int

@@ -105,6 +105,8 @@ def _jobs(jobs: int | None) -> int:
     show_default=True, help="folder for the results files (one per scenario)",
 )  # fmt: skip
 @click.option("--junit", type=click.Path(dir_okay=False), help="write a JUnit XML report")
+@click.option("--report", "report_file", type=click.Path(dir_okay=False),
+              help="write one HTML page for the whole batch (runs, checks, figures)")  # fmt: skip
 @click.option(
     "--summary", "summary_file", type=click.Path(dir_okay=False),
     help="summary table, .csv, .json or .h5 (default: OUTDIR/summary.csv)",
@@ -115,7 +117,8 @@ def _jobs(jobs: int | None) -> int:
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
 @click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
-def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large):
+def batch(paths, jobs, outdir, junit, report_file, summary_file, overrides, scheduler, quiet,
+          allow_large):  # fmt: skip
     """Run many scenarios (files, folders, glob patterns) in parallel processes.
 
     Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
@@ -145,7 +148,10 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
         )
         for run_id, path in zip(run_ids(files), files)
     ]
-    _check_outputs(outdir, {"--summary": summary_path, "--junit": junit}, items, files)
+    if report_file and Path(report_file).suffix.lower() not in (".html", ".htm"):
+        raise UsageError(f"--report {report_file}: the report is an .html page")
+    outputs = {"--summary": summary_path, "--junit": junit, "--report": report_file}
+    _check_outputs(outdir, outputs, items, files)
     order = {item.id: k for k, item in enumerate(items)}
     records: list[dict] = []
     progress = BatchProgress(len(items), enabled=not quiet)
@@ -168,9 +174,25 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
         from ..batch.junit import write_junit
 
         write_junit(records, junit, "fdc batch")
+    if report_file:
+        _write_report(records, report_file, summary_path, interrupted is None)
     if interrupted is not None:
         _stop_interrupted(interrupted, records, f"summary: {summary_path}")
     _finish(records, quiet, "runs")
+
+
+def _write_report(records, path, summary_path, complete: bool) -> None:
+    """The batch's HTML page (fdc report)."""
+    from ..postprocessing.report import columns_of, summary_page, write_page
+    from .plot import figure_style, user_config
+
+    config = user_config()
+    with figure_style(config):
+        title = f"fdc report: batch of {len(records)} runs"
+        page = summary_page(columns_of(records), {"complete": complete}, str(summary_path),
+                            deg=config.degrees, title=title)  # fmt: skip
+    write_page(page, path)
+    click.echo(f"wrote {path}", err=True)
 
 
 def _check_outputs(outdir: Path, files: dict, items, inputs) -> None:

@@ -260,7 +260,10 @@ def _check_counts(columns) -> str:
 def _run_table(columns) -> str:
     names = list(columns)
     count = len(next(iter(columns.values()), []))
-    shown = [c for c in names if not c.endswith(".value") and c != "file"]
+    checks = [c for c in names if c.startswith("check.")]
+    many = len(checks) > 12  # then the failed_checks column says which failed
+    shown = [c for c in names if not c.endswith(".value") and c != "file"
+             and not (many and c.startswith("check."))]  # fmt: skip
     rows = []
     for k in range(min(count, MAX_ROWS)):
         row = []
@@ -339,9 +342,10 @@ def summary_page(columns: Mapping[str, Sequence], attrs: Mapping, name: str, *,
              ("complete", _number(bool(attrs.get("complete", True))))]  # fmt: skip
     body = [h.section("Overview", h.key_values(pairs), "overview"), _check_counts(columns),
             _run_table(columns)]  # fmt: skip
-    figures = _summary_figures(columns, attrs, name, FIGURE_DPI)
-    if not campaign:
-        figures += _run_figures(columns, Path(name).parent, deg, FIGURE_DPI)
+    if campaign:  # variations of one scenario: the metrics' spread over the runs
+        figures = _summary_figures(columns, attrs, name, FIGURE_DPI)
+    else:  # different scenarios: each run's figures
+        figures = _run_figures(columns, Path(name).parent, deg, FIGURE_DPI)
     if figures:
         body.append(h.section("Figures", "".join(figures), "figures"))
     if text:

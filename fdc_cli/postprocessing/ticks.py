@@ -24,16 +24,17 @@ UNIT_SPAN = {
     "N": 1.0,
     "Pa": 1.0,
     "kg/m^3": 0.001,
-    "1": 0.002,
-    "-": 0.002,
 }
-RELATIVE_SPAN = 0.01  # and at least 1 % of the signal's magnitude
-ABSOLUTE_SPAN = 1e-6  # a floor for units not listed, about zero
+RELATIVE_SPAN = 0.01  # other units (coefficients, codes): 1 % of the signal's magnitude
+ABSOLUTE_SPAN = 1e-6  # and at least this, about zero
 
 
 def minimum_span(center: float, units: str) -> float:
-    """The smallest span [units] a value axis around `center` shows."""
-    return max(UNIT_SPAN.get(units, 0.0), RELATIVE_SPAN * abs(center), ABSOLUTE_SPAN)
+    """The smallest span [units] a value axis around `center` shows: a fixed span for
+    physical units (1 m of altitude, 0.2 m/s, 0.2 deg), else 1 % of the magnitude."""
+    if units in UNIT_SPAN:
+        return UNIT_SPAN[units]
+    return max(RELATIVE_SPAN * abs(center), ABSOLUTE_SPAN)
 
 
 def padded_limits(low: float, high: float, units: str) -> tuple[float, float] | None:

@@ -84,7 +84,7 @@ def check_page(text: str) -> ET.Element:
         with Image.open(io.BytesIO(data)) as image:
             image.verify()
             assert image.format == "PNG" and image.size[0] > 200 and image.size[1] > 100
-    assert "src=\"http" not in text and "<script" not in text  # self-contained, no scripts
+    assert 'src="http' not in text and "<script" not in text  # self-contained, no scripts
     return root
 
 

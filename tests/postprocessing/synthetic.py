@@ -51,7 +51,7 @@ def autopilot_results(stop_reason: str = "completed") -> Results:
     }  # fmt: skip
     metadata = {
         "scenario_file": "approach & go-around.yaml",
-        "scenario_text": "description: <approach> & \"go-around\"\ntime: {duration: 60}\n",
+        "scenario_text": 'description: <approach> & "go-around"\ntime: {duration: 60}\n',
         "seed": 7,
         "complete": stop_reason == "completed",
         "stop_reason": stop_reason,

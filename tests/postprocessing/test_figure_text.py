@@ -10,9 +10,9 @@ import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from fdc_cli.autopilot.mode_table import SYMMETRIC
 from fdc_cli.postprocessing import labels, plots, ticks
 from fdc_cli.postprocessing.mode_bands import mode_labels, segments
-from fdc_cli.autopilot.mode_table import SYMMETRIC
 
 from .synthetic import autopilot_results
 

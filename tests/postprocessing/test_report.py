@@ -34,7 +34,7 @@ def test_run_page_holds_metadata_trim_checks_modes_warnings_figures(fdc, run_fil
     # names with <, & and " come back as the text they are (escaped in the markup)
     assert 'H > 50 m & <"safe">' in words and "pitch <b>bold</b>" in words
     assert "<b>bold" not in text and '<"safe">' not in text
-    assert "description: <approach> & \"go-around\"" in words  # the scenario text
+    assert 'description: <approach> & "go-around"' in words  # the scenario text
     assert "1 of 2 checks passed." in words and "FAIL" in words and "PASS" in words
     assert "airspeed near the model's <limit>" in words
     assert "altitude below 250 m" in words and "seed" in words

@@ -34,7 +34,7 @@ def test_every_problem_is_one_message_with_its_line():
 def test_bad_toml_and_unknown_styles():
     with pytest.raises(InputFileError, match=r"c.toml:2: not valid TOML"):
         parse_config('angles = "deg"\nangles = \n', "c.toml")
-    with pytest.raises(InputFileError, match="figures.style: 'no-such-style'"):
+    with pytest.raises(InputFileError, match=r"figures\.style: 'no-such-style'"):
         parse_config('[figures]\nstyle = "no-such-style"\n', "c.toml")
     assert parse_config('[figures]\nstyle = "ggplot"\n').style == "ggplot"
 
@@ -48,11 +48,11 @@ def test_where_the_file_is_found(tmp_path, monkeypatch):
     assert config_path() == tmp_path / "fdc" / "config.toml"
     assert load_config().angles == "rad"
     other = tmp_path / "other.toml"
-    other.write_text('[figures]\ndpi = 300\n')
+    other.write_text("[figures]\ndpi = 300\n")
     monkeypatch.setenv("FDC_CONFIG", str(other))  # the override wins
     assert load_config().dpi == 300 and load_config().angles == "deg"
     monkeypatch.setenv("FDC_CONFIG", str(tmp_path / "missing.toml"))
-    with pytest.raises(InputFileError, match="missing.toml: no such file"):
+    with pytest.raises(InputFileError, match=r"missing\.toml: no such file"):
         load_config()
     monkeypatch.setenv("FDC_CONFIG", "")  # empty: no file at all
     assert load_config() == UserConfig()

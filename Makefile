@@ -44,6 +44,7 @@ docs: install
 	$(BIN)/fdc signals --markdown > docs/signals.md
 	$(BIN)/python -m fdc_cli.postprocessing.schema_doc > docs/scenario-file.md
 	$(BIN)/python -m fdc_cli.postprocessing.schema_doc control > docs/control-blocks.md
+	$(BIN)/python -m fdc_cli.postprocessing.doc_figures docs/figures
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

@@ -204,6 +204,7 @@ def _export(fmt: str, res, names, output: str | None, options: dict) -> None:
 @click.option(
     "--deg", is_flag=True, help="statistics table and export: angles in degrees (labelled deg)"
 )
+@click.option("--rad", is_flag=True, help="statistics table in rad (by default it shows degrees)")
 @click.option(
     "--json", "as_json", is_flag=True, help="print metadata, signals (and --stats) as JSON"
 )
@@ -218,6 +219,7 @@ def results(
     time_window,
     per_member,
     deg,
+    rad,
     as_json,
 ):
     """Describe a results file written by `fdc sim`: metadata, signals, statistics, export.
@@ -263,6 +265,8 @@ def results(
             data["stats"] = [r.to_dict() for r in rows]
         click.echo(json.dumps(data, indent=1, allow_nan=False))
     elif rows is not None:
-        click.echo(format_statistics(rows, deg=deg))
+        from .plot import angles_in_degrees, user_config
+
+        click.echo(format_statistics(rows, deg=angles_in_degrees(deg, rad, user_config())))
     else:
         click.echo(summary(results_file, res, selected))

@@ -21,6 +21,8 @@ def test_the_control_preset_draws_references_commands_and_blocks():
         "control laws: block outputs",
     ]
     labels = [[ax.get_ylabel() for ax in f.get_axes() if ax.get_visible()] for f in figures]
-    assert "H_ref [m]" in labels[0] and "H [m]" in labels[0]
+    assert "H [m]" in labels[0] and "H_ref [m]" not in labels[0]  # drawn over its response
+    altitude = next(ax for ax in figures[0].get_axes() if ax.get_ylabel() == "H [m]")
+    assert "H reference" in [line.get_label() for line in altitude.get_lines()]
     assert "deltae_command [rad]" in labels[1] and "deltae_applied [rad]" in labels[1]
     assert "attitude_limited [rad]" in labels[2]  # units inferred along the wiring

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from fdc_cli.errors import InputFileError
@@ -75,6 +76,15 @@ def test_the_cli_takes_its_defaults_from_the_file(fdc, tmp_path, monkeypatch):
     assert fdc("plot", results, "theta", "--deg", "-o", "d.svg").code == 0
     assert "θ [deg]" in (tmp_path / "d.svg").read_text()
     assert fdc("plot", results, "theta", "--deg", "--rad").code == 2
+    table = fdc("results", results, "--stats", "--signals", "theta").out.splitlines()[1].split()
+    assert table[:2] == ["states/theta", "rad"]  # the configured unit
+    monkeypatch.setenv("FDC_CONFIG", "")
+    table = fdc("results", results, "--stats", "--signals", "theta").out.splitlines()[1].split()
+    assert table[:2] == ["states/theta", "deg"] and float(table[3]) == pytest.approx(
+        np.degrees(0.12), rel=1e-3)  # fmt: skip
+    table = fdc("results", results, "--stats", "--signals", "theta", "--rad").out.splitlines()
+    assert table[1].split()[1] == "rad"
+    monkeypatch.setenv("FDC_CONFIG", str(config))
     config.write_text("[figures]\ndpi = -1\n")
     bad = fdc("plot", results, "theta")
     assert bad.code == 2 and "config.toml:2: figures.dpi: -1" in bad.err

@@ -227,11 +227,27 @@ def _is_summary(path: str) -> bool:
 
 def read_summary(path) -> tuple[dict, dict]:
     """({column: values}, attributes) of a summary .h5 (attributes {} for a .csv)."""
-    from ..batch.summary import read_summary_columns, read_summary_h5
+    import csv
+
+    from ..batch.summary import read_summary_h5
 
     if str(path).lower().endswith((".h5", ".hdf5")):
         return read_summary_h5(path)
-    return read_summary_columns(path), {}
+
+    def value(text: str):
+        try:
+            return float(text) if text.strip() else None
+        except ValueError:
+            return text
+
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise UsageError(f"{path}: cannot read the summary: {exc}") from None
+    if not rows:
+        raise UsageError(f"{path}: empty summary")
+    return {k: [value(r.get(k) or "") for r in rows] for k in rows[0]}, {}
 
 
 def plot_summary(path, metric, against=None, color=None, output=None, bins=30) -> None:

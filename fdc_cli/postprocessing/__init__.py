@@ -12,8 +12,12 @@ state, so notebooks and scripts can restyle, combine and save them:
     fig.savefig("oloop1.png")
 
 Modules: `plots` (time histories, FDC's four standard figures, presets, run comparison,
-ensembles; built from `runs`, `selection`, `presets`, `events` and `figure_files`),
-`campaign_plots` (campaign summaries), `analysis_plots` (trim curve, pole map, Bode, step and
-impulse responses), `statistics` (min, max, mean, final value per signal), `export` (CSV and
-JSON), `schema_doc` (the scenario-file reference generated from the JSON Schema).
+ensembles; built from `runs`, `selection`, `presets`, `events`, `mode_bands` (autopilot modes
+as named bands), `labels` (event labels that never overlap), `ticks` (plain tick labels, the
+minimum span of flat signals) and `figure_files`), `campaign_plots` (campaign summaries),
+`analysis_plots` (trim curve, pole map, Bode, step and impulse responses), `statistics` (min,
+max, mean, final value per signal), `export` and `export_files` (CSV, JSON, MAT, netCDF,
+Parquet), `report` and `html_page` (the `fdc report` pages), `user_config` (the user's
+config.toml), `schema_doc` (the scenario-file reference generated from the JSON Schema),
+`doc_figures` (the figures of the documentation, `make docs`).
 """

@@ -118,8 +118,8 @@ def campaign_figure(
         ax.set_ylabel(_label(metric, attrs))
         ax.xaxis.set_major_formatter(plain_formatter())
         ax.yaxis.set_major_formatter(plain_formatter())
-        by = f", colour: {color}" if color else ""
-        ax.set_title(f"{name}: {metric} against {against}{by} ({finite.size} runs)", fontsize=10)
+        by = f"\ncolour: {color}" if color else ""
+        ax.set_title(f"{name}: {metric} against {against} ({finite.size} runs){by}", fontsize=10)
     else:
         ax.hist(finite, bins=max(1, min(bins, max(finite.size, 1))), edgecolor="white")
         ax.set_xlabel(_label(metric, attrs))

@@ -77,8 +77,8 @@ def test_scatter_has_a_title_units_and_a_colour(fdc, summary, tmp_path, monkeypa
             "--color", "param.control.file", "-o", out)  # fmt: skip
     assert r.code == 0, r.err
     ax = saved[0].axes[0]
-    assert ax.get_title() == ("pitch-designs.yaml: V_min against param.initial.trim.speed, "
-                              "colour: param.control.file (7 runs)")  # fmt: skip
+    assert ax.get_title() == ("pitch-designs.yaml: V_min against param.initial.trim.speed "
+                              "(7 runs)\ncolour: param.control.file")  # fmt: skip
     assert ax.get_xlabel() == "param.initial.trim.speed [m/s]" and ax.get_ylabel() == "V_min [m/s]"
     legend = [t.get_text() for t in ax.get_legend().get_texts()]
     assert legend == ["design-A.yaml", "design-B.yaml"]

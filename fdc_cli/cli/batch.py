@@ -105,6 +105,8 @@ def _jobs(jobs: int | None) -> int:
     show_default=True, help="folder for the results files (one per scenario)",
 )  # fmt: skip
 @click.option("--junit", type=click.Path(dir_okay=False), help="write a JUnit XML report")
+@click.option("--report", "report_file", type=click.Path(dir_okay=False),
+              help="write one HTML page for the whole batch (runs, checks, figures)")  # fmt: skip
 @click.option(
     "--summary", "summary_file", type=click.Path(dir_okay=False),
     help="summary table, .csv, .json or .h5 (default: OUTDIR/summary.csv)",
@@ -115,7 +117,8 @@ def _jobs(jobs: int | None) -> int:
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
 @click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
-def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large):
+def batch(paths, jobs, outdir, junit, report_file, summary_file, overrides, scheduler, quiet,
+          allow_large):  # fmt: skip
     """Run many scenarios (files, folders, glob patterns) in parallel processes.
 
     Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
@@ -145,7 +148,10 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
         )
         for run_id, path in zip(run_ids(files), files)
     ]
-    _check_outputs(outdir, {"--summary": summary_path, "--junit": junit}, items, files)
+    if report_file and Path(report_file).suffix.lower() not in (".html", ".htm"):
+        raise UsageError(f"--report {report_file}: the report is an .html page")
+    outputs = {"--summary": summary_path, "--junit": junit, "--report": report_file}
+    _check_outputs(outdir, outputs, items, files)
     order = {item.id: k for k, item in enumerate(items)}
     records: list[dict] = []
     progress = BatchProgress(len(items), enabled=not quiet)
@@ -168,9 +174,25 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
         from ..batch.junit import write_junit
 
         write_junit(records, junit, "fdc batch")
+    if report_file:
+        _write_report(records, report_file, summary_path, interrupted is None)
     if interrupted is not None:
         _stop_interrupted(interrupted, records, f"summary: {summary_path}")
     _finish(records, quiet, "runs")
+
+
+def _write_report(records, path, summary_path, complete: bool) -> None:
+    """The batch's HTML page (fdc report)."""
+    from ..postprocessing.report import columns_of, summary_page, write_page
+    from .plot import figure_style, user_config
+
+    config = user_config()
+    with figure_style(config):
+        title = f"fdc report: batch of {len(records)} runs"
+        page = summary_page(columns_of(records), {"complete": complete}, str(summary_path),
+                            deg=config.degrees, title=title)  # fmt: skip
+    write_page(page, path)
+    click.echo(f"wrote {path}", err=True)
 
 
 def _check_outputs(outdir: Path, files: dict, items, inputs) -> None:
@@ -266,6 +288,7 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
 @click.argument("summary", type=click.Path(dir_okay=False, exists=True))
 @click.argument("metric")
 @click.option("--against", metavar="COLUMN", help="scatter against a parameter (param.PATH)")
+@click.option("--color", metavar="COLUMN", help="colour the scatter by a second column")
 @click.option(
     "-o",
     "--output",
@@ -273,21 +296,9 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
     help="image file (.png, .pdf, .svg; default: SUMMARY-METRIC.png)",
 )
 @click.option("--bins", type=int, default=30, show_default=True, help="histogram bins")
-def campaign_plot(summary, metric, against, output, bins):
+def campaign_plot(summary, metric, against, color, output, bins):
     """Histogram of a metric of a campaign summary (.h5 or .csv), or a scatter against a
-    parameter with --against."""
-    from ..batch.summary import read_summary_columns
+    parameter with --against (the same figure as `fdc plot SUMMARY METRIC`)."""
+    from .plot import plot_summary
 
-    data = read_summary_columns(summary)
-    for name in (metric, against):
-        if name and name not in data:
-            options = ", ".join(k for k in data if not k.startswith("check.")) or "none"
-            raise UsageError(f"{summary}: no column {name!r} (columns: {options})")
-    from pathlib import Path
-
-    from ..postprocessing.campaign_plots import campaign_figure
-    from .plot import save_summary_figure
-
-    output = output or f"{Path(summary).stem}-{metric}.png"
-    save_summary_figure(campaign_figure(data, metric, against, bins), output, summary)
-    click.echo(f"figure written to {output}")
+    plot_summary(summary, metric, against, color, output, bins)

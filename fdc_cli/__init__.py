@@ -96,35 +96,16 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None, allow_larg
     aircraft: a model to fly instead of the scenario's aircraft file; allow_large: run even
     when the run's estimated memory or length exceeds the limits (see docs/cli.md).
     """
-    from dataclasses import replace
-    from pathlib import Path
-
-    from .formats.resources import resolve_resources
+    from .simulation.engine import UnknownSignals
     from .simulation.engine import simulate as run
-    from .simulation.scenario import Scenario
+    from .stepping.loading import load
 
-    if isinstance(scenario, (str, Path)):
-        from .formats.scenario_file import read_scenario
-
-        loaded = read_scenario(scenario)  # also reads the files the scenario names
-        resources = loaded.resources
-        if aircraft is not None:
-            resources = replace(resources, aircraft=aircraft)
-        from .simulation.engine import UnknownSignals
-
-        try:
-            return run(loaded.scenario, resources, scenario_text=loaded.text,
-                       scenario_file=str(loaded.path), progress=progress,
-                       allow_large=allow_large)  # fmt: skip
-        except UnknownSignals as exc:  # a check's signal, with its line in the file
-            raise loaded.problems(exc) from None
-    if not isinstance(scenario, Scenario):
-        from copy import deepcopy
-
-        from .formats.controller_file import include_controller
-
-        scenario = deepcopy(dict(scenario))
-        include_controller(scenario, Path(base_dir))  # a control.file, read
-        scenario = Scenario.model_validate(scenario)
-    resources = resolve_resources(scenario, base_dir, aircraft=aircraft)
-    return run(scenario, resources, progress=progress, allow_large=allow_large)
+    loaded = load(scenario, base_dir, aircraft, stepped=False)
+    try:
+        return run(loaded.scenario, loaded.resources, scenario_text=loaded.text,
+                   scenario_file=loaded.file, progress=progress,
+                   allow_large=allow_large)  # fmt: skip
+    except UnknownSignals as exc:  # a check's signal: with its line, for a file
+        if loaded.source is None:
+            raise
+        raise loaded.source.problems(exc) from None

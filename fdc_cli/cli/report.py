@@ -47,6 +47,6 @@ def report(source, output, deg, rad):
         else:
             from ..formats.hdf5_results import read_results
 
-            page = pages.run_page(read_results(source), str(source), deg=degrees)
+            page = pages.run_page(read_results(source, guard=True), str(source), deg=degrees)
     pages.write_page(page, output)
     click.echo(f"wrote {output}")

@@ -316,7 +316,7 @@ def _run_figures(columns, base: Path, deg: bool, dpi: int) -> list[str]:
         if not file or not path.is_file():
             continue
         try:
-            results = read_results(path)
+            results = read_results(path, guard=True)
             figure = plots.figure_grid(plots.Run(results, path.name, str(path)), "fdc", deg=deg)
         except Exception as exc:  # a damaged file is reported on the page, not fatal
             blocks.append(h.paragraph(f"{path}: no figure ({exc})", "warn"))

@@ -21,13 +21,17 @@ class Loaded:
     resources: Resources
     text: str = ""
     file: str = ""
+    source: object = None  # the formats.scenario_file.ScenarioFile read (a file), else None
 
 
-def load(scenario, base_dir=None, aircraft=None, members: int | None = None) -> Loaded:
+def load(
+    scenario, base_dir=None, aircraft=None, members: int | None = None, stepped: bool = True
+) -> Loaded:
     """Read and validate a scenario file, a mapping of scenario fields or a Scenario;
     base_dir: the folder relative file names are relative to (default: the file's folder,
     else the current folder); members: run this many members (an ensemble of identical
-    members unless the scenario varies them)."""
+    members unless the scenario varies them); stepped: for a stepped simulation (which
+    takes the fixed-step integrators only)."""
     from ..formats.resources import resolve_resources
 
     if isinstance(scenario, (str, os.PathLike)):
@@ -37,7 +41,7 @@ def load(scenario, base_dir=None, aircraft=None, members: int | None = None) -> 
         resources = loaded.resources
         if aircraft is not None:
             resources = replace(resources, aircraft=aircraft)
-        result = Loaded(loaded.scenario, resources, loaded.text, str(loaded.path))
+        result = Loaded(loaded.scenario, resources, loaded.text, str(loaded.path), loaded)
     else:
         base = Path(base_dir if base_dir is not None else ".")
         if not isinstance(scenario, Scenario):
@@ -49,7 +53,7 @@ def load(scenario, base_dir=None, aircraft=None, members: int | None = None) -> 
         result = Loaded(scenario, resolve_resources(scenario, base, aircraft=aircraft))
     if members is not None:
         result = replace(result, scenario=with_members(result.scenario, members))
-    if result.scenario.integrator.method in ADAPTIVE:
+    if stepped and result.scenario.integrator.method in ADAPTIVE:
         raise UsageError(
             f"integrator.method {result.scenario.integrator.method}: a stepped simulation "
             "takes the fixed-step methods (euler, rk4, ab2, ab3)"

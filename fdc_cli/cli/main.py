@@ -44,6 +44,8 @@ COMMANDS = {
               "Run many scenarios in parallel: summary, checks, JUnit report."),
     "campaign": ("fdc_cli.cli.batch", "campaign",
                  "Run campaigns (grids, samples, seeds) of a scenario; plot summaries."),
+    "warmup": ("fdc_cli.cli.warmup", "warmup",
+               "Compile the simulation kernels ahead of first use (make install runs it)."),
 }  # fmt: skip
 
 

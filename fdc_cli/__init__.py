@@ -30,7 +30,14 @@ def load_aircraft(name_or_path="beaver"):
 
 def _aircraft(aircraft):
     """An aircraft model as given, or loaded from a bundled name or a data file."""
-    return load_aircraft(aircraft) if isinstance(aircraft, (str, os.PathLike)) else aircraft
+    model = load_aircraft(aircraft) if isinstance(aircraft, (str, os.PathLike)) else aircraft
+    if model.propulsion.type != "piston-dpt":
+        raise ValueError(
+            f"{model.name}: {model.propulsion.type} aircraft are not yet supported by trim, "
+            "linearize and simulate (they take piston-dpt aircraft); its state derivative is "
+            "available: aircraft.derivatives(x, u)"
+        )
+    return model
 
 
 def trim(aircraft="beaver", *, method="root", **condition):

@@ -16,3 +16,6 @@ NM = 1852.0  # metres per nautical mile (exact)
 # metres per second per knot, rounded to six digits (the exact 1852/3600 = 0.5144444...
 # would change turbulence intensities given in knots at the 1e-6 level)
 KT = 0.514444
+LBF = 0.45359237 * 9.80665  # newtons per pound-force (exact: the avoirdupois pound times g0)
+SLUG = LBF / FT  # kilograms per slug (lbf s^2 / ft)
+RANKINE = 1.0 / 1.8  # kelvin per degree Rankine

@@ -73,7 +73,7 @@ def evaluate(aircraft, point_file, assignments, as_json):
         WIND_NAMES,
     )
 
-    model = load_aircraft(aircraft)
+    model = load_aircraft(aircraft, tools=True)
     x = np.zeros(12)
     u = np.zeros(6)
     w = np.zeros(6)

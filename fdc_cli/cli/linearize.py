@@ -194,7 +194,7 @@ def linearize(
     if trimfile is None:
         from ..analysis.trim import trim as solve
 
-        model = load_aircraft(aircraft or "beaver")
+        model = load_aircraft(aircraft or "beaver", tools=True)
         result = solve(model, condition_from_options(**condition))
         x, u, warnings = result.x, result.u, list(result.warnings)
         source = result.condition.describe()
@@ -230,7 +230,7 @@ def _from_trim_file(trimfile, aircraft):
 
     point = read_trim(trimfile)
     warnings = []
-    model = load_aircraft(trim_aircraft(point) if aircraft is None else aircraft)
+    model = load_aircraft(trim_aircraft(point) if aircraft is None else aircraft, tools=True)
     if point.aircraft_sha256 and model.file_sha256 and point.aircraft_sha256 != model.file_sha256:
         warnings.append(
             f"the aircraft file {model.file} has changed since the trim was made "

@@ -117,7 +117,7 @@ def _initial_state(document, data, np):
         aircraft = data.get("aircraft", "beaver") if isinstance(data, dict) else "beaver"
         if not isinstance(aircraft, str):
             raise InputFileError([document.problem(("aircraft",), "expected a file or name")])
-        model = load_aircraft(resolve_relative(aircraft, document.path.parent))
+        model = load_aircraft(resolve_relative(aircraft, document.path.parent), tools=True)
         x0[:] = trim(model, section.trim.condition()).x
     elif section.trim_file is not None:
         from ..formats.trim_file import read_trim

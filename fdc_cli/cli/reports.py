@@ -8,9 +8,14 @@ import textwrap
 def _equation(name: str, terms) -> str:
     parts = []
     for term in terms:
-        product = "·".join(v if p == 1 else f"{v}^{p}" for v, p in term.powers.items())
+        factors = [v if p == 1 else f"{v}^{p}" for v, p in term.powers.items()]
+        if term.table is not None:  # a gridded table: its name and the variables it reads
+            factors.insert(0, f"{term.name}({','.join(_table_axes(term.table))})")
+        product = "·".join(factors)
         value = f"{abs(term.value):.6g}"
         body = f"{value}·{product}" if product else value
+        if term.table is not None and abs(term.value) == 1.0:
+            body = product
         parts.append(("− " if term.value < 0 else "+ ") + body)
     text = " ".join(parts) if parts else "0"
     if text.startswith("+ "):
@@ -44,17 +49,7 @@ def aircraft_summary(spec, model, path: str) -> str:
     ]  # fmt: skip
     for coefficient in ("CX", "CY", "CZ", "Cl", "Cm", "Cn"):
         lines.append("  " + _equation(coefficient, model.coefficient_terms(coefficient)))
-    e = spec.propulsion.engine
-    lines += [
-        "",
-        f"Engine ({e.type}):  P = {e.power_unit_kW:g}·[{e.c0:g} {_signed(e.c1)}"
-        f"·(pz {_signed(e.pz_offset_inHg)})·(n {_signed(e.n_offset_rpm)}) "
-        f"+ ({e.c2:g} {_signed(e.c3)}·n)·(1 − ρ/{e.rho_ref:g})] kW",
-        f"               dpt = {e.d0:g} + {e.d1:g}·P/(½ρV³)",
-        "Propulsive coefficients:",
-    ]  # fmt: skip
-    for coefficient in ("CXp", "CYp", "CZp", "Clp", "Cmp", "Cnp"):
-        lines.append("  " + _equation(coefficient, model.coefficient_terms(coefficient)))
+    lines += _engine_lines(spec, model)
     env = spec.envelope
     lines += [
         "",
@@ -70,9 +65,43 @@ def aircraft_summary(spec, model, path: str) -> str:
     return "\n".join(lines)
 
 
+def _engine_lines(spec, model) -> list[str]:
+    e = spec.propulsion.engine
+    if e.type == "jet-power-lag":
+        t = e.thrust
+        return [
+            "",
+            f"Engine ({e.type}):  commanded power {e.gain_low_percent:g}·throttle % up to "
+            f"throttle {e.throttle_break:g}, then {e.gain_high_percent:g}·throttle "
+            f"{_signed(e.offset_high_percent)} %; first-order lag of the power level pow",
+            f"               thrust tables (idle, military, maximum) on {len(t.mach)} Mach "
+            f"numbers × {len(t.points()[0])} altitudes; angular momentum "
+            f"{e.angular_momentum:g} kg m²/s; atmosphere {spec.atmosphere}",
+        ]
+    lines = [
+        "",
+        f"Engine ({e.type}):  P = {e.power_unit_kW:g}·[{e.c0:g} {_signed(e.c1)}"
+        f"·(pz {_signed(e.pz_offset_inHg)})·(n {_signed(e.n_offset_rpm)}) "
+        f"+ ({e.c2:g} {_signed(e.c3)}·n)·(1 − ρ/{e.rho_ref:g})] kW",
+        f"               dpt = {e.d0:g} + {e.d1:g}·P/(½ρV³)",
+        "Propulsive coefficients:",
+    ]  # fmt: skip
+    for coefficient in ("CXp", "CYp", "CZp", "Clp", "Cmp", "Cnp"):
+        lines.append("  " + _equation(coefficient, model.coefficient_terms(coefficient)))
+    return lines
+
+
+def _table_axes(table) -> list[str]:
+    from ..model.aerodynamics import VARIABLE_NAMES
+
+    return [VARIABLE_NAMES[variable] for variable, _ in table.axes]
+
+
 def _limits(limits):
     for field in type(limits).model_fields:
-        signal, unit = field.rsplit("_", 1)
+        if getattr(limits, field) is None:
+            continue
+        signal, _, unit = field.rpartition("_") if "_" in field else (field, "", "")
         yield signal, getattr(limits, field), "°" if unit == "deg" else unit
 
 

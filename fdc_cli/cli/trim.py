@@ -264,7 +264,7 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
     if plot and not sweep_spec:
         raise UsageError("--plot needs --sweep")
     condition = condition_from_options(**condition_options)
-    model = load_aircraft(aircraft)
+    model = load_aircraft(aircraft, tools=True)
     from ..formats.outputs import check_outputs
 
     check_outputs({"-o": output, "--plot": plot}, [model.file])

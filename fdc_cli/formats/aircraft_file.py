@@ -21,11 +21,15 @@ from ..model.aerodynamics import BETADOT, MAX_FACTORS, VARIABLE_NAMES
 from ..model.aircraft import Aircraft, Envelope, Nominal, Term, model_inputs
 from ..model.constants import RHO0, TROPOPAUSE
 from ..model.inertia import inertia_tensor
-from ..model.propulsion import ENGINE_PARAMETERS
-from ..model.signals import INPUT_NAMES, Signal
-from ..units import DEG
+from ..model.propulsion import ENGINE_PARAMETERS, PROPULSION_MODELS
+from ..model.signals import Signal
+from ..model.thrust_equations import ATMOSPHERES
+from ..units import FT
+from .aircraft_limits import EnvelopeSpec, Limits
+from .aircraft_tables import JetEngine, TableSpec
 from .documents import Document, problems_from_pydantic, read_document
 
+STEVENS_LEWIS_CEILING = 50000.0 * FT  # [m] the top of the F-16's thrust tables and air data
 BUNDLED_DIR = Path(__file__).resolve().parent.parent / "data" / "aircraft"
 FORMAT = "fdc-aircraft/1"
 
@@ -69,10 +73,12 @@ def format_product(powers: dict[str, int]) -> str:
 
 
 class TermSpec(_Strict):
-    """A term: `value` times the product `times` of model variables (a constant if omitted)."""
+    """A term: `value` times the product `times` of model variables (a constant if omitted),
+    times the value of a gridded `table` if it has one (then `value` is 1 if not given)."""
 
     value: Number
     times: str = "1"
+    table: TableSpec | None = None
 
     @model_validator(mode="before")
     @classmethod
@@ -80,6 +86,8 @@ class TermSpec(_Strict):
         # a bare number is a constant term
         if isinstance(data, (int, float)) and not isinstance(data, bool):
             return {"value": data}
+        if isinstance(data, dict) and "table" in data and "value" not in data:
+            return {**data, "value": 1.0}  # a table's value as it is
         return data
 
     @field_validator("times")
@@ -106,6 +114,11 @@ class Geometry(_Strict):
     chord: Positive = Field(description="mean aerodynamic chord cbar [m]")
     span: Positive = Field(description="wing span b [m]")
     wing_area: Positive = Field(description="wing area S [m^2]")
+    xcg_ref: Number | None = Field(
+        None,
+        description="the moment reference point of the coefficients, a fraction of cbar aft of "
+        "its leading edge (jet-power-lag aircraft; default: at the centre of gravity)",
+    )
 
 
 class MassProperties(_Strict):
@@ -116,6 +129,11 @@ class MassProperties(_Strict):
     Jxy: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jxy)")
     Jxz: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jxz)")
     Jyz: Number = Field(0.0, description="product of inertia [kg m^2] (tensor entry -Jyz)")
+    xcg: Number | None = Field(
+        None,
+        description="centre of gravity, a fraction of cbar aft of its leading edge "
+        "(jet-power-lag aircraft; default: geometry.xcg_ref)",
+    )
 
     @model_validator(mode="after")
     def _positive_definite(self):
@@ -178,83 +196,8 @@ class Engine(_Strict):
 
 
 class Propulsion(_Strict):
-    engine: Engine
+    engine: Engine | JetEngine = Field(discriminator="type")
     coefficients: PropulsiveCoefficients = Field(default_factory=PropulsiveCoefficients)
-
-
-def _ordered(limits: tuple[float, float], what: str) -> tuple[float, float]:
-    if limits[0] >= limits[1]:
-        raise ValueError(f"{what}: the lower limit must be below the upper limit")
-    return limits
-
-
-class EnvelopeSpec(_Strict):
-    airspeed_valid: Range = Field(
-        (35.0, 55.0), description="airspeed band of the aerodynamic model [m/s]; warn outside"
-    )
-    airspeed_guard: Range = Field(
-        (15.0, 90.0), description="a simulation stops outside this airspeed band [m/s]"
-    )
-    alpha_guard_deg: Range = Field(
-        (-15.0, 30.0), description="a simulation stops outside this angle-of-attack band [deg]"
-    )
-    beta_guard_deg: Range = Field(
-        (-30.0, 30.0), description="a simulation stops outside this sideslip band [deg]"
-    )
-    altitude_max: Positive = Field(
-        TROPOPAUSE,
-        le=TROPOPAUSE,
-        description="upper altitude [m]; the atmosphere is a troposphere model (≤ 11 000 m)",
-    )
-
-    @model_validator(mode="after")
-    def _check(self):
-        _ordered(self.airspeed_valid, "airspeed_valid")
-        _ordered(self.airspeed_guard, "airspeed_guard")
-        for name in ("alpha_guard_deg", "beta_guard_deg"):
-            low, high = _ordered(getattr(self, name), name)
-            if low < -90.0 or high > 90.0:
-                raise ValueError(f"{name}: the band must lie within ±90°")
-        if self.airspeed_guard[0] <= 0:
-            raise ValueError("airspeed_guard: the lower limit must be positive")
-        valid, guard = self.airspeed_valid, self.airspeed_guard
-        if not (guard[0] <= valid[0] and valid[1] <= guard[1]):
-            raise ValueError(
-                "airspeed_valid must lie inside airspeed_guard (simulations would stop inside "
-                "the valid band)"
-            )
-        return self
-
-
-class Limits(_Strict):
-    """Control limits [low, high]: trims that need more fail. Every aircraft states its own."""
-
-    deltae_deg: Range = Field(description="elevator [deg]")
-    deltaa_deg: Range = Field(description="ailerons [deg]")
-    deltar_deg: Range = Field(description="rudder [deg]")
-    deltaf_deg: Range = Field(description="flaps [deg]")
-    n_rpm: Range = Field(description="engine speed [rpm]")
-    pz_inHg: Range = Field(description="manifold pressure [inch Hg]")
-
-    @model_validator(mode="after")
-    def _check(self):
-        for name in type(self).model_fields:
-            low, high = _ordered(getattr(self, name), name)
-            if name.endswith("_deg") and (low < -90.0 or high > 90.0):
-                raise ValueError(f"{name}: deflections must lie within ±90°")
-            if not name.endswith("_deg") and low <= 0:
-                raise ValueError(f"{name}: the lower limit must be positive")
-        return self
-
-    def si(self) -> dict[str, tuple[float, float]]:
-        """Limits by input name in the model's units (rad, rpm, inHg)."""
-        result = {}
-        for name in type(self).model_fields:
-            low, high = getattr(self, name)
-            signal, unit = name.rsplit("_", 1)
-            scale = DEG if unit == "deg" else 1.0
-            result[signal] = (low * scale, high * scale)
-        return result
 
 
 class InputSpec(_Strict):
@@ -275,14 +218,6 @@ class NominalSpec(_Strict):
         "Hg); inputs not given are 0",
     )
 
-    @field_validator("inputs")
-    @classmethod
-    def _known_inputs(cls, inputs: dict[str, float]) -> dict[str, float]:
-        unknown = sorted(set(inputs) - set(INPUT_NAMES))
-        if unknown:
-            raise ValueError(f"unknown input names {unknown} (allowed: {', '.join(INPUT_NAMES)})")
-        return inputs
-
 
 class AircraftFile(_Strict):
     """Schema of an fdc aircraft data file."""
@@ -295,6 +230,11 @@ class AircraftFile(_Strict):
     mass_properties: MassProperties
     aerodynamics: Aerodynamics
     propulsion: Propulsion
+    atmosphere: Literal["fdc-troposphere", "stevens-lewis"] = Field(
+        ATMOSPHERES[0],
+        description="the atmosphere model: fdc-troposphere (FDC's, the default) or "
+        "stevens-lewis (the air-data fit of Stevens & Lewis's F-16, jet-power-lag aircraft)",
+    )
     envelope: EnvelopeSpec
     limits: Limits
     inputs: dict[str, InputSpec] | None = Field(
@@ -337,6 +277,40 @@ class AircraftFile(_Strict):
         return self
 
     @model_validator(mode="after")
+    def _components_of_the_model(self):
+        """Limits for the propulsion model's inputs; a cg shift and another atmosphere only
+        with a jet-power-lag model (the Beaver's equations have neither)."""
+        kind = self.propulsion.engine.type
+        jet = kind == "jet-power-lag"
+        needed = ("throttle",) if jet else ("deltaf_deg", "n_rpm", "pz_inHg")
+        unused = ("n_rpm", "pz_inHg") if jet else ("throttle",)
+        missing = f"required field is missing: the limits of an input of the {kind} model"
+        problems = [
+            (("limits", name), missing)
+            for name in needed if getattr(self.limits, name) is None
+        ] + [
+            (("limits", name), f"not an input of the {kind} model")
+            for name in unused if getattr(self.limits, name) is not None
+        ]  # fmt: skip
+        ceiling = STEVENS_LEWIS_CEILING if self.atmosphere == "stevens-lewis" else TROPOPAUSE
+        if self.envelope.altitude_max > ceiling:
+            problems.append(
+                (("envelope", "altitude_max"), f"at most {ceiling:g} m in the {self.atmosphere} "
+                 "atmosphere")
+            )  # fmt: skip
+        if not jet:
+            for where, value, default in (
+                (("atmosphere",), self.atmosphere, ATMOSPHERES[0]),
+                (("geometry", "xcg_ref"), self.geometry.xcg_ref, None),
+                (("mass_properties", "xcg"), self.mass_properties.xcg, None),
+            ):
+                if value != default:
+                    problems.append((where, "not yet for piston-dpt aircraft (jet-power-lag only)"))
+        if problems:
+            raise FieldProblems(problems)
+        return self
+
+    @model_validator(mode="after")
     def _inputs_of_the_model(self):
         if self.inputs is not None:
             try:
@@ -366,7 +340,12 @@ class AircraftFile(_Strict):
                 )
             )
         limits = self.limits.si()
-        for name in INPUT_NAMES:
+        names = [s.name for s in model_inputs(self.propulsion.engine.type)]
+        for name in sorted(set(self.nominal.inputs) - set(names)):
+            problems.append(
+                (("nominal", "inputs", name), f"unknown input (allowed: {', '.join(names)})")
+            )
+        for name in names:
             value = self.nominal.inputs.get(name, 0.0)
             lo, hi = limits[name]
             if not lo <= value <= hi:
@@ -375,7 +354,7 @@ class AircraftFile(_Strict):
                     (
                         ("nominal", "inputs", name),
                         f"{value:g}{given} lies outside its limits [{lo:g}, {hi:g}] "
-                        "(rad, rpm, inch Hg)",
+                        "(in the model's units: rad, rpm, inch Hg, throttle 0..1)",
                     )
                 )
         return problems
@@ -387,9 +366,18 @@ class AircraftFile(_Strict):
                 for name, term in getattr(group, coefficient).items():
                     yield coefficient, name, term
 
+    def _engine_parameters(self) -> dict[str, float]:
+        engine = self.propulsion.engine
+        if isinstance(engine, JetEngine):
+            return engine.parameters()
+        return {k: getattr(engine, k) for k in ENGINE_PARAMETERS}
+
     def to_model(self, **extra) -> Aircraft:
         m = self.mass_properties
         env = self.envelope
+        jet = isinstance(self.propulsion.engine, JetEngine)
+        xcg_ref = self.geometry.xcg_ref or 0.0
+        names = tuple(s.name for s in model_inputs(self.propulsion.engine.type))
         return Aircraft(
             name=self.name,
             cbar=self.geometry.chord,
@@ -397,8 +385,15 @@ class AircraftFile(_Strict):
             area=self.geometry.wing_area,
             mass=m.mass,
             inertia={k: getattr(m, k) for k in ("Ix", "Iy", "Iz", "Jxy", "Jxz", "Jyz")},
-            terms=[Term(c, name, t.value, t.powers) for c, name, t in self.iter_terms()],
-            engine={k: getattr(self.propulsion.engine, k) for k in ENGINE_PARAMETERS},
+            terms=[
+                Term(c, name, t.value, t.powers, None if t.table is None else t.table.to_model())
+                for c, name, t in self.iter_terms()
+            ],
+            engine=self._engine_parameters(),
+            thrust_tables=self.propulsion.engine.thrust.to_model() if jet else None,
+            atmosphere=self.atmosphere,
+            xcg=xcg_ref if m.xcg is None else m.xcg,
+            xcg_ref=xcg_ref,
             envelope=Envelope(
                 airspeed_valid=env.airspeed_valid,
                 airspeed_guard=env.airspeed_guard,
@@ -411,7 +406,7 @@ class AircraftFile(_Strict):
             inputs=self.input_signals(),
             nominal=None
             if self.nominal is None
-            else Nominal(airspeed=self.nominal.airspeed, inputs=self.nominal.inputs),
+            else Nominal(self.nominal.airspeed, self.nominal.inputs, names),
             source=self.provenance.source,
             **extra,
         )
@@ -424,7 +419,9 @@ def validate_document(document: Document) -> AircraftFile:
     try:
         spec = AircraftFile.model_validate(document.data)
     except ValidationError as exc:
-        raise InputFileError(problems_from_pydantic(document, exc)) from None
+        engines = frozenset(PROPULSION_MODELS)  # the engine's type tags the union member
+        problems = problems_from_pydantic(document, exc, engines, frozenset({"engine"}))
+        raise InputFileError(problems) from None
     problems = spec.nominal_problems()
     if problems:
         raise InputFileError([document.problem(where, message) for where, message in problems])
@@ -464,9 +461,19 @@ def read_aircraft_file(name_or_path: str | Path) -> tuple[AircraftFile, Document
     return validate_document(document), document
 
 
-def load_aircraft(name_or_path: str | Path = "beaver") -> Aircraft:
-    """Load an aircraft data file (or a bundled aircraft by name) into a model."""
+def load_aircraft(name_or_path: str | Path = "beaver", *, tools: bool = False) -> Aircraft:
+    """Load an aircraft data file (or a bundled aircraft by name) into a model.
+
+    tools: the aircraft is for fdc's simulation, trim, linearisation or evaluation, which take
+    piston-dpt aircraft only so far: InputFileError for another (the F-16)."""
     spec, document = read_aircraft_file(name_or_path)
+    if tools and spec.propulsion.engine.type != "piston-dpt":
+        message = (
+            f"{spec.propulsion.engine.type} aircraft are not yet supported by fdc's simulation, "
+            "trim, linearisation and evaluation (they take piston-dpt aircraft); the model's "
+            "state derivative is available in Python: load_aircraft(...).derivatives(x, u)"
+        )
+        raise InputFileError([document.problem(("propulsion", "engine", "type"), message)])
     return spec.to_model(
         file=str(document.path), file_sha256=hashlib.sha256(document.text.encode()).hexdigest()
     )

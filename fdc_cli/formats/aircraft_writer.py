@@ -7,14 +7,12 @@ from .aircraft_file import AircraftFile
 
 def _dump_data(spec: AircraftFile, term_type=dict) -> dict:
     """Plain data of an aircraft file; constant terms as bare numbers."""
-    data = spec.model_dump(mode="python")
-    for optional in ("nominal", "inputs"):
-        if data[optional] is None:
-            del data[optional]
+    data = spec.model_dump(mode="python", exclude_none=True)  # optional sections left out
     for group in (data["aerodynamics"], data["propulsion"]["coefficients"]):
         for coefficient, terms in group.items():
             group[coefficient] = {
-                name: t["value"] if t["times"] == "1" else term_type(t) for name, t in terms.items()
+                name: t["value"] if t["times"] == "1" and "table" not in t else term_type(t)
+                for name, t in terms.items()
             }
     return data
 

@@ -256,12 +256,13 @@ class _Builder:
 
 
 def problems_from_pydantic(
-    document: Document, error, tags: frozenset = frozenset()
+    document: Document, error, tags: frozenset = frozenset(), fields: frozenset = frozenset()
 ) -> list[Problem]:
     """One Problem per pydantic error, with the field path and the line.
 
-    tags: names of discriminated-union members that pydantic inserts after a list index in
-    error locations (e.g. the input piece types), left out of the field path.
+    tags: names of discriminated-union members that pydantic inserts after a list index (or
+    after one of `fields`) in error locations (e.g. the input piece types), left out of the
+    field path.
     """
     problems = []
     for item in error.errors(include_url=False):
@@ -270,7 +271,9 @@ def problems_from_pydantic(
             part
             for k, part in enumerate(loc)
             if not _is_internal(part)
-            and not (part in tags and k > 0 and isinstance(loc[k - 1], int))
+            and not (
+                part in tags and k > 0 and (isinstance(loc[k - 1], int) or loc[k - 1] in fields)
+            )
         )
         error = (item.get("ctx") or {}).get("error")
         if isinstance(error, FieldProblems):  # several problems, each at its own field

@@ -149,7 +149,10 @@ def import_fdc_aircraft(path: str | Path) -> AircraftFile:
 def _beaver_limits_and_nominal() -> dict:
     """The control limits and nominal point of the bundled Beaver (neither is in FDC's file)."""
     beaver, _ = read_aircraft_file("beaver")
-    return {"limits": beaver.limits.model_dump(), "nominal": beaver.nominal.model_dump()}
+    return {
+        "limits": beaver.limits.model_dump(exclude_none=True),
+        "nominal": beaver.nominal.model_dump(),
+    }
 
 
 @dataclass(frozen=True)

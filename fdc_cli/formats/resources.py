@@ -28,7 +28,7 @@ def resolve_resources(
     """
     base_dir = Path(base_dir)
     if aircraft is None:
-        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
+        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir), tools=True)
     trim_points = {}
     trim_file = scenario.initial.trim_file
     if trim_file is not None:

@@ -44,16 +44,19 @@ CY = COEFFICIENT_NAMES.index("CY")
 MAX_FACTORS = 6
 ONE = N_VARIABLES  # the variable slot after the model variables holds 1.0 (padding)
 IMPLICIT = N_COEFFICIENTS  # coefficient slot of the implicit CY_betadot terms
+TABLE_SLOTS = ONE + 1  # the variable slots after ONE hold the values of the tables, in order
 
 
-def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.ndarray, np.ndarray]:
-    """Turn (coefficient name, value, {variable: power}) triples into kernel arrays.
+def encode_terms(terms: list[tuple]) -> tuple[np.ndarray, np.ndarray]:
+    """Turn (coefficient name, value, {variable: power}[, table number]) into kernel arrays.
 
     Returns (values (n,), table (n, 1 + degree) of int64), in the kernel's order: sorted by
-    coefficient, the implicit CY_betadot terms last. Powers are non-negative integers.
+    coefficient, the implicit CY_betadot terms last. Powers are non-negative integers. A term
+    with a table number k (tables.py) has the factor of slot TABLE_SLOTS + k: the value of
+    the aircraft's k-th table, which the equations of motion put there.
     """
     rows = []
-    for target, value, powers in terms:
+    for target, value, powers, *tabulated in terms:
         factors = {name: p for name, p in powers.items() if p}
         if factors.get("betadot_b2V", 0) and (target != "CY" or factors["betadot_b2V"] != 1):
             raise ValueError("betadot_b2V may appear only in CY terms, to the first power")
@@ -64,6 +67,8 @@ def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.nda
         slot = IMPLICIT if "betadot_b2V" in factors else COEFFICIENT_NAMES.index(target)
         indices = [VARIABLE_NAMES.index(name) for name, p in factors.items()
                    if name != "betadot_b2V" for _ in range(p)]  # fmt: skip
+        if tabulated and tabulated[0] is not None:
+            indices.insert(0, TABLE_SLOTS + tabulated[0])
         rows.append((slot, value, indices))
     rows.sort(key=lambda row: row[0])  # stable: the file's order within a coefficient
     degree = max([1] + [len(indices) for _, _, indices in rows])
@@ -79,8 +84,9 @@ def encode_terms(terms: list[tuple[str, float, dict[str, int]]]) -> tuple[np.nda
 def coefficients(variables, values, table, C):
     """Sum the terms into C (N_COEFFICIENTS + 1,); return CY_betadot (also in C[IMPLICIT]).
 
-    variables: (N_VARIABLES + 1,) in VARIABLE_NAMES order, then 1.0 (slot ONE); the
-    betadot_b2V slot is not read. Terms containing betadot_b2V are not added to CY: their sum
+    variables: (N_VARIABLES + 1 + n_tables,) in VARIABLE_NAMES order, then 1.0 (slot ONE),
+    then the tables' values (TABLE_SLOTS); the betadot_b2V slot is not read.
+    Terms containing betadot_b2V are not added to CY: their sum
     without the betadot_b2V factor is returned, so that the equations of motion can solve the
     implicit sideslip-rate equation (spec 02 §2.4).
     """

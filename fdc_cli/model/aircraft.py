@@ -12,22 +12,27 @@ from typing import NamedTuple
 import numpy as np
 
 from . import equations_of_motion as eom
+from . import thrust_equations as jet
 from .aerodynamics import encode_terms
 from .inertia import inertia_coefficients, inertia_tensor
+from .jet_engine import JET_PARAMETERS, THRUST_TABLES
 from .propulsion import ENGINE_PARAMETERS, PROPULSION_MODELS
-from .signals import CONTROL_SURFACES, INPUT_NAMES, OUTPUT_NAMES, STATE_NAMES, STATES, Signal
+from .signals import CONTROL_SURFACES, INPUT_NAMES, OUTPUT_NAMES, STATES, Signal
+from .tables import Table, encode_tables
 
 _ZERO_WIND = np.zeros(6)
 
 
 @dataclass(frozen=True)
 class Term:
-    """One term of a coefficient: value times the product of variables to their powers."""
+    """One term of a coefficient: value times the product of variables to their powers,
+    times the value of a gridded table if it has one."""
 
     coefficient: str  # CX ... Cn, CXp ... Cnp
     name: str
     value: float
     powers: Mapping[str, int] = field(default_factory=dict)
+    table: Table | None = None
 
 
 class ModelArrays(NamedTuple):
@@ -35,6 +40,8 @@ class ModelArrays(NamedTuple):
 
     parameters: np.ndarray  # geometry, mass, inertia coefficients, engine, term values
     terms: np.ndarray  # the term table of the coefficients (aerodynamics.encode_terms)
+    table_index: np.ndarray  # the gridded tables (tables.encode_tables): (n, N_INDEX) int64
+    table_data: np.ndarray  # their points and values
 
 
 @dataclass(frozen=True)
@@ -60,27 +67,28 @@ class Nominal:
 
     airspeed: float
     inputs: Mapping[str, float] = field(default_factory=dict)
+    names: tuple[str, ...] = INPUT_NAMES  # the aircraft's inputs (default: the Beaver's)
 
     def __post_init__(self):
-        unknown = sorted(set(self.inputs) - set(INPUT_NAMES))
+        unknown = sorted(set(self.inputs) - set(self.names))
         if unknown:
-            raise ValueError(f"unknown input names {unknown} (allowed: {', '.join(INPUT_NAMES)})")
+            raise ValueError(f"unknown input names {unknown} (allowed: {', '.join(self.names)})")
         if not self.airspeed > 0.0:
             raise ValueError(f"the nominal airspeed must be positive (got {self.airspeed})")
         object.__setattr__(self, "inputs", {k: float(v) for k, v in self.inputs.items()})
 
     def input(self, name: str) -> float:
         """The nominal value of one input (rad, rpm or inch Hg)."""
-        if name not in INPUT_NAMES:
-            raise KeyError(f"unknown input {name!r} (allowed: {', '.join(INPUT_NAMES)})")
+        if name not in self.names:
+            raise KeyError(f"unknown input {name!r} (allowed: {', '.join(self.names)})")
         return self.inputs.get(name, 0.0)
 
     def input_vector(self) -> np.ndarray:
-        """Every input in INPUT_NAMES order, (len(INPUT_NAMES),)."""
-        return np.array([self.input(name) for name in INPUT_NAMES])
+        """Every input in the order of `names`, (len(names),)."""
+        return np.array([self.input(name) for name in self.names])
 
 
-def default_nominal(envelope: Envelope) -> Nominal:
+def default_nominal(envelope: Envelope, names: tuple[str, ...] = INPUT_NAMES) -> Nominal:
     """The nominal point of an aircraft whose data give none: the centre of the model's valid
     airspeed band; each input at 0, or at the centre of its limits where those exclude 0
     (engine speed and manifold pressure)."""
@@ -90,7 +98,7 @@ def default_nominal(envelope: Envelope) -> Nominal:
         for name, (lo, hi) in envelope.input_limits.items()
         if not lo <= 0.0 <= hi
     }
-    return Nominal(airspeed=0.5 * (low + high), inputs=inputs)
+    return Nominal(0.5 * (low + high), {k: v for k, v in inputs.items() if k in names}, names)
 
 
 class Aircraft:
@@ -122,6 +130,10 @@ class Aircraft:
         envelope: Envelope | None = None,
         nominal: Nominal | None = None,
         propulsion: str = "piston-dpt",
+        thrust_tables: Mapping[str, Table] | None = None,
+        atmosphere: str = "fdc-troposphere",
+        xcg: float = 0.0,
+        xcg_ref: float = 0.0,
         inputs: tuple[Signal, ...] | None = None,
         source: str = "",
         file: str | None = None,
@@ -139,15 +151,30 @@ class Aircraft:
         self.inputs = model_inputs(self.propulsion.type, inputs)
         self.states = STATES + self.propulsion.states
         self.envelope = envelope or Envelope()
-        self.nominal = nominal or default_nominal(self.envelope)
+        self.nominal = nominal or default_nominal(self.envelope, self.input_names)
+        self.atmosphere, self.xcg, self.xcg_ref = atmosphere, xcg, xcg_ref
         self.inertia_matrix = inertia_tensor(**{k: inertia[k] for k in _INERTIA_KEYS})
         self.gm2 = inertia_coefficients(self.inertia_matrix)
-        values, table = encode_terms([(t.coefficient, t.value, t.powers) for t in terms])
-        head = np.array([cbar, span, area, mass])
-        engine_vector = np.array([engine[k] for k in ENGINE_PARAMETERS], dtype=float)
-        parameters = np.concatenate([head, self.gm2.ravel(), engine_vector, values])
+        tables = [t.table for t in self.terms if t.table is not None]
+        numbers = iter(range(len(tables)))
+        values, table = encode_terms(
+            [(t.coefficient, t.value, t.powers, None if t.table is None else next(numbers))
+             for t in self.terms]
+        )  # fmt: skip
+        head = np.concatenate([[cbar, span, area, mass], self.gm2.ravel()])
+        if self.propulsion.type == "piston-dpt":
+            if atmosphere != "fdc-troposphere" or xcg != xcg_ref:
+                raise ValueError("the piston-dpt model has FDC's atmosphere and no cg shift")
+            engine_vector = np.array([engine[k] for k in ENGINE_PARAMETERS], dtype=float)
+        else:
+            tables += [thrust_tables[name] for name in THRUST_TABLES]
+            engine_vector = np.array(
+                [engine[k] for k in JET_PARAMETERS]
+                + [jet.ATMOSPHERES.index(atmosphere), xcg, xcg_ref]
+            )
+        parameters = np.concatenate([head, engine_vector, values])
         #: what the compiled kernels evaluate (simulation, trim, linearisation)
-        self.arrays = ModelArrays(parameters, table)
+        self.arrays = ModelArrays(parameters, table, *encode_tables(tables))
 
     @property
     def input_names(self) -> tuple[str, ...]:
@@ -162,25 +189,36 @@ class Aircraft:
     def derivatives(self, x, u, wind=None) -> np.ndarray:
         """State derivative dx/dt.
 
-        x: (12,) or (N, 12) states; u: (6,) or (N, 6) inputs; wind: None, (6,) or (N, 6)
-        body-axis wind [uw, vw, ww, uwdot, vwdot, wwdot]. Returns (12,) or (N, 12).
+        x: (n_x,) or (N, n_x) states (`states`: the Beaver's 12); u: (n_u,) or (N, n_u)
+        inputs (`inputs`); wind: None, (6,) or (N, 6) body-axis wind [uw, vw, ww, uwdot, vwdot,
+        wwdot]. Returns (n_x,) or (N, n_x).
         """
         x = np.asarray(x, dtype=np.float64)
         u = np.asarray(u, dtype=np.float64)
         w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
+        sizes = len(self.states), len(self.inputs)
+        if self.propulsion.type != "piston-dpt":
+            X, U, W = _ensemble(x, u, w, sizes)
+            Xdot = jet.derivatives_many(X, U, W, *self.arrays)
+            return Xdot[0] if max(x.ndim, u.ndim, w.ndim) == 1 else Xdot
         if x.ndim == 1 and u.ndim == 1 and w.ndim == 1:
             if x.shape != (12,) or u.shape != (6,) or w.shape != (6,):
-                _shape_error(x, u, w)
+                _shape_error(x, u, w, sizes)
             return eom.derivatives_one(x, u, w, *self.arrays)
-        X, U, W = _ensemble(x, u, w)
+        X, U, W = _ensemble(x, u, w, sizes)
         return eom.derivatives_many(X, U, W, *self.arrays)
 
     def evaluate(self, x, u, wind=None) -> tuple[np.ndarray, np.ndarray]:
         """State derivative and the additional outputs as arrays (N, 12), (N, n_outputs)."""
+        if self.propulsion.type != "piston-dpt":
+            raise ValueError(
+                f"the additional outputs of an aircraft with the {self.propulsion.type} "
+                "propulsion model are not available yet (its state derivative is: derivatives)"
+            )
         x = np.asarray(x, dtype=np.float64)
         u = np.asarray(u, dtype=np.float64)
         w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
-        X, U, W = _ensemble(x, u, w)
+        X, U, W = _ensemble(x, u, w, (12, 6))
         return eom.outputs_many(X, U, W, *self.arrays)
 
     def outputs(self, x, u, wind=None) -> dict[str, np.ndarray | float]:
@@ -231,22 +269,24 @@ def model_inputs(propulsion: str, inputs: tuple[Signal, ...] | None = None) -> t
     return inputs
 
 
-def _shape_error(x, u, w):
+def _shape_error(x, u, w, sizes):
     raise ValueError(
-        f"expected states (..., {len(STATE_NAMES)}), inputs (..., {len(INPUT_NAMES)}) and "
+        f"expected states (..., {sizes[0]}), inputs (..., {sizes[1]}) and "
         f"wind (..., 6); got {x.shape}, {u.shape} and {w.shape}"
     )
 
 
-def _ensemble(x, u, w):
-    """Broadcast states, inputs and wind to contiguous (N, 12), (N, 6), (N, 6) arrays."""
-    if x.shape[-1:] != (12,) or u.shape[-1:] != (6,) or w.shape[-1:] != (6,):
-        _shape_error(x, u, w)
+def _ensemble(x, u, w, sizes):
+    """Broadcast states, inputs and wind to contiguous (N, n_x), (N, n_u), (N, 6) arrays;
+    sizes = (n_x, n_u)."""
+    n_x, n_u = sizes
+    if x.shape[-1:] != (n_x,) or u.shape[-1:] != (n_u,) or w.shape[-1:] != (6,):
+        _shape_error(x, u, w, sizes)
     if max(x.ndim, u.ndim, w.ndim) > 2:
-        _shape_error(x, u, w)
+        _shape_error(x, u, w, sizes)
     try:
         n = np.broadcast_shapes(x.shape[:-1], u.shape[:-1], w.shape[:-1])
     except ValueError:
-        _shape_error(x, u, w)
+        _shape_error(x, u, w, sizes)
     n = n[0] if n else 1
     return tuple(np.ascontiguousarray(np.broadcast_to(a, (n, a.shape[-1]))) for a in (x, u, w))

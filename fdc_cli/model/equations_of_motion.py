@@ -17,12 +17,13 @@ from __future__ import annotations
 import numpy as np
 
 from ._jit import inline_kernel, kernel
-from .aerodynamics import N_COEFFICIENTS, N_VARIABLES, ONE, coefficients
+from .aerodynamics import N_COEFFICIENTS, ONE, TABLE_SLOTS, coefficients
 from .airdata import air_data
 from .atmosphere import atmosphere
 from .constants import G0
 from .propulsion import N_ENGINE, engine
 from .signals import OUTPUT_NAMES
+from .tables import table_values
 
 P_CBAR, P_SPAN, P_AREA, P_MASS = 0, 1, 2, 3
 P_GM2 = 4  # 27 values: the 3x9 inertia-coefficient matrix, row-major
@@ -48,12 +49,106 @@ def _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps):
     return t1 * cps - t2 * sps, t1 * sps + t2 * cps, us * sth - (vs * sph + ws * cph) * cth
 
 
+@inline_kernel
+def gravity_and_wind_forces(m, g, p, q, r, w, sth, cth, sph, cph):
+    """Body-axis gravity (Xgr, Ygr, Zgr) and the wind correction forces of a non-steady
+    atmosphere (Xw, Yw, Zw) [N] (spec 02 §2.3); w the body-axis wind and its rates."""
+    uw, vw, ww, uwdot, vwdot, wwdot = w[0], w[1], w[2], w[3], w[4], w[5]
+    mg = m * g
+    Xgr, Ygr, Zgr = -mg * sth, mg * cth * sph, mg * cth * cph
+    Xw, Yw, Zw = (
+        -m * (uwdot + q * ww - r * vw),
+        -m * (vwdot - p * ww + r * uw),
+        -m * (wwdot + p * vw - q * uw),
+    )
+    return Xgr, Ygr, Zgr, Xw, Yw, Zw
+
+
+@inline_kernel
+def translation(V, p, q, r, Fx, Fy, Fz, m, sa, ca, sb, cb, divisor):
+    """(Vdot, alphadot, betadot) of the total body-axis force (Fx, Fy, Fz) [N]; the sideslip
+    rate divided by `divisor` (the implicit CY_betadot term, spec 02 §2.4)."""
+    Vdot = (Fx * ca * cb + Fy * sb + Fz * sa * cb) / m
+    alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - sb / cb * (p * ca + r * sa)
+    betadot0 = (-Fx * ca * sb + Fy * cb - Fz * sa * sb) / (m * V) + p * sa - r * ca
+    # a divisor near zero means a non-physical CY_betadot: NaN stops a simulation there
+    betadot = betadot0 / divisor if divisor > 0.2 else np.nan
+    return Vdot, alphadot, betadot
+
+
+@inline_kernel
+def rotation(prm, L, Mm, N, p, q, r, xdot):
+    """pdot, qdot, rdot into xdot[3:6] from the moments [N m] and the inertia coefficients."""
+    rates = (L, Mm, N, p * p, p * q, p * r, q * q, q * r, r * r)
+    for i in range(3):
+        acc = 0.0
+        for j in range(9):
+            acc += prm[P_GM2 + 9 * i + j] * rates[j]
+        xdot[3 + i] = acc
+
+
+@inline_kernel
+def kinematics(V, p, q, r, w, sa, ca, sb, cb, sth, cth, sph, cph, sps, cps, xdot):
+    """Attitude rates into xdot[6:9]; return (xedot, yedot, Hdot) [m/s] of the
+    ground-referenced velocity (the airspeed vector plus the wind)."""
+    _attitude_rates(p, q, r, sth, cth, sph, cph, xdot)
+    us, vs, ws = V * ca * cb + w[0], V * sb + w[1], V * sa * cb + w[2]
+    return _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps)
+
+
+@inline_kernel
+def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, values, terms, index, data, n_tab):
+    """The coefficients C of the term model, with the first n_tab tables of the index, and
+    CY_betadot; C is a view of a fresh work vector. values, terms: the term values and table."""
+    work = np.empty(TABLE_SLOTS + n_tab + N_COEFFICIENTS + 1)
+    variables, C = work[: TABLE_SLOTS + n_tab], work[TABLE_SLOTS + n_tab :]
+    variables[0], variables[1] = alpha, beta
+    variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
+    variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
+    variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
+    table_values(variables, TABLE_SLOTS, index, data, n_tab)
+    CYbetadot = coefficients(variables, values, terms, C)
+    return C, CYbetadot
+
+
+@inline_kernel
+def rigid_body(prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S,
+               X, Y, Z, L, Mm, N, CYbetadot, xdot):  # fmt: skip
+    """The rigid body's twelve state derivatives into xdot[:12] from the aerodynamic and
+    propulsive force (X, Y, Z) [N] and moment (L, Mm, N) [N m], with gravity and the wind
+    correction forces; returns the trigonometric values, those forces, the totals and the
+    rates the outputs are made of."""
+    sa, ca = np.sin(alpha), np.cos(alpha)
+    sb, cb = np.sin(beta), np.cos(beta)
+    sth, cth = np.sin(theta), np.cos(theta)
+    sph, cph = np.sin(phi), np.cos(phi)
+    sps, cps = np.sin(psi), np.cos(psi)
+
+    Xgr, Ygr, Zgr, Xw, Yw, Zw = gravity_and_wind_forces(m, g, p, q, r, w, sth, cth, sph, cph)
+    Fx = X + Xgr + Xw
+    Fy = Y + Ygr + Yw
+    Fz = Z + Zgr + Zw
+
+    # Translational equations; the implicit CY_betadot term on the left-hand side.
+    divisor = 1.0 - rho * b * S * CYbetadot * cb / (4.0 * m)
+    Vdot, alphadot, betadot = translation(V, p, q, r, Fx, Fy, Fz, m, sa, ca, sb, cb, divisor)
+    rotation(prm, L, Mm, N, p, q, r, xdot)
+    xedot, yedot, Hdot = kinematics(
+        V, p, q, r, w, sa, ca, sb, cb, sth, cth, sph, cph, sps, cps, xdot
+    )
+    xdot[0], xdot[1], xdot[2] = Vdot, alphadot, betadot
+    xdot[9], xdot[10], xdot[11] = xedot, yedot, Hdot
+    return (sa, ca, sb, cb, cth, sph, Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz,
+            Vdot, alphadot, betadot, xedot, yedot, Hdot)  # fmt: skip
+
+
 @kernel
-def evaluate(x, u, w, prm, table, xdot, out):
-    """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty."""
+def evaluate(x, u, w, prm, table, index, data, xdot, out):
+    """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty.
+
+    prm, table: the parameters and the term table; index, data: the gridded tables."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H = x[6], x[7], x[8], x[11]
-    uw, vw, ww, uwdot, vwdot, wwdot = w[0], w[1], w[2], w[3], w[4], w[5]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
 
     # Atmosphere, air data, engine.
@@ -63,13 +158,9 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     # Force and moment coefficients from the generic term model.
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
-    work = np.empty(N_VARIABLES + 1 + N_COEFFICIENTS + 1)
-    variables, C = work[: N_VARIABLES + 1], work[N_VARIABLES + 1 :]
-    variables[0], variables[1] = alpha, beta
-    variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
-    variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
-    variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
-    CYbetadot = coefficients(variables, prm[P_TERMS:], table, C)
+    C, CYbetadot = term_coefficients(
+        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm[P_TERMS:], table, index, data, index.shape[0]
+    )
 
     # Forces [N] and moments [N m], body axes.
     qS = qdyn * S
@@ -78,50 +169,11 @@ def evaluate(x, u, w, prm, table, xdot, out):
     Xp, Yp, Zp = qS * C[6], qS * C[7], qS * C[8]
     Lp, Mp, Np = qS * b * C[9], qS * cbar * C[10], qS * b * C[11]
 
-    sa, ca = np.sin(alpha), np.cos(alpha)
-    sb, cb = np.sin(beta), np.cos(beta)
-    sth, cth = np.sin(theta), np.cos(theta)
-    sph, cph = np.sin(phi), np.cos(phi)
-    sps, cps = np.sin(psi), np.cos(psi)
-
-    mg = m * g
-    Xgr, Ygr, Zgr = -mg * sth, mg * cth * sph, mg * cth * cph
-    # the wind correction forces of a non-steady atmosphere (spec 02 §2.3)
-    Xw, Yw, Zw = (
-        -m * (uwdot + q * ww - r * vw),
-        -m * (vwdot - p * ww + r * uw),
-        -m * (wwdot + p * vw - q * uw),
-    )
-
-    Fx = Xa + Xp + Xgr + Xw
-    Fy = Ya + Yp + Ygr + Yw
-    Fz = Za + Zp + Zgr + Zw
-    L, Mm, N = La + Lp, Ma + Mp, Na + Np
-
-    # Translational equations in airspeed, angle of attack and sideslip.
-    Vdot = (Fx * ca * cb + Fy * sb + Fz * sa * cb) / m
-    alphadot = (-Fx * sa + Fz * ca) / (m * V * cb) + q - sb / cb * (p * ca + r * sa)
-    betadot0 = (-Fx * ca * sb + Fy * cb - Fz * sa * sb) / (m * V) + p * sa - r * ca
-    # Implicit CY_betadot term moved to the left-hand side (spec 02 §2.4).
-    divisor = 1.0 - rho * b * S * CYbetadot * cb / (4.0 * m)
-    # a divisor near zero means a non-physical CY_betadot: NaN stops a simulation there
-    betadot = betadot0 / divisor if divisor > 0.2 else np.nan
-
-    # Rotational equations with the inertia coefficients.
-    rates = (L, Mm, N, p * p, p * q, p * r, q * q, q * r, r * r)
-    for i in range(3):
-        acc = 0.0
-        for j in range(9):
-            acc += prm[P_GM2 + 9 * i + j] * rates[j]
-        xdot[3 + i] = acc
-
-    # Attitude (3-2-1 Euler angles); position from the ground-referenced velocity.
-    _attitude_rates(p, q, r, sth, cth, sph, cph, xdot)
-    us, vs, ws = V * ca * cb + uw, V * sb + vw, V * sa * cb + ww
-    xedot, yedot, Hdot = _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps)
-
-    xdot[0], xdot[1], xdot[2] = Vdot, alphadot, betadot
-    xdot[9], xdot[10], xdot[11] = xedot, yedot, Hdot
+    (sa, ca, sb, cb, cth, sph, Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz,
+     Vdot, alphadot, betadot, xedot, yedot, Hdot) = rigid_body(
+        prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S,
+        Xa + Xp, Ya + Yp, Za + Zp, La + Lp, Ma + Mp, Na + Np, CYbetadot, xdot,
+    )  # fmt: skip
 
     if out.shape[0] == 0:
         return
@@ -155,30 +207,30 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
 
 @kernel
-def derivatives_one(x, u, w, prm, table):
+def derivatives_one(x, u, w, prm, table, index, data):
     """State derivative (12,) of one state."""
     xdot = np.empty(12)
-    evaluate(x, u, w, prm, table, xdot, np.empty(0))
+    evaluate(x, u, w, prm, table, index, data, xdot, np.empty(0))
     return xdot
 
 
 @kernel
-def derivatives_many(X, U, W, prm, table):
+def derivatives_many(X, U, W, prm, table, index, data):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     no_outputs = np.empty(0)
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs)
+        evaluate(X[i], U[i], W[i], prm, table, index, data, Xdot[i], no_outputs)
     return Xdot
 
 
 @kernel
-def outputs_many(X, U, W, prm, table):
+def outputs_many(X, U, W, prm, table, index, data):
     """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     Y = np.empty((n, N_OUTPUTS))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i])
+        evaluate(X[i], U[i], W[i], prm, table, index, data, Xdot[i], Y[i])
     return Xdot, Y

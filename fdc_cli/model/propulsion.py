@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ._jit import kernel
-from .signals import PISTON_ENGINE_INPUTS, Signal
+from .signals import JET_ENGINE_INPUTS, JET_ENGINE_STATES, PISTON_ENGINE_INPUTS, Signal
 
 ENGINE_PARAMETERS = {
     "power_unit_kW": "kW per unit of the power bracket (0.7355: metric horsepower)",
@@ -65,8 +65,13 @@ PISTON_PROPELLER = PropulsionModel(
     "piston-dpt", PISTON_ENGINE_INPUTS, (),
     "piston engine and propeller of LR-556: power from n and pz, thrust through dpt",
 )  # fmt: skip
+JET_POWER_LAG = PropulsionModel(
+    "jet-power-lag", JET_ENGINE_INPUTS, JET_ENGINE_STATES,
+    "jet engine: throttle gearing, first-order power lag, thrust tables in altitude and Mach "
+    "(model/jet_engine.py)",
+)  # fmt: skip
 #: the propulsion models by type
-PROPULSION_MODELS = {model.type: model for model in (PISTON_PROPELLER,)}
+PROPULSION_MODELS = {model.type: model for model in (PISTON_PROPELLER, JET_POWER_LAG)}
 
 
 @kernel

@@ -43,6 +43,9 @@ PISTON_ENGINE_INPUTS = (
     Signal("n", "rpm", "engine speed"),
     Signal("pz", "inHg", "manifold pressure"),
 )
+#: the input and the state of the jet engine with a power lag (model/jet_engine.py)
+JET_ENGINE_INPUTS = (Signal("throttle", "1", "throttle setting (0 idle, 1 maximum power)"),)
+JET_ENGINE_STATES = (Signal("pow", "%", "engine power level (0 to 100 percent)"),)
 #: the Beaver's inputs: its control surfaces, then its engine's
 INPUTS = CONTROL_SURFACES + PISTON_ENGINE_INPUTS
 

@@ -116,7 +116,7 @@ def line_of(text, fragment):
             "  altitude_max: 11000.0",
             "  altitude_max: 50000.0",
             "envelope.altitude_max",
-            "less than or equal to 11000",
+            "at most 11000 m in the fdc-troposphere atmosphere",
         ),
         ("  pz_inHg: [10.0, 36.5]", "  pz_inHg: [-10.0, 36.5]", "limits", "must be positive"),
         ("  deltaf_deg: [0.0, 40.0]", "  deltaf_deg: [0.0, 400.0]", "limits", "within ±90°"),
@@ -198,7 +198,7 @@ def test_malformed_yaml_and_toml(tmp_path):
 def test_missing_and_unknown_files(tmp_path):
     with pytest.raises(InputFileError, match="file not found"):
         load_aircraft(tmp_path / "nope.yaml")
-    with pytest.raises(InputFileError, match="bundled: beaver, testplane"):
+    with pytest.raises(InputFileError, match="bundled: beaver, f16, testplane"):
         load_aircraft("cessna")
     path = tmp_path / "a.json"
     path.write_text("{}")

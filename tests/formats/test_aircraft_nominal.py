@@ -60,7 +60,7 @@ def line_of(text, fragment):
     [
         ("  inputs: {n: 2500.0, pz: 20.0}", "nominal.inputs.n", "outside its limits [1500, 2300]"),
         ("  inputs: {n: 1800.0}", "nominal.inputs.pz", "0 (not given: 0) lies outside"),
-        ("  inputs: {n: 1800.0, pz: 20.0, thrust: 1.0}", "nominal.inputs", "unknown input"),
+        ("  inputs: {n: 1800.0, pz: 20.0, thrust: 1.0}", "nominal.inputs.thrust", "unknown input"),
     ],
 )
 def test_bad_nominal_inputs_name_field_and_line(tmp_path, new, field, message):

@@ -18,7 +18,7 @@ from .inertia import inertia_coefficients, inertia_tensor
 from .jet_engine import JET_PARAMETERS, THRUST_TABLES
 from .propulsion import ENGINE_PARAMETERS, PROPULSION_MODELS
 from .signals import CONTROL_SURFACES, INPUT_NAMES, OUTPUT_NAMES, STATES, Signal
-from .tables import Table, encode_tables
+from .tables import Table, pack_tables
 
 _ZERO_WIND = np.zeros(6)
 
@@ -38,10 +38,8 @@ class Term:
 class ModelArrays(NamedTuple):
     """The aircraft as the compiled kernels take it (equations_of_motion.evaluate)."""
 
-    parameters: np.ndarray  # geometry, mass, inertia coefficients, engine, term values
+    parameters: np.ndarray  # geometry, mass, inertia, engine, term values, packed tables
     terms: np.ndarray  # the term table of the coefficients (aerodynamics.encode_terms)
-    table_index: np.ndarray  # the gridded tables (tables.encode_tables): (n, N_INDEX) int64
-    table_data: np.ndarray  # their points and values
 
 
 @dataclass(frozen=True)
@@ -172,9 +170,11 @@ class Aircraft:
                 [engine[k] for k in JET_PARAMETERS]
                 + [jet.ATMOSPHERES.index(atmosphere), xcg, xcg_ref]
             )
-        parameters = np.concatenate([head, engine_vector, values])
+        #: the gridded tables: the tabulated terms', then the engine's
+        self.tables = tuple(tables)
+        parameters = np.concatenate([head, engine_vector, values, pack_tables(tables)])
         #: what the compiled kernels evaluate (simulation, trim, linearisation)
-        self.arrays = ModelArrays(parameters, table, *encode_tables(tables))
+        self.arrays = ModelArrays(parameters, table)
 
     @property
     def input_names(self) -> tuple[str, ...]:

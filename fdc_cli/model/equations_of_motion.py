@@ -23,7 +23,7 @@ from .atmosphere import atmosphere
 from .constants import G0
 from .propulsion import N_ENGINE, engine
 from .signals import OUTPUT_NAMES
-from .tables import table_values
+from .tables import table_count, table_values
 
 P_CBAR, P_SPAN, P_AREA, P_MASS = 0, 1, 2, 3
 P_GM2 = 4  # 27 values: the 3x9 inertia-coefficient matrix, row-major
@@ -97,17 +97,19 @@ def kinematics(V, p, q, r, w, sa, ca, sb, cb, sth, cth, sph, cph, sps, cps, xdot
 
 
 @inline_kernel
-def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, values, terms, index, data, n_tab):
-    """The coefficients C of the term model, with the first n_tab tables of the index, and
-    CY_betadot; C is a view of a fresh work vector. values, terms: the term values and table."""
+def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, terms, n_tab):
+    """The coefficients C of the term model and CY_betadot; C is a view of a fresh work
+    vector. prm: the parameters, with the term values from values_at, then the tables (the
+    first n_tab of them are the terms'); terms: the term table."""
+    tables_at = values_at + terms.shape[0]
     work = np.empty(TABLE_SLOTS + n_tab + N_COEFFICIENTS + 1)
     variables, C = work[: TABLE_SLOTS + n_tab], work[TABLE_SLOTS + n_tab :]
     variables[0], variables[1] = alpha, beta
     variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
     variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
-    table_values(variables, TABLE_SLOTS, index, data, n_tab)
-    CYbetadot = coefficients(variables, values, terms, C)
+    table_values(variables, TABLE_SLOTS, prm, tables_at, n_tab)
+    CYbetadot = coefficients(variables, prm[values_at:], terms, C)
     return C, CYbetadot
 
 
@@ -143,10 +145,11 @@ def rigid_body(prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S
 
 
 @kernel
-def evaluate(x, u, w, prm, table, index, data, xdot, out):
+def evaluate(x, u, w, prm, table, xdot, out):
     """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty.
 
-    prm, table: the parameters and the term table; index, data: the gridded tables."""
+    prm: the parameters (P_*: then the term values, then any gridded tables, packed);
+    table: the term table."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H = x[6], x[7], x[8], x[11]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
@@ -158,8 +161,9 @@ def evaluate(x, u, w, prm, table, index, data, xdot, out):
 
     # Force and moment coefficients from the generic term model.
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
+    n_tab = table_count(prm, P_TERMS + table.shape[0])
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm[P_TERMS:], table, index, data, index.shape[0]
+        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab
     )
 
     # Forces [N] and moments [N m], body axes.
@@ -207,30 +211,30 @@ def evaluate(x, u, w, prm, table, index, data, xdot, out):
 
 
 @kernel
-def derivatives_one(x, u, w, prm, table, index, data):
+def derivatives_one(x, u, w, prm, table):
     """State derivative (12,) of one state."""
     xdot = np.empty(12)
-    evaluate(x, u, w, prm, table, index, data, xdot, np.empty(0))
+    evaluate(x, u, w, prm, table, xdot, np.empty(0))
     return xdot
 
 
 @kernel
-def derivatives_many(X, U, W, prm, table, index, data):
+def derivatives_many(X, U, W, prm, table):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     no_outputs = np.empty(0)
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, index, data, Xdot[i], no_outputs)
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs)
     return Xdot
 
 
 @kernel
-def outputs_many(X, U, W, prm, table, index, data):
+def outputs_many(X, U, W, prm, table):
     """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     Y = np.empty((n, N_OUTPUTS))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, index, data, Xdot[i], Y[i])
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i])
     return Xdot, Y

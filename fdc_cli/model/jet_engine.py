@@ -72,12 +72,13 @@ def power_rate(power, commanded):
 
 
 @inline_kernel
-def thrust(power, H, M, index, data, first):
+def thrust(power, H, M, p, base, first):
     """Thrust [N] at power level `power` [percent], altitude H [m] and Mach number M; the
-    idle, military and maximum tables are rows first, first + 1, first + 2 of the index."""
-    military = interpolate(index[first + 1], data, H, M, 0.0)
+    idle, military and maximum tables are tables first, first + 1, first + 2 of those packed
+    at p[base:] (tables.py)."""
+    military = interpolate(p, base, first + 1, H, M, 0.0)
     if power < MILITARY:
-        idle = interpolate(index[first], data, H, M, 0.0)
+        idle = interpolate(p, base, first, H, M, 0.0)
         return idle + (military - idle) * power * 0.02
-    maximum = interpolate(index[first + 2], data, H, M, 0.0)
+    maximum = interpolate(p, base, first + 2, H, M, 0.0)
     return military + (maximum - military) * (power - MILITARY) * 0.02

@@ -7,9 +7,12 @@ the grid's edge (`clamp`) or extends the end cell's linear function (`extrapolat
 F-16 model of Stevens & Lewis does). An axis may be declared even or odd in its variable: the
 table is then given on |v| and T(v) = T(|v|), or sign(v) T(|v|).
 
-Every table of an aircraft is one row of an integer index (INDEX_COLUMNS) and a stretch of one
-float array (the points of each axis, then the values, last axis fastest). An aircraft without
-tables has an index of shape (0, N_INDEX) and an empty float array: the same numba types.
+An aircraft's tables are packed into one float vector (`pack_tables`), appended to its
+parameter vector after the term values: [n_tables, an index row of N_INDEX numbers per table
+(INDEX_COLUMNS), then each table's axis points and values, the last axis fastest]; offsets
+count from the start of the packed vector. An aircraft without tables appends nothing: its
+kernels take exactly the arrays they took before (numba counts references to every array
+argument, so two more arrays per call would cost the Beaver's derivative some 10 %).
 """
 
 from __future__ import annotations
@@ -86,10 +89,13 @@ def table_problem(axes, values, outside="extrapolate", symmetry=()) -> str | Non
     return None
 
 
-def encode_tables(tables: list[Table]) -> tuple[np.ndarray, np.ndarray]:
-    """The kernel arrays of some tables: index (n, N_INDEX) int64 and the float data (m,)."""
-    index = np.zeros((len(tables), N_INDEX), dtype=np.int64)
+def pack_tables(tables: list[Table]) -> np.ndarray:
+    """The packed float vector of some tables (module docstring); empty for none."""
+    if not tables:
+        return np.zeros(0)
+    index = np.zeros((len(tables), N_INDEX))
     data: list[float] = []
+    start = 1 + len(tables) * N_INDEX  # where the points and values begin
     for row, table in enumerate(tables):
         index[row, T_NDIM] = len(table.axes)
         index[row, T_OUTSIDE] = OUTSIDE.index(table.outside)
@@ -97,11 +103,11 @@ def encode_tables(tables: list[Table]) -> tuple[np.ndarray, np.ndarray]:
             column = T_AXIS + 4 * k
             sym = table.symmetry[k] if k < len(table.symmetry) else "none"
             code = SYMMETRY.index(sym)
-            index[row, column : column + 4] = (variable, len(data), len(points), code)
+            index[row, column : column + 4] = (variable, start + len(data), len(points), code)
             data.extend(float(p) for p in points)
-        index[row, T_VALUES] = len(data)
+        index[row, T_VALUES] = start + len(data)
         data.extend(np.asarray(table.values, dtype=float).ravel().tolist())
-    return index, np.array(data, dtype=float)
+    return np.concatenate([[len(tables)], index.ravel(), data])
 
 
 @inline_kernel
@@ -123,56 +129,69 @@ def _cell(x, data, start, n, extrapolate):
 
 
 @inline_kernel
-def interpolate(row, data, a0, a1, a2):
-    """The value of the table of index row `row` at the axis values (a0, a1, a2) (those
-    beyond its axes are ignored): multilinear inside the grid, clamped or extrapolated from
-    the end cells outside, with the axes' symmetry."""
-    ndim = row[T_NDIM]
-    extrapolate = row[T_OUTSIDE] == EXTRAPOLATE
+def _axis(p, base, row, k, x, extrapolate):
+    """Axis k of the table whose index row is p[row:]: its cell at x, the fraction through
+    it and the symmetry's sign; base: where the packed tables start in p."""
+    column = row + T_AXIS + 4 * k
     sign = 1.0
-    c0, c1, c2, t0, t1, t2 = 0, 0, 0, 0.0, 0.0, 0.0
-    s0, s1, s2 = 0, 0, 0
-    stride = 1
-    for k in range(ndim - 1, -1, -1):  # the last axis varies fastest in the values
-        column = T_AXIS + 4 * k
-        x = a0 if k == 0 else (a1 if k == 1 else a2)
-        sym = row[column + 3]
-        if sym != 0:
-            if sym == ODD and x < 0.0:
-                sign = -sign
-            x = abs(x)
-        n = row[column + 2]
-        cell, t = _cell(x, data, row[column + 1], n, extrapolate)
-        if k == 0:
-            c0, t0, s0 = cell, t, stride
-        elif k == 1:
-            c1, t1, s1 = cell, t, stride
-        else:
-            c2, t2, s2 = cell, t, stride
-        stride *= n
-    fractions, strides = (t0, t1, t2), (s0, s1, s2)
-    base = row[T_VALUES] + c0 * s0 + c1 * s1 + c2 * s2
-    total = 0.0
-    for corner in range(1 << ndim):
-        weight = 1.0
-        offset = base
-        for k in range(ndim):
-            t = fractions[k]
-            if (corner >> k) & 1:
-                weight *= t
-                offset += strides[k]
-            else:
-                weight *= 1.0 - t
-        total += weight * data[offset]
-    return sign * total
+    sym = p[column + 3]
+    if sym != 0.0:
+        if sym == ODD and x < 0.0:
+            sign = -1.0
+        x = abs(x)
+    cell, t = _cell(x, p, base + int(p[column + 1]), int(p[column + 2]), extrapolate)
+    return cell, t, sign
 
 
 @inline_kernel
-def table_values(variables, first, index, data, count):
-    """Fill variables[first + k] with the value of table k < count at the variables it reads."""
+def interpolate(p, base, k, a0, a1, a2):
+    """The value of table k of the tables packed at p[base:] at the axis values (a0, a1, a2)
+    (those beyond its axes are ignored): multilinear inside the grid, clamped or extrapolated
+    from the end cells outside, with the axes' symmetry. Each axis is interpolated as
+    v0 + t (v1 - v0), the last first."""
+    row = base + 1 + k * N_INDEX
+    ndim = int(p[row + T_NDIM])
+    extrapolate = p[row + T_OUTSIDE] == EXTRAPOLATE
+    c0, t0, s0 = _axis(p, base, row, 0, a0, extrapolate)
+    v = base + int(p[row + T_VALUES])
+    if ndim == 1:
+        v += c0
+        return s0 * (p[v] + t0 * (p[v + 1] - p[v]))
+    c1, t1, s1 = _axis(p, base, row, 1, a1, extrapolate)
+    n1 = int(p[row + T_AXIS + 6])
+    if ndim == 2:
+        return s0 * s1 * _bilinear(p, v + c0 * n1 + c1, n1, t0, t1)
+    c2, t2, s2 = _axis(p, base, row, 2, a2, extrapolate)
+    n2 = int(p[row + T_AXIS + 10])
+    v += (c0 * n1 + c1) * n2 + c2
+    near = _bilinear(p, v, n2, t1, t2)
+    far = _bilinear(p, v + n1 * n2, n2, t1, t2)  # the next point of axis 0
+    return s0 * s1 * s2 * (near + t0 * (far - near))
+
+
+@inline_kernel
+def _bilinear(data, v, n, ta, tb):
+    """The bilinear value in the cell whose first value is data[v], in rows of n values: ta
+    the fraction across the rows, tb along them."""
+    lo = data[v] + tb * (data[v + 1] - data[v])
+    hi = data[v + n] + tb * (data[v + n + 1] - data[v + n])
+    return lo + ta * (hi - lo)
+
+
+@inline_kernel
+def table_count(p, base):
+    """How many tables are packed at p[base:] (0 when p ends there: no tables)."""
+    return int(p[base]) if base < p.shape[0] else 0
+
+
+@inline_kernel
+def table_values(variables, first, p, base, count):
+    """Fill variables[first + k] with the value of table k < count (packed at p[base:]) at the
+    variables it reads."""
     for k in range(count):
-        row = index[k]
-        a0 = variables[row[T_AXIS]]
-        a1 = variables[row[T_AXIS + 4]] if row[T_NDIM] > 1 else 0.0
-        a2 = variables[row[T_AXIS + 8]] if row[T_NDIM] > 2 else 0.0
-        variables[first + k] = interpolate(row, data, a0, a1, a2)
+        row = base + 1 + k * N_INDEX + T_AXIS
+        ndim = int(p[row - T_AXIS + T_NDIM])
+        a0 = variables[int(p[row])]
+        a1 = variables[int(p[row + 4])] if ndim > 1 else 0.0
+        a2 = variables[int(p[row + 8])] if ndim > 2 else 0.0
+        variables[first + k] = interpolate(p, base, k, a0, a1, a2)

@@ -11,8 +11,8 @@ moment; the aerodynamic moments are taken about the centre of gravity at xcg (a 
 the chord, aft of the leading edge) from the coefficients' reference point at xcg_ref:
 Cm += CZ (xcg_ref - xcg), Cn -= CY (xcg_ref - xcg) cbar/b, as Stevens & Lewis write it; the
 atmosphere is the aircraft's choice (ATMOSPHERES). The coefficient terms and their tables are
-the same model as the Beaver's; the engine's three thrust tables are the last rows of the
-table index.
+the same model as the Beaver's; the engine's three thrust tables are the last of the packed
+tables.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ from .equations_of_motion import (
     term_coefficients,
 )
 from .jet_engine import J_MOMENTUM, N_JET, THRUST_TABLES, commanded_power, power_rate, thrust
+from .tables import table_count
 
 #: the atmosphere models an aircraft may choose, by code
 ATMOSPHERES = ("fdc-troposphere", "stevens-lewis")
@@ -45,7 +46,7 @@ N_THRUST_TABLES = len(THRUST_TABLES)
 
 
 @kernel
-def evaluate(x, u, w, prm, terms, index, data, xdot):
+def evaluate(x, u, w, prm, terms, xdot):
     """Fill xdot (13,) with the state derivative (rigid body, then the power level)."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H, power = x[6], x[7], x[8], x[11], x[12]
@@ -58,13 +59,14 @@ def evaluate(x, u, w, prm, terms, index, data, xdot):
         g, T, _, rho, _ = atmosphere(H)
         a = np.sqrt(AIRDATA_GAMMA_R * T)
     qdyn = 0.5 * rho * V * V
-    first_thrust = index.shape[0] - N_THRUST_TABLES
-    thrust_force = thrust(power, H, V / a, index, data, first_thrust)
+    tables_at = P_TERMS + terms.shape[0]
+    first_thrust = table_count(prm, tables_at) - N_THRUST_TABLES
+    thrust_force = thrust(power, H, V / a, prm, tables_at, first_thrust)
     xdot[12] = power_rate(power, commanded_power(u[4], e))
 
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, 0.0, prm[P_TERMS:], terms, index, data, first_thrust
+        alpha, beta, pb2V, qc_V, rb2V, u, 0.0, prm, P_TERMS, terms, first_thrust
     )
     qS = qdyn * S
     Xa, Ya, Za = qS * C[0], qS * C[1], qS * C[2]
@@ -81,10 +83,10 @@ def evaluate(x, u, w, prm, terms, index, data, xdot):
 
 
 @kernel
-def derivatives_many(X, U, W, prm, terms, index, data):
+def derivatives_many(X, U, W, prm, terms):
     """State derivatives (N, 13) of an ensemble; X (N, 13), U (N, 5), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, index, data, Xdot[i])
+        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i])
     return Xdot

@@ -233,10 +233,7 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
         if control.late != 0 and out.shape[0] == 0:
             model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
-        evaluate(
-            y, u, w, model.parameters, model.terms, model.table_index, model.table_data,
-            ydot, model_out,
-        )  # fmt: skip
+        evaluate(y, u, w, model.parameters, model.terms, ydot, model_out)
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])

@@ -74,7 +74,7 @@ def test_a_table_in_a_beaver_term(tmp_path):
     tabled, beaver = load_aircraft(path), load_aircraft("beaver")
     x = [45.0, 0.1, 0.02, 0.01, 0.02, 0.03, 0.1, 0.1, 0.05, 0.0, 0.0, 1000.0]
     u = [0.01, 0.01, 0.01, 0.0, 1800.0, 20.0]
-    assert tabled.arrays.table_index.shape[0] == 1
+    assert len(tabled.tables) == 1
     assert tabled.derivatives(x, u).tolist() == pytest.approx(beaver.derivatives(x, u).tolist())
 
 

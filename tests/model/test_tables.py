@@ -10,13 +10,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from fdc_cli.model.tables import Table, encode_tables, interpolate, table_values
+from fdc_cli.model.tables import Table, interpolate, pack_tables
 
 
 def value(table: Table, *at: float) -> float:
-    index, data = encode_tables([table])
+    """The table's value at `at`, packed behind some other numbers (as in a parameter vector)."""
+    packed = np.concatenate([[7.0, 8.0], pack_tables([one_d("clamp"), table])])
     a = [*at, 0.0, 0.0, 0.0]
-    return interpolate(index[0], data, a[0], a[1], a[2])
+    return interpolate(packed, 2, 1, a[0], a[1], a[2])
 
 
 def one_d(outside):
@@ -66,14 +67,6 @@ def test_symmetry_on_the_absolute_value(symmetry, sign):
     assert value(table, 0.25) == pytest.approx(1.0)
     assert value(table, -0.25) == pytest.approx(sign * 1.0)
     assert value(table, -1.0) == pytest.approx(sign * 4.0)  # extrapolated on |v|
-
-
-def test_table_values_fill_the_slots_after_the_variables():
-    tables = [one_d("clamp"), Table(((1, (0.0, 1.0)),), np.array([10.0, 20.0]), "clamp")]
-    index, data = encode_tables(tables)
-    variables = np.array([0.5, 0.25, 1.0, 0.0, 0.0])
-    table_values(variables, 3, index, data, 2)
-    assert variables[3:].tolist() == pytest.approx([2.0, 12.5])
 
 
 @st.composite

@@ -106,3 +106,14 @@ def test_the_tools_refuse_a_jet_aircraft_for_now():
     assert problem.field == "propulsion.engine.type" and "not yet supported" in problem.message
     with pytest.raises(ValueError, match="not yet supported by trim"):
         fdc_cli.trim("f16")
+
+
+@pytest.mark.parametrize("suffix", ["yaml", "toml"])
+def test_a_tabulated_aircraft_written_loads_back_identically(tmp_path, suffix):
+    from fdc_cli.formats.aircraft_file import read_aircraft_file
+    from fdc_cli.formats.aircraft_writer import dump_aircraft_toml, dump_aircraft_yaml
+
+    spec, _ = read_aircraft_file("f16")
+    path = tmp_path / f"f16.{suffix}"
+    path.write_text((dump_aircraft_yaml if suffix == "yaml" else dump_aircraft_toml)(spec))
+    assert read_aircraft_file(path)[0] == spec

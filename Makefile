@@ -6,7 +6,10 @@ STAMP   = $(VENV)/.installed
 
 .PHONY: install test fuzz lint bench demo docs clean
 
+# installs (once per change of pyproject.toml), then compiles the simulation kernels of the
+# bundled scenarios (`fdc warmup`: a few minutes on first use, seconds once they are cached)
 install: $(STAMP)
+	$(BIN)/fdc warmup
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

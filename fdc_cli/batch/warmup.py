@@ -35,11 +35,14 @@ def bundled_scenarios(root: Path) -> list[Path]:
 
 
 def _prepared(path: Path):
+    """The scenario at `path` and its PreparedRun as one member (an ensemble's kernels are
+    those of a single run: the same array types)."""
     from ..formats.scenario_file import read_scenario
     from ..simulation.run import PreparedRun
 
     loaded = read_scenario(path)
-    return loaded.scenario, PreparedRun(loaded.scenario, loaded.resources)
+    scenario = loaded.scenario.model_copy(update={"ensemble": None})
+    return scenario, PreparedRun(scenario, loaded.resources)
 
 
 def _signature(scenario, run) -> str:

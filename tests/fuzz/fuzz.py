@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import multiprocessing
+import os
 import random
 import sys
 import tempfile
@@ -23,7 +24,10 @@ from pathlib import Path
 from .cases import DOCUMENTED, KINDS, Workspace
 
 
-def _worker(folder: str, kinds: tuple[str, ...], requests, replies) -> None:
+def _worker(folder: str, kinds: tuple[str, ...], requests, replies, parent: int) -> None:
+    from fdc_cli.batch.lifetime import worker_started
+
+    worker_started(parent)  # a fuzz run killed or interrupted takes its workers with it
     workspace = Workspace(Path(folder))
     while True:
         job = requests.get()
@@ -47,7 +51,9 @@ class Pool:
     def _start(self):
         requests = self.context.Queue()
         process = self.context.Process(
-            target=_worker, args=(self.folder, self.kinds, requests, self.replies), daemon=True
+            target=_worker,
+            args=(self.folder, self.kinds, requests, self.replies, os.getpid()),
+            daemon=True,
         )
         process.start()
         return {"process": process, "requests": requests, "job": None, "since": 0.0}

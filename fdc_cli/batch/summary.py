@@ -86,6 +86,13 @@ def _csv_value(value):
 
 
 def summary_json(records: list[dict], info: dict | None = None) -> str:
+    """The summary as a JSON text (summary_data)."""
+    return json.dumps(summary_data(records, info), indent=1, default=str) + "\n"
+
+
+def summary_data(records: list[dict], info: dict | None = None) -> dict:
+    """The summary's JSON layout: format, info, counts, columns, runs (one row each, the
+    summary table's columns) and the full records."""
     columns, rows = summary_rows(records)
     counts: dict[str, int] = {}
     for record in records:
@@ -98,7 +105,7 @@ def summary_json(records: list[dict], info: dict | None = None) -> str:
         "runs": [{k: _plain(row.get(k)) for k in columns} for row in rows],
         "records": records,
     }
-    return json.dumps(data, indent=1, default=str) + "\n"
+    return data
 
 
 def write_summary(records: list[dict], path: str | Path, info: dict | None = None) -> None:

@@ -14,27 +14,57 @@ def aircraft():
     """Show, validate or import aircraft data files (YAML or TOML)."""
 
 
+JSON_OPTION = click.option("--json", "as_json", is_flag=True, help="print JSON")
+
+
+def _identity(spec, document) -> dict:
+    """The file, name, checksum and size of an aircraft data file, for JSON."""
+    import hashlib
+
+    return {
+        "file": str(document.path),
+        "name": spec.name,
+        "sha256": hashlib.sha256(document.text.encode()).hexdigest(),
+        "coefficient_terms": sum(1 for _ in spec.iter_terms()),
+    }
+
+
 @aircraft.command()
 @click.argument("file", default="beaver")
-def show(file):
+@JSON_OPTION
+def show(file, as_json):
     """Print a readable summary of an aircraft data file (default: the bundled Beaver)."""
     from ..formats.aircraft_file import read_aircraft_file
     from .reports import aircraft_summary
 
     spec, document = read_aircraft_file(file)
-    click.echo(aircraft_summary(spec, spec.to_model(), str(document.path)))
+    model = spec.to_model()
+    if as_json:
+        from .conventions import echo_json
+
+        echo_json({**_identity(spec, document), "data": spec.model_dump(mode="json")})
+        return
+    click.echo(aircraft_summary(spec, model, str(document.path)))
 
 
 @aircraft.command()
 @click.argument("file")
-def validate(file):
+@JSON_OPTION
+def validate(file, as_json):
     """Check an aircraft data file; exit status 0 when valid, 2 when not."""
     from ..formats.aircraft_file import read_aircraft_file
 
     spec, document = read_aircraft_file(file)
     spec.to_model()
-    n_terms = sum(1 for _ in spec.iter_terms())
-    click.echo(f"{document.path}: valid ({spec.name}, {n_terms} coefficient terms)")
+    identity = _identity(spec, document)
+    if as_json:
+        from .conventions import echo_json
+
+        echo_json({"ok": True, "exit_status": 0, **identity})
+        return
+    click.echo(
+        f"{document.path}: valid ({spec.name}, {identity['coefficient_terms']} coefficient terms)"
+    )
 
 
 @aircraft.command("import-fdc")

@@ -67,20 +67,34 @@ def run_ids(paths: list[Path]) -> list[str]:
     return unique
 
 
-def _finish(records: list[dict], quiet: bool, what: str) -> None:
-    from ..batch.summary import counts_line, format_table
+def _finish(records: list[dict], quiet: bool, what: str, as_json: bool = False,
+            info: dict | None = None) -> None:  # fmt: skip
+    """Print the table (or, with --json, the summary object) and raise RunsFailed with the
+    most serious status when a run did not pass."""
+    from ..batch.summary import counts_line, format_table, summary_data
     from ..batch.work import STATUS_CODES, worst_status
 
-    if not quiet:
-        click.echo(format_table(records))
-    click.echo(counts_line(records))
     worst = worst_status(records)
+    failure = None
     if worst != "passed":
         bad = [r for r in records if r["status"] != "passed"]
         names = ", ".join(f"{r['id']} ({r['status']})" for r in bad[:10])
         more = f" and {len(bad) - 10} more" if len(bad) > 10 else ""
-        raise RunsFailed(f"{len(bad)} of {len(records)} {what} did not pass: {names}{more}",
-                         STATUS_CODES[worst])  # fmt: skip
+        failure = RunsFailed(f"{len(bad)} of {len(records)} {what} did not pass: {names}{more}",
+                             STATUS_CODES[worst])  # fmt: skip
+    if as_json:
+        from .conventions import echo_json
+
+        status = 0 if failure is None else int(failure.exit_status)
+        errors = [] if failure is None else failure.messages()
+        echo_json({"ok": failure is None, "exit_status": status, "errors": errors,
+                   **summary_data(records, info)})  # fmt: skip
+    else:
+        if not quiet:
+            click.echo(format_table(records))
+        click.echo(counts_line(records))
+    if failure is not None:
+        raise failure
 
 
 ALLOW_LARGE = (

@@ -8,6 +8,7 @@ status of fdc_cli.errors.ExitStatus.
 from __future__ import annotations
 
 import importlib
+import re
 import signal
 import sys
 
@@ -54,8 +55,10 @@ class LazyGroup(click.Group):
     def get_command(self, ctx, name):
         if name not in COMMANDS:
             return None
+        from .conventions import add_examples
+
         module, attribute, _ = COMMANDS[name]
-        return getattr(importlib.import_module(module), attribute)
+        return add_examples(getattr(importlib.import_module(module), attribute), name)
 
     def format_commands(self, ctx, formatter):
         rows = [(name, help_text) for name, (_, _, help_text) in COMMANDS.items()]
@@ -104,12 +107,38 @@ def json_failure(status: int, messages: list[str]) -> None:
     click.echo(json.dumps({"ok": False, "exit_status": int(status), "errors": messages}))
 
 
+def usage_message(exc: click.ClickException) -> str:
+    """A Click usage error in fdc's words: the command, what is wrong, the options or
+    commands meant (did you mean), where the help is."""
+    import difflib
+
+    ctx = getattr(exc, "ctx", None)
+    command = ctx.command_path if ctx is not None else "fdc"
+    meant: list[str] = []
+    if isinstance(exc, click.exceptions.NoSuchOption):
+        text = f"no such option {exc.option_name!r}"
+        meant = sorted(exc.possibilities or [])
+    else:
+        text = exc.format_message().rstrip(".")
+        text = text[:1].lower() + text[1:]
+        name = re.match(r"no such command '([^']*)'", text)
+        if name and ctx is not None and isinstance(ctx.command, click.Group):
+            text = name[0]  # (Click's own suggestion, where it makes one, replaced by ours)
+            meant = difflib.get_close_matches(name[1], ctx.command.list_commands(ctx))
+    if meant:
+        text += "; did you mean " + " or ".join(repr(m) for m in meant) + "?"
+    return f"{command}: {text} (see '{command} --help')"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI and return (via sys.exit) its exit status."""
     from ..formats.interrupts import handle_sigterm, interrupt_name, interrupt_status
 
+    from .conventions import json_printed
+
     args = list(sys.argv[1:] if argv is None else argv)
     messages: list[str] = []
+    json_printed(reset=True)
     previous = handle_sigterm()
     try:
         cli.main(args=args, prog_name="fdc", standalone_mode=False)
@@ -122,8 +151,8 @@ def main(argv: list[str] | None = None) -> int:
     except click.exceptions.Exit as exc:
         status = exc.exit_code
     except click.ClickException as exc:
-        exc.show()
-        messages = [exc.format_message()]
+        messages = [usage_message(exc)]
+        error(messages[0])
         status = ExitStatus.USAGE
     except (click.exceptions.Abort, KeyboardInterrupt) as exc:  # click: Abort from Ctrl-C
         cause = exc if isinstance(exc, KeyboardInterrupt) else exc.__cause__
@@ -146,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if previous is not None:  # (main may run inside another program, e.g. the tests)
             signal.signal(signal.SIGTERM, previous)
-    if status != ExitStatus.OK and wants_json(args):
+    if status != ExitStatus.OK and wants_json(args) and not json_printed():
         json_failure(status, [printable(m) for m in messages])
     sys.exit(int(status))
 

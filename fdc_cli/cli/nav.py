@@ -168,11 +168,7 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
 
     Give one aid on the command line (--ils X,Y[,H] with --runway-heading, --vor/--dme/--vordme
     X,Y[,H] with --course, more fields with --set) or a scenario file's `navaids:` section
-    (--scenario). Positions in Earth axes [m]: X north, Y east, H altitude up. Examples:
-
-      fdc nav --ils 0,0,0 --runway-heading 90 --at 0,-5000,262
-
-      fdc nav --vor 0,0 --course 45 --at 1000,1000,600 --json
+    (--scenario). Positions in Earth axes [m]: X north, Y east, H altitude up.
     """
     _check_sources(ils, vor, dme, vordme, scenario, aid_names, assignments)
     position = parse_numbers("--at", at, 3, 3) if at is not None else None

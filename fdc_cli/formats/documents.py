@@ -264,6 +264,7 @@ def problems_from_pydantic(
     error locations (e.g. the input piece types), left out of the field path.
     """
     problems = []
+    title = getattr(error, "title", "") or ""  # the model's class name
     for item in error.errors(include_url=False):
         loc = item["loc"]
         location = tuple(
@@ -272,12 +273,25 @@ def problems_from_pydantic(
             if not _is_internal(part)
             and not (part in tags and k > 0 and isinstance(loc[k - 1], int))
         )
-        error = (item.get("ctx") or {}).get("error")
-        if isinstance(error, FieldProblems):  # several problems, each at its own field
-            problems += [document.problem((*location, *at), text) for at, text in error.problems]
+        cause = (item.get("ctx") or {}).get("error")
+        if isinstance(cause, FieldProblems):  # several problems, each at its own field
+            problems += [document.problem((*location, *at), text) for at, text in cause.problems]
         else:
-            problems.append(document.problem(location, _message(item)))
+            problems.append(document.problem(location, _message(item, title)))
     return problems
+
+
+def unknown_field(title: str, loc: tuple) -> str:
+    """The message of an unknown field: the fields meant, when a name is close to it."""
+    import difflib
+
+    from ..fields import field_names_at
+
+    name = str(loc[-1]) if loc else ""
+    meant = difflib.get_close_matches(name, field_names_at(title, tuple(loc[:-1])), n=3)
+    if meant:
+        return "unknown field; did you mean " + " or ".join(repr(m) for m in meant) + "?"
+    return "unknown field (check the spelling; see the file format reference)"
 
 
 def _is_internal(part) -> bool:
@@ -285,10 +299,10 @@ def _is_internal(part) -> bool:
     return isinstance(part, str) and (part.startswith("function-") or "[" in part)
 
 
-def _message(item: dict) -> str:
+def _message(item: dict, title: str = "") -> str:
     kind = item["type"]
     if kind == "extra_forbidden":
-        return "unknown field (check the spelling; see the file format reference)"
+        return unknown_field(title, item["loc"])
     if kind == "missing":
         return "required field is missing"
     message = item["msg"]

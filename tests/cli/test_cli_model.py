@@ -111,7 +111,7 @@ def test_eval_table_and_settings(fdc):
         (["--set", "wingspan=3"], "NAME one of"),
         (["--set", "V=-3"], "airspeed V must be positive"),
         (["--at", "nowhere.tri"], "file not found"),
-        (["--bogus"], "No such option"),
+        (["--bogus"], "fdc: error: fdc eval: no such option '--bogus'"),
     ],
 )
 def test_eval_bad_arguments_exit_2(fdc, args, message):

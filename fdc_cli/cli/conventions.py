@@ -74,7 +74,8 @@ def add_examples(command: click.Command, path: str) -> click.Command:
     group without examples of its own shows the first of each subcommand's."""
     subcommands = getattr(command, "commands", {})
     if path not in EXAMPLES and subcommands:
-        EXAMPLES[path] = [EXAMPLES[f"{path} {n}"][0] for n in subcommands if f"{path} {n}" in EXAMPLES]
+        firsts = [EXAMPLES.get(f"{path} {name}", [None])[0] for name in subcommands]
+        EXAMPLES[path] = [example for example in firsts if example]
     if command.epilog is None:
         command.epilog = examples_epilog(path)
     for name, sub in subcommands.items():

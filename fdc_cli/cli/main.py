@@ -133,7 +133,6 @@ def usage_message(exc: click.ClickException) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI and return (via sys.exit) its exit status."""
     from ..formats.interrupts import handle_sigterm, interrupt_name, interrupt_status
-
     from .conventions import json_printed
 
     args = list(sys.argv[1:] if argv is None else argv)

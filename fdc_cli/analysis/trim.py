@@ -283,6 +283,22 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
     )
 
 
+#: a point whose |[Vdot alphadot betadot pdot qdot rdot]| exceeds this is not an equilibrium
+EQUILIBRIUM_TOLERANCE = 1e-6
+
+
+def equilibrium_residual(aircraft, x, u) -> float:
+    """|[Vdot alphadot betadot pdot qdot rdot]| at (x, u), in still air (SI units)."""
+    return float(np.linalg.norm(aircraft.derivatives(np.asarray(x), np.asarray(u))[:6]))
+
+
+def not_equilibrium(residual: float, what: str) -> str | None:
+    """The warning for a point that is not an equilibrium (None when it is one)."""
+    if residual <= EQUILIBRIUM_TOLERANCE:
+        return None
+    return f"the point is not an equilibrium (|[Vdot .. rdot]| = {residual:.2g}); {what}"
+
+
 def sweep(
     aircraft, base: TrimCondition, parameter: str, values, *, method: str = "root"
 ) -> list[TrimResult | TrimError]:

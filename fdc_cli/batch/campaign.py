@@ -190,7 +190,7 @@ def plan_campaign(path: str | Path, outdir: str | Path | None = None,
     """Validate a campaign and plan its work items (nothing is simulated)."""
     campaign, text, cpath = read_campaign(path)
     base = str((cpath.parent / campaign.scenario).resolve())
-    outdir = Path(outdir) if outdir else cpath.parent / f"{cpath.stem}-results"
+    outdir = Path(outdir) if outdir else Path.cwd() / f"{cpath.stem}-results"
     problem = _problem_in(cpath)
     common = _set_list(campaign)
     first = _base_scenario(base, common, problem).scenario
@@ -407,6 +407,22 @@ def write_campaign_summaries(plan: Plan, records: list[dict], complete: bool = T
     info = {**plan.info(), "complete": complete}
     write_summary(clean, plan.outdir / "summary.csv", info)
     write_summary(clean, plan.outdir / "summary.h5", info)
+
+
+def plan_data(plan: Plan) -> dict:
+    """What `fdc campaign run --dry-run --json` prints: the plan, every work item."""
+    return {
+        "ok": True,
+        "exit_status": 0,
+        "campaign": str(plan.path),
+        "outdir": str(plan.outdir),
+        "runs": len(plan.runs),
+        "ensembles": plan.ensembles,
+        "items": [
+            {"id": item.id, "runs": len(item.runs or []), "output": item.output}
+            for item in plan.items
+        ],
+    }
 
 
 def plan_text(plan: Plan) -> str:

@@ -45,7 +45,41 @@ def expand_paths(paths: tuple[str, ...]) -> list[Path]:
     for path in found:
         if path.resolve() not in {p.resolve() for p in unique}:
             unique.append(path)
-    return unique
+    scenarios = [path for path in unique if not _skipped(path)]
+    if unique and not scenarios:
+        raise UsageError(f"{' '.join(paths)}: no scenario files to run (see the notes above)")
+    return scenarios
+
+
+#: top-level fields that make a file something other than a scenario -> what it is, how used
+OTHER_FILES = {
+    "grid": ("a campaign file", "run it with `fdc campaign run {path}`"),
+    "seeds": ("a campaign file", "run it with `fdc campaign run {path}`"),
+    "sample": ("a campaign file", "run it with `fdc campaign run {path}`"),
+    "blocks": ("a controller file", "a scenario's `control.file` names it"),
+}
+
+
+def _skipped(path: Path) -> bool:
+    """Whether a file is a campaign or controller file, not a scenario: a one-line note on
+    stderr says so and how it is used (an unreadable file is the run's problem, not ours)."""
+    from ..formats.documents import read_document
+
+    try:
+        data = read_document(path).data
+    except FdcError:
+        return False
+    if not isinstance(data, dict) or "time" in data:
+        return False
+    kind = next((OTHER_FILES[k] for k in OTHER_FILES if k in data), None)
+    if kind is None and "scenario" in data:  # a campaign without variations yet
+        kind = OTHER_FILES["grid"]
+    if kind is None:
+        return False
+    what, how = kind
+    click.echo(f"fdc: note: skipping {path}: {what}, not a scenario; {how.format(path=path)}",
+               err=True)  # fmt: skip
+    return True
 
 
 def run_ids(paths: list[Path]) -> list[str]:
@@ -129,7 +163,10 @@ def _jobs(jobs: int | None) -> int:
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
 @click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
-def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large):
+@click.option("--json", "as_json", is_flag=True,
+              help="print the summary as JSON (as --summary FILE.json)")  # fmt: skip
+def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet, allow_large,
+          as_json):  # fmt: skip
     """Run many scenarios (files, folders, glob patterns) in parallel processes.
 
     Writes one results file per scenario into OUTDIR, a summary (one row per run: scenario,
@@ -162,7 +199,7 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
     _check_outputs(outdir, {"--summary": summary_path, "--junit": junit}, items, files)
     order = {item.id: k for k, item in enumerate(items)}
     records: list[dict] = []
-    progress = BatchProgress(len(items), enabled=not quiet)
+    progress = BatchProgress(len(items), enabled=not (quiet or as_json))
 
     def done(item, item_records):
         records.extend(item_records)
@@ -184,7 +221,7 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
         write_junit(records, junit, "fdc batch")
     if interrupted is not None:
         _stop_interrupted(interrupted, records, f"summary: {summary_path}")
-    _finish(records, quiet, "runs")
+    _finish(records, quiet, "runs", as_json)
 
 
 def _check_outputs(outdir: Path, files: dict, items, inputs) -> None:
@@ -222,7 +259,7 @@ def campaign():
 @click.argument("campaign_file", type=click.Path(dir_okay=False))
 @click.option("-j", "--jobs", type=int, help="parallel processes (default: all cores)")
 @click.option("-o", "--output", "outdir", type=click.Path(file_okay=False),
-              help="results folder (default: CAMPAIGN-results beside it)")  # fmt: skip
+              help="results folder (default: CAMPAIGN-results in the current folder)")  # fmt: skip
 @click.option("--junit", type=click.Path(dir_okay=False), help="write a JUnit XML report")
 @click.option("--scheduler", metavar="URL|FILE",
               help="run on a Dask cluster: tcp://host:8786 or a scheduler file")  # fmt: skip
@@ -230,8 +267,10 @@ def campaign():
 @click.option("--dry-run", is_flag=True, help="validate and print the plan, run nothing")
 @click.option("-q", "--quiet", is_flag=True, help="no progress bar and no table")
 @click.option("--allow-large", is_flag=True, help=ALLOW_LARGE)
+@click.option("--json", "as_json", is_flag=True,
+              help="print the plan (--dry-run) or the summary as JSON")  # fmt: skip
 def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_run, quiet,
-                 allow_large):  # fmt: skip
+                 allow_large, as_json):  # fmt: skip
     """Run a campaign file; write results, summary.csv and summary.h5 into the output folder.
 
     Rerunning skips the runs whose results exist and were made from the same scenario text,
@@ -246,13 +285,19 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
     plan = plan_campaign(campaign_file, outdir, resume=not no_resume)
     for item in plan.items:
         item.allow_large = allow_large
-    if dry_run or not quiet:
+    if as_json and dry_run:
+        from ..batch.campaign import plan_data
+        from .conventions import echo_json
+
+        echo_json(plan_data(plan))
+        return
+    if dry_run or not (quiet or as_json):
         click.echo(plan_text(plan))
     if dry_run:
         return
     _check_outputs(plan.outdir, {"--junit": junit}, plan.items, [plan.path, plan.items[0].scenario]
                    if plan.items else [plan.path])  # fmt: skip
-    progress = BatchProgress(len(plan.runs), enabled=not quiet)
+    progress = BatchProgress(len(plan.runs), enabled=not (quiet or as_json))
     interrupted = None
     try:
         records = run_campaign(plan, _jobs(jobs), scheduler, progress)
@@ -268,6 +313,9 @@ def campaign_run(campaign_file, jobs, outdir, junit, scheduler, no_resume, dry_r
         where = f"summary: {plan.outdir / 'summary.csv'}, {plan.outdir / 'summary.h5'}"
         _stop_interrupted(interrupted, records, where)
     resumed = sum(bool(r.get("resumed")) for r in records)
+    if as_json:
+        info = {"campaign": str(plan.path), "outdir": str(plan.outdir), "resumed": resumed}
+        return _finish(records, True, "runs", True, info)
     click.echo(
         f"campaign {plan.path.name}: {len(records)} runs in {time.perf_counter() - started:.2f} s"
         f" ({resumed} resumed from existing results); summary: {plan.outdir / 'summary.csv'}, "

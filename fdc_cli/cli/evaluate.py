@@ -8,6 +8,7 @@ import math
 import click
 
 from ..errors import UsageError
+from .conventions import fixed
 
 
 def parse_assignments(assignments, allowed: dict[str, str]) -> dict[str, float]:
@@ -113,17 +114,23 @@ def _report(result, by_name, point_file) -> str:
         result["state"].items(), result["derivatives"].items()
     ):
         unit, dunit = by_name[name].units, by_name[dname].units
-        lines.append(f"{name:8s} {value:14.7g}  {unit:6s}   {dvalue:14.7g}  {dunit}")
+        lines.append(
+            f"{name:8s} {fixed(value, '14.7g')}  {unit:6s}   {fixed(dvalue, '14.7g')}  {dunit}"
+        )
     lines += [
         "",
         "inputs   "
-        + "   ".join(f"{k} = {v:.7g} {by_name[k].units}" for k, v in result["inputs"].items()),
+        + "   ".join(
+            f"{k} = {fixed(v, '.7g')} {by_name[k].units}" for k, v in result["inputs"].items()
+        ),
     ]
     if any(result["wind"].values()):
-        lines.append("wind     " + "   ".join(f"{k} = {v:.6g}" for k, v in result["wind"].items()))
+        lines.append(
+            "wind     " + "   ".join(f"{k} = {fixed(v, '.6g')}" for k, v in result["wind"].items())
+        )
     lines += ["", "outputs"]
     cells = [
-        f"{name:6s} {value:13.6g} {by_name[name].units:8s}"
+        f"{name:6s} {fixed(value, '13.6g')} {by_name[name].units:8s}"
         for name, value in result["outputs"].items()
     ]
     for i in range(0, len(cells), 3):

@@ -8,13 +8,14 @@ import math
 import click
 
 from ..errors import UsageError
+from .conventions import fixed
 from .trim import CONDITION_NAMES, condition_from_options, condition_options
 
 
 def _num(value, fmt="{:.4f}", width=10) -> str:
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return f"{'—':>{width}}"
-    return f"{fmt.format(value):>{width}}"
+    return f"{fixed(value, fmt[2:-1]):>{width}}"
 
 
 def format_modes(analysis, title: str) -> str:
@@ -28,7 +29,11 @@ def format_modes(analysis, title: str) -> str:
     lines.append(head)
     for m in analysis.modes:
         lam = m.eigenvalue
-        text = f"{lam.real:.5f} ± {lam.imag:.5f}j" if m.pair else f"{lam.real:.5f}"
+        text = (
+            f"{fixed(lam.real, '.5f')} ± {fixed(lam.imag, '.5f')}j"
+            if m.pair
+            else fixed(lam.real, ".5f")
+        )
         oscillatory = m.pair
         lines.append(
             f"{m.name:<{width}}{text:>26}{_num(m.wn if oscillatory else None, width=11)}"
@@ -255,7 +260,6 @@ def _analyse(
 ):
     """Linearise about (x, u), print the modes (show: 'modes', 'matrices' with A, B, C, D
     first, 'json'), write the files asked for."""
-    import numpy as np
 
     from ..analysis.linearize import DEFAULT_OUTPUTS
     from ..analysis.linearize import linearize as linearise
@@ -267,12 +271,12 @@ def _analyse(
         outputs = tuple(n.strip() for n in output_names.split(",") if n.strip())
         if not outputs:
             raise UsageError("--outputs: give at least one signal name")
-    residual = float(np.linalg.norm(model.derivatives(x, u)[:6]))
-    if residual > 1e-6:
-        warnings.append(
-            f"the point is not an equilibrium (|[Vdot .. rdot]| = {residual:.2g}); "
-            f"the linear model is about a non-steady point"
-        )
+    from ..analysis.trim import equilibrium_residual, not_equilibrium
+
+    residual = equilibrium_residual(model, x, u)
+    warning = not_equilibrium(residual, "the linear model is about a non-steady point")
+    if warning:
+        warnings.append(warning)
     full = linearise(model, x, u, outputs=outputs)
     lin = full.decoupled(subset)
     analysis = analyse(lin)

@@ -8,6 +8,7 @@ import math
 import click
 
 from ..errors import UsageError
+from .conventions import fixed
 
 COLUMNS = (
     ("loop", "{:<16}", 16),
@@ -24,7 +25,7 @@ def _cell(value, fmt: str, width: int) -> str:
         return f"{'—':>{width}}"
     if isinstance(value, float) and math.isinf(value):
         return f"{'inf' if value > 0 else '-inf':>{width}}"
-    return fmt.format(value)
+    return fixed(value, fmt[2:-1])
 
 
 def format_margins(rows, title: str) -> str:

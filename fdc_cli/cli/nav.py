@@ -8,6 +8,7 @@ import math
 import click
 
 from ..errors import InputFileError, Problem, UsageError
+from .conventions import fixed
 
 AID_OPTIONS = ("ils", "vor", "dme", "vordme")
 _PREFIXES = ("threshold=", "station=", "position=", "at=")
@@ -324,7 +325,7 @@ def _report(result: dict, info) -> str:
             if sig.flag:
                 text, unit, extra = ("yes" if v else "no"), "", ""
             else:
-                text, unit = f"{v:14.6g}", sig.units
-                extra = f"  ({math.degrees(v):.4g} deg)" if sig.units == "rad" else ""
+                text, unit = fixed(v, "14.6g"), sig.units
+                extra = f"  ({fixed(math.degrees(v), '.4g')} deg)" if sig.units == "rad" else ""
             lines.append(f"  {sig.name:16s} {text:>14s}  {unit:5s}  {sig.description}{extra}")
     return "\n".join(lines)

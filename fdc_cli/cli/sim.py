@@ -228,14 +228,42 @@ def warn(results) -> None:
         click.echo(f"fdc: warning: {warning}", err=True)
 
 
-@click.command()
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="write to a file")
-def schema(output):
-    """Print the JSON Schema of scenario files (for editors and validators)."""
-    from ..formats.files import write_text_atomic
-    from ..formats.scenario_file import scenario_json_schema
+#: the kinds of input file `fdc schema` describes
+SCHEMA_KINDS = ("scenario", "campaign", "aircraft")
 
-    text = json.dumps(scenario_json_schema(), indent=2)
+
+def json_schema(kind: str) -> dict:
+    """The JSON Schema (draft 2020-12) of scenario, campaign or aircraft files, with its `$id`
+    (urn:fdc:schema:KIND:1, the version of the file format)."""
+    if kind == "scenario":
+        from ..formats.scenario_file import scenario_json_schema
+
+        schema = scenario_json_schema()
+    elif kind == "campaign":
+        from ..batch.campaign_schema import CampaignFile
+
+        schema = CampaignFile.model_json_schema()
+    else:
+        from ..formats.aircraft_file import AircraftFile
+
+        schema = AircraftFile.model_json_schema()
+    head = {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": f"urn:fdc:schema:{kind}:1",
+        "title": f"fdc {kind}",
+    }
+    return {**head, **{k: v for k, v in schema.items() if k not in head}}
+
+
+@click.command()
+@click.argument("kind", type=click.Choice(SCHEMA_KINDS), default="scenario")
+@click.option("-o", "--output", type=click.Path(dir_okay=False), help="write to a file")
+def schema(kind, output):
+    """Print the JSON Schema of scenario (default), campaign or aircraft files, for editors
+    and validators (docs/cli.md: editor set-up)."""
+    from ..formats.files import write_text_atomic
+
+    text = json.dumps(json_schema(kind), indent=2)
     if output:
         from ..formats.outputs import check_output_file
 

@@ -9,6 +9,7 @@ import click
 
 from ..errors import TrimError, UsageError
 from ..units import RAD_TO_DEG
+from .conventions import fixed
 
 # The condition options and --sweep names, each the field of a trim request
 # (fdc_cli.analysis.trim_request) it sets, in that field's unit.
@@ -73,8 +74,8 @@ def _fmt_value(name: str, value: float) -> tuple[str, str]:
 
     if name in _ANGLES:
         unit = BY_NAME[name].units.replace("rad", "deg")
-        return f"{value * RAD_TO_DEG:12.6f}", unit
-    return f"{value:12.6f}", BY_NAME[name].units
+        return fixed(value * RAD_TO_DEG, "12.6f"), unit
+    return fixed(value, "12.6f"), BY_NAME[name].units
 
 
 def format_result(result, aircraft) -> str:
@@ -82,7 +83,7 @@ def format_result(result, aircraft) -> str:
     lines = [f"trim: {result.condition.describe()}  ({aircraft.name}, method {result.method})", ""]
     state = [(n, *_fmt_value(n, v)) for n, v in result.state.items()]
     inputs = [(n, *_fmt_value(n, v)) for n, v in result.inputs.items()]
-    inputs.append(("gamma", f"{result.gamma * RAD_TO_DEG:12.6f}", "deg"))
+    inputs.append(("gamma", fixed(result.gamma * RAD_TO_DEG, "12.6f"), "deg"))
     for k in range(max(len(state), len(inputs))):
         left = "{:<6} {} {:<7}".format(*state[k]) if k < len(state) else " " * 27
         right = "{:<7} {} {}".format(*inputs[k]) if k < len(inputs) else ""
@@ -285,8 +286,13 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
         click.echo(json.dumps(rows, indent=2) if as_json else _sweep_table(name, rows))
         if none:
             raise none
-        for row in failed:
-            click.echo(f"fdc: warning: {name} = {row[name]:g}: {row['error']}", err=True)
+        for result, row in zip(results, rows):
+            at = f"{name} = {row[name]:g}"
+            if isinstance(result, TrimError):
+                click.echo(f"fdc: warning: {at}: {row['error']}", err=True)
+            else:
+                for warning in result.warnings:
+                    click.echo(f"fdc: warning: {at}: {warning}", err=True)
         return
     result = solve(model, condition, method=method)
     if output:
@@ -320,7 +326,7 @@ def _sweep_table(name, rows) -> str:
             lines.append(f"{row[name]:>12g}  failed: {row['error']}")
             continue
         cells = [f"{row[name]:>12g}"] + [
-            f"{row[c]:>12.3e}" if c == "residual_norm" else f"{row[c]:>12.5f}" for c in cols[1:]
+            fixed(row[c], ">12.3e" if c == "residual_norm" else ">12.5f") for c in cols[1:]
         ]
         lines.append("  ".join(cells))
     return "\n".join(lines)

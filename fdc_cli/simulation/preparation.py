@@ -82,8 +82,15 @@ def initial_condition(scenario: Scenario, resources: Resources) -> tuple:
         result = trim(resources.aircraft, initial.trim.condition())
         return result.x.copy(), result.u.copy(), result.to_dict(), list(result.warnings)
     if initial.trim_file is not None:
+        from ..analysis.trim import equilibrium_residual, not_equilibrium
+
         point = resources.trim_point(initial.trim_file)
-        return point.x.copy(), point.u.copy(), point.info, list(point.warnings)
+        warnings = list(point.warnings)
+        residual = equilibrium_residual(resources.aircraft, point.x, point.u)
+        warning = not_equilibrium(residual, "the run starts from a non-steady point")
+        if warning:
+            warnings.append(f"initial.trim_file {initial.trim_file}: {warning}")
+        return point.x.copy(), point.u.copy(), point.info, warnings
     nominal = resources.aircraft.nominal  # what the state and inputs leave out
     x = np.zeros(len(STATE_NAMES))
     x[0] = nominal.airspeed

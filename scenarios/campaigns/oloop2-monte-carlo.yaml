@@ -3,7 +3,7 @@
 # ONE vectorised 200-member ensemble (ensembles/ens-00001.h5); the summary (summary.csv,
 # summary.h5) has one row per run with its seed, the metrics and the check outcomes.
 #   fdc campaign run scenarios/campaigns/oloop2-monte-carlo.yaml
-#   fdc campaign plot scenarios/campaigns/oloop2-monte-carlo-results/summary.h5 theta_max_abs_deg
+#   fdc campaign plot oloop2-monte-carlo-results/summary.h5 theta_max_abs_deg
 description: OLOOP2 over 200 turbulence seeds
 scenario: ../oloop2-dryden.yaml
 set:

@@ -360,10 +360,11 @@ def run_campaign(plan: Plan, jobs: int, scheduler: str | None = None,
         for record in records:
             records_by_id[record["id"]] = record
         if progress is not None:
-            progress.update(records)
+            progress.update(records, item)
 
     try:
-        run_items(plan.items, jobs, done, scheduler)
+        shown = progress is not None and getattr(progress, "enabled", True)
+        run_items(plan.items, jobs, done, scheduler, progress.partial if shown else None)
     except KeyboardInterrupt as exc:
         for record in unfinished_records(plan.items, set(records_by_id)):
             records_by_id[record["id"]] = record

@@ -44,11 +44,14 @@ def _preload() -> None:
     preload_kernels(aircraft)
 
 
-def _initialize_worker(parent_pid: int, jobs: int) -> None:
+def _initialize_worker(parent_pid: int, jobs: int, progress_queue=None) -> None:
     """A worker ends with its parent (lifetime.py); with as many workers as cores, each
     worker's ensembles run on one thread (no oversubscription of the cores by the compiled
-    kernels' thread pools)."""
+    kernels' thread pools); its runs report their progress to `progress_queue`."""
+    from .work import PROGRESS
+
     worker_started(parent_pid)
+    PROGRESS["queue"] = progress_queue
     if jobs > 1:
         try:
             import numba
@@ -84,8 +87,10 @@ def run_local(
     jobs: int,
     on_done: Callable[[WorkItem, list[dict]], None],
     function: Callable[[WorkItem], list[dict]] = execute,
+    on_progress: Callable[[WorkItem, float], None] | None = None,
 ) -> None:
-    """Run items in `jobs` worker processes; `on_done(item, records)` as each one finishes.
+    """Run items in `jobs` worker processes; `on_done(item, records)` as each one finishes,
+    `on_progress(item, fraction)` as its simulation advances (per chunk of the integrator).
 
     A worker that dies takes the pool with it: the items in flight are then run again one at a
     time, each in a fresh process, and the one that dies again is reported as crashed.
@@ -94,12 +99,13 @@ def run_local(
     from concurrent.futures.process import BrokenProcessPool
 
     context = _context()
+    queue = context.Queue() if on_progress is not None else None
     pending = deque(items)
     suspects: deque[WorkItem] = deque()
     while pending or suspects:
         while suspects:
             item = suspects.popleft()
-            alone = _pool(1, context, 1)
+            alone = _pool(1, context, 1, queue)
             try:
                 records = alone.submit(function, item).result()
             except BrokenProcessPool:
@@ -114,14 +120,15 @@ def run_local(
             on_done(item, records)
         if not pending:
             break
-        pool = _pool(max(1, jobs), context, jobs)
+        pool = _pool(max(1, jobs), context, jobs, queue)
         running = {}
         try:
             while pending or running:
                 while pending and len(running) < max(1, jobs):
                     item = pending.popleft()
                     running[pool.submit(function, item)] = item
-                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                done, _ = wait(running, None if queue is None else 0.2, FIRST_COMPLETED)
+                _drain(queue, {item.id: item for item in running.values()}, on_progress)
                 broken = False
                 for future in done:
                     item = running.pop(future)
@@ -143,12 +150,26 @@ def run_local(
             pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _pool(workers: int, context, jobs: int):
+def _pool(workers: int, context, jobs: int, queue=None):
     from concurrent.futures import ProcessPoolExecutor
 
     return ProcessPoolExecutor(
-        workers, mp_context=context, initializer=_initialize_worker, initargs=(os.getpid(), jobs)
-    )
+        workers, mp_context=context, initializer=_initialize_worker,
+        initargs=(os.getpid(), jobs, queue),
+    )  # fmt: skip
+
+
+def _drain(queue, running: dict[str, WorkItem], on_progress) -> None:
+    """Pass the progress the workers reported for the items still running."""
+    import queue as queues
+
+    while queue is not None:
+        try:
+            item_id, fraction = queue.get_nowait()
+        except (queues.Empty, OSError, ValueError):
+            return
+        if item_id in running:
+            on_progress(running[item_id], fraction)
 
 
 def _stop(pool) -> None:
@@ -162,8 +183,10 @@ def run_items(
     jobs: int,
     on_done: Callable[[WorkItem, list[dict]], None],
     scheduler: str | None = None,
+    on_progress: Callable[[WorkItem, float], None] | None = None,
 ) -> None:
-    """Run items locally (process pool) or, with `scheduler`, on a Dask cluster."""
+    """Run items locally (process pool, with the progress of each item's simulation) or,
+    with `scheduler`, on a Dask cluster (progress per item)."""
     if scheduler:
         from .distributed import run_dask
 
@@ -176,11 +199,12 @@ def run_items(
     for item in items:
         if not item.threads:
             item.threads = threads
-    run_local(items, jobs, on_done)
+    run_local(items, jobs, on_done, on_progress=on_progress)
 
 
 class BatchProgress:
-    """One progress line for a batch on stderr (a terminal only): runs done, failures."""
+    """One progress line for a batch on stderr (a terminal only): runs done (with the share
+    of the runs in progress, an ensemble's members counted as its runs), failures."""
 
     def __init__(self, total: int, enabled: bool = True):
         import sys
@@ -188,23 +212,36 @@ class BatchProgress:
         self.stream = sys.stderr
         self.enabled = enabled and self.stream.isatty()
         self.total, self.done, self.bad = total, 0, 0
+        self.running: dict[str, float] = {}  # item id -> runs' worth done so far
         self.started = time.perf_counter()
 
-    def update(self, records: list[dict]) -> None:
+    def update(self, records: list[dict], item: WorkItem | None = None) -> None:
+        """Runs finished (those of `item`, whose partial progress they replace)."""
         self.done += len(records)
         self.bad += sum(r["status"] != "passed" for r in records)
+        if item is not None:
+            self.running.pop(item.id, None)
+        self._show()
+
+    def partial(self, item: WorkItem, fraction: float) -> None:
+        """The simulation of `item` is `fraction` done."""
+        self.running[item.id] = min(max(fraction, 0.0), 1.0) * max(1, len(item.runs or []))
+        self._show()
+
+    def _show(self) -> None:
         if not self.enabled:
             return
         width = 30
-        filled = round(width * self.done / max(self.total, 1))
+        done = min(self.total, int(self.done + sum(self.running.values())))
+        filled = round(width * done / max(self.total, 1))
         elapsed = time.perf_counter() - self.started
         self.stream.write(
-            f"\r[{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} runs, "
+            f"\r[{'#' * filled}{'-' * (width - filled)}] {done}/{self.total} runs, "
             f"{self.bad} not passed, {elapsed:.1f} s"
         )
         self.stream.flush()
 
     def close(self) -> None:
-        if self.enabled and self.done:
+        if self.enabled and (self.done or self.running):
             self.stream.write("\n")
             self.stream.flush()

@@ -14,6 +14,7 @@ parameters, seed, resumed.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -117,6 +118,25 @@ def unfinished_records(items: Iterable[WorkItem], finished: set[str]) -> list[di
     return records
 
 
+#: where a worker sends the progress of its runs: a queue of (item id, fraction done), set by
+#: the pool's initializer (runner.py) when the parent shows progress
+PROGRESS: dict = {"queue": None}
+
+
+def _progress_of(item: WorkItem):
+    """The integrator's progress callback of an item (per chunk), or None."""
+    queue = PROGRESS["queue"]
+    if queue is None:
+        return None
+
+    def report(fraction: float) -> None:
+        # (a full or closed queue: progress is never worth a failed run)
+        with contextlib.suppress(Exception):
+            queue.put_nowait((item.id, float(fraction)))
+
+    return report
+
+
 def execute(item: WorkItem) -> list[dict]:
     """Run one work item (in a worker); always returns its records, never raises."""
     started = time.perf_counter()
@@ -164,6 +184,7 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
         results = simulate(
             loaded.scenario, loaded.resources, scenario_text=loaded.text,
             scenario_file=str(loaded.path), allow_large=item.allow_large,
+            progress=_progress_of(item),
         )  # fmt: skip
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)

@@ -203,11 +203,13 @@ def batch(paths, jobs, outdir, junit, summary_file, overrides, scheduler, quiet,
 
     def done(item, item_records):
         records.extend(item_records)
-        progress.update(item_records)
+        progress.update(item_records, item)
 
     interrupted = None
     try:
-        run_items(items, _jobs(jobs), done, scheduler)
+        run_items(
+            items, _jobs(jobs), done, scheduler, progress.partial if progress.enabled else None
+        )
     except KeyboardInterrupt as exc:  # Ctrl-C or SIGTERM: report the runs that finished
         interrupted = exc
         records.extend(unfinished_records(items, {r["id"] for r in records}))

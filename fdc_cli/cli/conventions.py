@@ -46,14 +46,14 @@ EXAMPLES: dict[str, list[tuple[str, str]]] = {
                 ("fdc results oloop1.h5 --export csv -o oloop1.csv", "a CSV time history")],
     "plot": [("fdc plot oloop1.h5 -o oloop1.png", "FDC's standard figures"),
              ("fdc plot oloop1.h5 theta q --time 0:30 -o pitch.png", "chosen signals")],
-    "batch": [("fdc batch scenarios/ci -o ci-results --junit ci.xml", "a folder of scenarios"),
-              ("fdc batch scenarios/ci/trim-hold.yaml --json -q", "the summary as JSON")],
+    "batch": [("fdc batch scenarios/ci -o ci-results --junit ci.xml",
+               "a folder of scenarios (--json: the summary as JSON)")],
     "campaign run": [("fdc campaign run scenarios/campaigns/oloop2-monte-carlo.yaml --dry-run",
-                      "the plan, nothing run"),
-                     ("fdc campaign run scenarios/campaigns/oloop2-monte-carlo.yaml -q",
-                      "200 turbulence seeds into oloop2-monte-carlo-results/")],
-    "campaign plot": [("fdc campaign plot oloop2-monte-carlo-results/summary.h5 V_min",
-                       "a histogram of a metric")],
+                      "the plan of 200 turbulence seeds, nothing run"),
+                     ("fdc campaign run scenarios/campaigns/oloop1-speed-grid.yaml",
+                      "OLOOP1 at three speeds into oloop1-speed-grid-results/")],
+    "campaign plot": [("fdc campaign plot oloop1-speed-grid-results/summary.h5 q_max_abs_deg_s"
+                       " --against param.initial.trim.speed", "a metric against a parameter")],
 }  # fmt: skip
 
 

@@ -99,7 +99,7 @@ def test_batch_skips_campaign_and_controller_files_with_a_note(fdc, tmp_path):
     result = fdc("batch", folder, "-o", tmp_path / "out")
     assert result.code == 2
     notes = [line for line in result.err.splitlines() if line.startswith("fdc: note:")]
-    assert len(notes) == 2 + 3
+    assert len(notes) == len(list(CAMPAIGNS.glob("*.yaml"))) + 3
     campaign = folder / "campaigns" / "oloop2-monte-carlo.yaml"
     assert (f"fdc: note: skipping {campaign}: a campaign file, not a scenario; run it with "
             f"`fdc campaign run {campaign}`") in notes  # fmt: skip

@@ -62,6 +62,15 @@ def test_every_example_runs(fdc, tmp_path, monkeypatch):
             assert result.code == 0, f"{line}\n{result.out}\n{result.err}"
             ran += 1
     assert ran >= len(paths)
+    # what the bundled speed-grid campaign says it shows: the same elevator block pitches
+    # faster and excites a larger phugoid at higher speed (elevator moment ~ dynamic pressure)
+    import h5py
+
+    with h5py.File(tmp_path / "oloop1-speed-grid-results" / "summary.h5") as f:
+        speed = f["runs/param.initial.trim.speed"][()]
+        q_peak, v_range = f["runs/q_max_abs_deg_s"][()], f["runs/V_range"][()]
+    assert list(speed) == [40, 45, 50]
+    assert q_peak[0] < q_peak[1] < q_peak[2] and v_range[0] < v_range[1] < v_range[2]
 
 
 @pytest.mark.parametrize("path", ["trim", "campaign run"])

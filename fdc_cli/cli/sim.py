@@ -79,7 +79,13 @@ class Progress:
     is_flag=True,
     help="run even when the run's estimated memory or length exceeds the limits",
 )
-def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
+@click.option(
+    "--json",
+    "as_json",
+    is_flag=True,
+    help="print the run's summary (or the --dry-run plan) as JSON",
+)
+def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, as_json):
     """Simulate a scenario file (YAML or TOML) and write one HDF5 results file.
 
     A run estimated to need more than half the machine's memory (or more than 1e10
@@ -97,11 +103,16 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
     loaded = read_scenario(scenario_file, overrides)
     size = check_size(loaded.scenario, allow_large, str(loaded.path))
     if dry_run:
-        click.echo(plan(loaded, size))
+        if as_json:
+            from .conventions import echo_json
+
+            echo_json({"ok": True, "exit_status": 0, "file": str(loaded.path), **vars(size)})
+        else:
+            click.echo(plan(loaded, size))
         return
     out = Path(output) if output else Path.cwd() / (Path(scenario_file).stem + ".h5")
     check_outputs({"-o": out}, run_inputs(loaded))
-    progress = Progress(not quiet, loaded.scenario.time.duration)
+    progress = Progress(not (quiet or as_json), loaded.scenario.time.duration)
     try:
         results = simulate(
             loaded.scenario,
@@ -123,22 +134,33 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large):
         results.metadata["checks"] = outcomes_json(outcomes)
         results.metadata["checks_passed"] = all(o.passed for o in outcomes)
     write_complete(results, out)
-    if not quiet:
+    failed = [o for o in outcomes if not o.passed]
+    failure = _failure(results, out, outcomes)
+    if as_json:
+        summary_json(results, out, outcomes, failure)
+    elif not quiet:
         click.echo(summary(results, out))
     warn(results)
-    failed = [o for o in outcomes if not o.passed]
-    if outcomes and (failed or not quiet):
+    if outcomes and not as_json and (failed or not quiet):
         click.echo(format_outcomes(outcomes))
+    if failure is not None:
+        raise failure
+
+
+def _failure(results, out: Path, outcomes) -> FdcError | None:
+    """The error a finished run ends with: stopped by a guard (4), a check failed (5)."""
     if not results.metadata["complete"]:
-        raise SimulationStopped(
+        return SimulationStopped(
             f"simulation stopped: {results.metadata['stop_reason']}; partial results written "
             f"to {out} (marked incomplete)"
         )
+    failed = [o for o in outcomes if not o.passed]
     if failed:
-        raise ChecksFailed(
+        return ChecksFailed(
             f"{len(failed)} of {len(outcomes)} checks failed: "
             + "; ".join(f"{o.name}: {o.message}" for o in failed)
         )
+    return None
 
 
 def run_inputs(loaded) -> list[Path]:
@@ -219,6 +241,26 @@ def summary(results, path: Path) -> str:
     import textwrap
 
     return "\n".join(textwrap.wrap(text, 100))
+
+
+def summary_json(results, path: Path, outcomes, failure: FdcError | None) -> None:
+    """What `fdc sim --json` prints after a run: the outcome (ok, the exit status a guard stop
+    or a failed check gives, their messages), the results file, the run's figures, checks and
+    warnings."""
+    from .conventions import echo_json
+
+    m = results.metadata
+    keys = ("complete", "stop_reason", "simulated_time", "steps", "step", "output_interval",
+            "integrator", "model", "wall_time", "integration_time", "member_steps")  # fmt: skip
+    echo_json({
+        "ok": failure is None,
+        "exit_status": 0 if failure is None else int(failure.exit_status),
+        "errors": [] if failure is None else failure.messages(),
+        "results": str(path), "members": results.members or 1, "samples": len(results.time),
+        **{k: m[k] for k in keys if k in m},
+        "checks": [o.model_dump() for o in outcomes],
+        "warnings": json.loads(m.get("warnings", "[]")),
+    })  # fmt: skip
 
 
 def warn(results) -> None:

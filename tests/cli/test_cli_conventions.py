@@ -228,3 +228,21 @@ def test_schemas_of_every_input_file(fdc, tmp_path, kind, example):
     assert set(data) <= set(schema["properties"]) and set(schema.get("required", [])) <= set(data)
     assert schema.get("additionalProperties") is False
     assert json.loads(fdc("schema").out)["$id"] == "urn:fdc:schema:scenario:1"
+
+
+def test_sim_json_plan_and_summary_one_object_also_when_a_check_fails(fdc, tmp_path):
+    scenario = ROOT / "scenarios" / "ci" / "trim-hold.yaml"
+    plan = json.loads(fdc("sim", scenario, "--dry-run", "--json").out)
+    assert plan["ok"] is True and plan["members"] == 1
+    assert plan["steps"] == 6000 and plan["samples"] == 601  # 60 s at 0.01 s, every 0.1 s
+    out = tmp_path / "r.h5"
+    result = fdc("sim", scenario, "--set", "time.duration=2", "--set", "checks[0].max=44.99",
+                 "-o", out, "--json")  # fmt: skip
+    assert result.code == 5
+    data = json.loads(result.out)  # the whole of stdout
+    assert data["ok"] is False and data["exit_status"] == 5
+    assert data["errors"] == ["1 of 5 checks failed: airspeed holds: V = 45 m/s at t = 0 s is "
+                              "outside [44.95, 44.99] m/s"]  # fmt: skip
+    assert data["results"] == str(out) and data["complete"] is True
+    assert data["simulated_time"] == 2.0 and data["samples"] == 21
+    assert [c["passed"] for c in data["checks"]] == [False, True, True, True, True]

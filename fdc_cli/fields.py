@@ -44,11 +44,12 @@ class Strict(BaseModel):
 STRICT_MODELS: dict[str, list[type[Strict]]] = {}
 
 
-def field_names_at(title: str, location: tuple) -> list[str]:
+def field_names_at(title: str, location: tuple, models: tuple = ()) -> list[str]:
     """The field names allowed at `location` (a pydantic error location without its last
-    part) of the Strict model named `title`, from its JSON Schema; [] when unknown."""
+    part) of the Strict model named `title` (or of `models`), from its JSON Schema; [] when
+    unknown."""
     nodes = []
-    for model in STRICT_MODELS.get(title, []):
+    for model in models or STRICT_MODELS.get(title, []):
         try:
             schema = model.model_json_schema()
         except Exception:  # (a schema pydantic cannot write: no suggestion, no harm)
@@ -56,7 +57,8 @@ def field_names_at(title: str, location: tuple) -> list[str]:
         found = [schema]
         for part in location:
             defs = schema.get("$defs", {})
-            found = _children(found, part, defs) or _tagged(found, part, defs) or found
+            tag = part[1:-1] if isinstance(part, str) and part.startswith("[") else part
+            found = _children(found, part, defs) or _tagged(found, tag, defs) or found
         nodes += found
     return sorted({name for node in nodes for name in node.get("properties", {})})
 

@@ -52,14 +52,17 @@ def _inline_aid(kind, position, runway_heading, course, glide_path):
 
 def _problems(source: str, exc) -> list[Problem]:
     """Problems of an aid given on the command line (field paths as for --set)."""
-    from ..formats.documents import format_location
+    from ..formats.documents import format_location, unknown_field
+    from ..navigation.navaids import NavaidsSection
 
     problems = []
     for item in exc.errors(include_url=False):
         loc = [p for p in item["loc"][1:] if not (isinstance(p, str) and "[" in p)]
         message = item["msg"].removeprefix("Value error, ")
         if item["type"] == "extra_forbidden":
-            message = "unknown field (see docs/navigation.md)"
+            message = unknown_field(exc.title, item["loc"], (NavaidsSection,))
+            if "did you mean" not in message:
+                message = "unknown field (see docs/navigation.md)"
         problems.append(Problem(source, format_location(tuple(loc)), message))
     return problems
 

@@ -281,14 +281,15 @@ def problems_from_pydantic(
     return problems
 
 
-def unknown_field(title: str, loc: tuple) -> str:
-    """The message of an unknown field: the fields meant, when a name is close to it."""
+def unknown_field(title: str, loc: tuple, models: tuple = ()) -> str:
+    """The message of an unknown field: the fields meant, when a name is close to it (the
+    fields of the Strict model named `title`, or of `models`)."""
     import difflib
 
     from ..fields import field_names_at
 
     name = str(loc[-1]) if loc else ""
-    meant = difflib.get_close_matches(name, field_names_at(title, tuple(loc[:-1])), n=3)
+    meant = difflib.get_close_matches(name, field_names_at(title, tuple(loc[:-1]), models), n=3)
     if meant:
         return "unknown field; did you mean " + " or ".join(repr(m) for m in meant) + "?"
     return "unknown field (check the spelling; see the file format reference)"

@@ -156,6 +156,9 @@ def test_misspelt_fields_suggest_the_field_meant(fdc, tmp_path):
     )
     result = fdc("campaign", "run", campaign, "--dry-run")
     assert result.code == 2 and "sedes: unknown field; did you mean 'seeds'" in result.err
+    result = fdc("nav", "--ils", "0,0,0", "--runway-heading", "90", "--at", "0,-5000,262",
+                 "--set", "glidepath_deg=3")  # fmt: skip
+    assert "--ils: glidepath_deg: unknown field; did you mean 'glide_path_deg'?" in result.err
 
 
 def test_sweep_prints_its_warnings_like_a_single_trim(fdc):

@@ -66,7 +66,15 @@ class LazyGroup(click.Group):
             formatter.write_dl(rows)
 
 
-@click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
+EPILOG = """\b
+Examples:
+  fdc trim --speed 45 --altitude 609.6 -o trim.yaml    # steady flight, a trim file
+  fdc linearize trim.yaml                              # its linear model and modes
+  fdc sim scenarios/oloop1-elevator-block.yaml         # FDC's OLOOP1 -> oloop1-elevator-block.h5
+  fdc sim --help                                       # each command's options and examples"""
+
+
+@click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]}, epilog=EPILOG)
 @click.version_option(__version__, prog_name="fdc")
 def cli():
     """fdc: flight dynamics and control of the DHC-2 Beaver (and other aircraft).

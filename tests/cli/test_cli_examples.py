@@ -34,6 +34,7 @@ def command_paths() -> list[str]:
 def test_every_command_has_examples(fdc):
     from fdc_cli.cli.conventions import example_lines
 
+    assert len(example_lines(fdc("--help").out)) >= 3
     for path in command_paths():
         help_text = fdc(*path.split(), "--help").out
         lines = example_lines(help_text)
@@ -54,6 +55,9 @@ def test_every_example_runs(fdc, tmp_path, monkeypatch):
     paths = command_paths()
     ordered = [p for p in EXAMPLES if p in paths] + [p for p in paths if p not in EXAMPLES]
     ran = 0
+    for line in example_lines(fdc("--help").out):  # fdc's own: trim, linearize, sim
+        result = fdc(*shlex.split(line)[1:])
+        assert result.code == 0, f"{line}\n{result.out}\n{result.err}"
     for path in ordered:
         if len(path.split()) == 1 and any(p.startswith(path + " ") for p in paths):
             continue  # a group: its examples are those of its subcommands

@@ -203,8 +203,9 @@ def run_items(
 
 
 class BatchProgress:
-    """One progress line for a batch on stderr (a terminal only): runs done (with the share
-    of the runs in progress, an ensemble's members counted as its runs), failures."""
+    """One progress line for a batch on stderr (a terminal only): the runs finished, the
+    failures, and a bar and percentage that also count the share done of the runs in
+    progress (an ensemble's members as its runs), so that one long ensemble moves too."""
 
     def __init__(self, total: int, enabled: bool = True):
         import sys
@@ -232,12 +233,12 @@ class BatchProgress:
         if not self.enabled:
             return
         width = 30
-        done = min(self.total, int(self.done + sum(self.running.values())))
-        filled = round(width * done / max(self.total, 1))
+        share = min(1.0, (self.done + sum(self.running.values())) / max(self.total, 1))
+        filled = int(width * share)
         elapsed = time.perf_counter() - self.started
         self.stream.write(
-            f"\r[{'#' * filled}{'-' * (width - filled)}] {done}/{self.total} runs, "
-            f"{self.bad} not passed, {elapsed:.1f} s"
+            f"\r[{'#' * filled}{'-' * (width - filled)}] {self.done}/{self.total} runs "
+            f"({int(100 * share)} %), {self.bad} not passed, {elapsed:.1f} s"
         )
         self.stream.flush()
 

@@ -27,7 +27,10 @@ def test_campaign_single_ensemble_shows_progress_per_chunk(tmp_path):
     fdc = Fdc("campaign", "run", "grid.yaml", "-j", "1", cwd=tmp_path)
     fdc.wait_for("20/20 runs")
     assert fdc.process.wait(120) == 0
-    counts = [int(n) for n in re.findall(r"\] (\d+)/20 runs", fdc.err)]
+    lines = re.findall(r"\[([#-]+)\] (\d+)/20 runs \((\d+) %\)", fdc.err)
     assert "1 work items (1 ensembles)" in fdc.process.stdout.read().decode()
-    assert any(0 < n < 20 for n in counts), fdc.err  # before the ensemble finished
-    assert counts == sorted(counts)
+    # before the ensemble finished: no run done yet, the bar and the percentage moving
+    moving = [(bar, int(pct)) for bar, done, pct in lines if done == "0"]
+    assert any(0 < pct < 100 and "#" in bar for bar, pct in moving), fdc.err
+    shares = [int(pct) for _, _, pct in lines]
+    assert shares == sorted(shares) and shares[-1] == 100

@@ -8,6 +8,7 @@ import math
 import click
 
 from ..errors import InputFileError, Problem, UsageError
+from .conventions import fixed
 
 AID_OPTIONS = ("ils", "vor", "dme", "vordme")
 _PREFIXES = ("threshold=", "station=", "position=", "at=")
@@ -51,14 +52,17 @@ def _inline_aid(kind, position, runway_heading, course, glide_path):
 
 def _problems(source: str, exc) -> list[Problem]:
     """Problems of an aid given on the command line (field paths as for --set)."""
-    from ..formats.documents import format_location
+    from ..formats.documents import format_location, unknown_field
+    from ..navigation.navaids import NavaidsSection
 
     problems = []
     for item in exc.errors(include_url=False):
         loc = [p for p in item["loc"][1:] if not (isinstance(p, str) and "[" in p)]
         message = item["msg"].removeprefix("Value error, ")
         if item["type"] == "extra_forbidden":
-            message = "unknown field (see docs/navigation.md)"
+            message = unknown_field(exc.title, item["loc"], (NavaidsSection,))
+            if "did you mean" not in message:
+                message = "unknown field (see docs/navigation.md)"
         problems.append(Problem(source, format_location(tuple(loc)), message))
     return problems
 
@@ -168,11 +172,7 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
 
     Give one aid on the command line (--ils X,Y[,H] with --runway-heading, --vor/--dme/--vordme
     X,Y[,H] with --course, more fields with --set) or a scenario file's `navaids:` section
-    (--scenario). Positions in Earth axes [m]: X north, Y east, H altitude up. Examples:
-
-      fdc nav --ils 0,0,0 --runway-heading 90 --at 0,-5000,262
-
-      fdc nav --vor 0,0 --course 45 --at 1000,1000,600 --json
+    (--scenario). Positions in Earth axes [m]: X north, Y east, H altitude up.
     """
     _check_sources(ils, vor, dme, vordme, scenario, aid_names, assignments)
     position = parse_numbers("--at", at, 3, 3) if at is not None else None
@@ -328,7 +328,7 @@ def _report(result: dict, info) -> str:
             if sig.flag:
                 text, unit, extra = ("yes" if v else "no"), "", ""
             else:
-                text, unit = f"{v:14.6g}", sig.units
-                extra = f"  ({math.degrees(v):.4g} deg)" if sig.units == "rad" else ""
+                text, unit = fixed(v, "14.6g"), sig.units
+                extra = f"  ({fixed(math.degrees(v), '.4g')} deg)" if sig.units == "rad" else ""
             lines.append(f"  {sig.name:16s} {text:>14s}  {unit:5s}  {sig.description}{extra}")
     return "\n".join(lines)

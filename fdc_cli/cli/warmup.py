@@ -21,11 +21,6 @@ def warmup(jobs, scenarios):
     the bundled scenarios) so that no later run compiles. `make install` runs it; after
     `pip install`, run it once. Compiled kernels are cached per user (see docs/cli.md); a
     second warm-up only loads them.
-
-    \b
-    Examples:
-      fdc warmup
-      fdc warmup -j 1 scenarios/control
     """
     import os
 

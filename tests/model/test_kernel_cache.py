@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import time
 from pathlib import Path
 
@@ -105,6 +106,17 @@ def _in_package_imports(module: str, path: Path) -> set[str]:
     return found
 
 
+def _compiles(text: str) -> bool:
+    """The module compiles kernels: it imports one of _jit's decorators (not merely its
+    settings, as simulation/compilation.py and the warm-up do)."""
+    return bool(re.search(r"_jit import [^\n]*\b(inline_kernel|kernel|parallel_kernel)\b", text))
+
+
+def test_a_module_compiles_when_it_imports_a_decorator():
+    assert _compiles("from ..model._jit import inline_kernel, kernel\n")
+    assert not _compiles("from ..model._jit import JIT_ENABLED, cache_base\n")
+
+
 def test_the_cache_key_covers_everything_compiled_code_imports():
     """A kernel module importing a module outside kernel_sources() would let a stale cached
     kernel run after that module changed: every in-package import, transitively, of every
@@ -115,7 +127,7 @@ def test_the_cache_key_covers_everything_compiled_code_imports():
         parts = path.relative_to(package.parent).with_suffix("").parts
         name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
         modules[name] = path
-    kernels = [m for m, p in modules.items() if "_jit import" in p.read_text()]
+    kernels = [m for m, p in modules.items() if _compiles(p.read_text())]
     assert "fdc_cli.simulation.kernel" in kernels and "fdc_cli.control.kernels" in kernels
     seen, todo = set(), list(kernels)
     while todo:

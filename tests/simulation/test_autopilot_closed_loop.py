@@ -123,8 +123,10 @@ def test_events_are_logged_and_recorded(tmp_path):
     # the plots mark the mode changes
     from fdc_cli.postprocessing.plots import events_of
 
-    marked = {(round(e.time, 1), e.label.split()[0]) for e in events_of(r)}
-    assert {(2.0, "sym_mode"), (2.0, "asym_mode"), (4.0, "asym_mode")} <= marked
+    # the plots mark the modes engaged, named as the log names them (a mode switched off is
+    # the end of its band, not an event)
+    marked = {(round(e.time, 1), e.label.split()[0]) for e in events_of(r) if e.kind == "mode"}
+    assert marked == {(0.0, "PAH"), (2.0, "ALH"), (2.0, "HH")}
 
 
 def test_multistep_integrators_restart_after_a_mode_change():

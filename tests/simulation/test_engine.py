@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
 
 from fdc_cli import simulate
-from fdc_cli.errors import UsageError
 from fdc_cli.simulation.engine import SimulationInterrupted
 from fdc_cli.simulation.scenario import Scenario
 
@@ -249,6 +249,7 @@ def test_signals_have_units_and_descriptions():
     assert r.units_of("derivatives/qdot") == "rad/s^2"
 
 
-def test_vary_of_unknown_path_is_a_usage_error():
-    with pytest.raises(UsageError, match="ensemble"):
+def test_vary_of_unknown_path_is_a_validation_error():
+    with pytest.raises(ValidationError, match=r"ensemble.vary.0.path: inputs.deltae\[3\].start: "
+                       r"there is no item \[3\] here"):  # fmt: skip
         run(ensemble={"members": 2, "vary": [{"path": "inputs.deltae[3].start", "values": [1, 2]}]})

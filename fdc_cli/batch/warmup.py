@@ -11,6 +11,7 @@ side.
 
 from __future__ import annotations
 
+import hashlib
 import multiprocessing
 import time
 from collections.abc import Callable, Iterable
@@ -92,6 +93,12 @@ def warm_up(
     """Compile the kernels of every kind of run among `paths` in `jobs` processes; the wall
     time [s]. `report` is told each kind as it is done."""
     started = time.perf_counter()
+    paths = list(paths)
+    stamp = _stamp(paths)
+    if stamp is not None and stamp.exists():
+        if report:
+            report("already compiled for these scenarios and this version of the sources")
+        return time.perf_counter() - started
     found, skipped = kinds(paths)
     for line in skipped:
         if report:
@@ -105,7 +112,24 @@ def warm_up(
         context = multiprocessing.get_context("spawn")  # no inherited numba threads
         with context.Pool(min(jobs, len(work))) as pool:
             _report_all(pool.imap_unordered(_compile, work), names, report)
+    if stamp is not None:
+        stamp.touch()
     return time.perf_counter() - started
+
+
+def _stamp(paths: list[Path]) -> Path | None:
+    """The file that says these scenarios (as they are now) were warmed up for this version
+    of the sources: in its kernel cache directory (None without one)."""
+    from ..model import _jit
+
+    directory = getattr(_jit, "_cache", None)
+    if directory is None:
+        return None
+    try:
+        text = ";".join(f"{p.resolve()}:{p.stat().st_mtime_ns}" for p in paths)
+    except OSError:
+        return None
+    return Path(directory) / f"warmed-{hashlib.sha1(text.encode()).hexdigest()[:16]}"
 
 
 def _report_all(done, names: dict[str, str], report) -> None:

@@ -32,9 +32,14 @@ def test_the_bundled_scenarios_are_found_and_a_broken_one_is_skipped(tmp_path):
     assert len(found) == 1 and len(skipped) == 1 and skipped[0].startswith(f"{broken}: skipped")
 
 
-def test_fdc_warmup_of_a_scenario_reports_its_kind(fdc):
-    result = fdc("warmup", "-j", "1", PLAIN)
+def test_fdc_warmup_of_a_scenario_reports_its_kind_then_is_done(fdc, tmp_path):
+    scenario = tmp_path / "oloop1.yaml"  # a new file: not warmed up before
+    scenario.write_text(PLAIN.read_text())
+    result = fdc("warmup", "-j", "1", scenario)
     assert result.code == 0, result.err
     assert "compiling the kernels of 1 scenario (1 process)" in result.err
-    assert "plain: " in result.err and "(oloop1-elevator-block.yaml)" in result.err
+    assert "plain: " in result.err and "(oloop1.yaml)" in result.err
     assert "warm-up done in" in result.err
+    again = fdc("warmup", "-j", "1", scenario)
+    assert again.code == 0 and "already compiled for these scenarios" in again.err
+    assert "plain: " not in again.err

@@ -104,7 +104,7 @@ def warm_up(
         if report:
             report(line)
     names = {str(k.scenario): k.name for k in found}
-    work = [str(k.scenario) for k in found]
+    work = [str(k.scenario) for k in sorted(found, key=_expected_seconds, reverse=True)]
     if jobs <= 1 or len(work) <= 1:
         done = map(_compile, work)
         _report_all(done, names, report)
@@ -130,6 +130,16 @@ def _stamp(paths: list[Path]) -> Path | None:
     except OSError:
         return None
     return Path(directory) / f"warmed-{hashlib.sha1(text.encode()).hexdigest()[:16]}"
+
+
+def _expected_seconds(kind: Kind) -> float:
+    """How long the kind took to compile last time here, else a guess by what it holds
+    (control laws and the autopilot add the most code): the longest compile first, so that
+    the processes finish together."""
+    from ..simulation.compilation import compile_times
+
+    guess = 60.0 * (1 + 2 * ("control laws" in kind.name) + ("autopilot" in kind.name))
+    return compile_times().get(kind.name, guess)
 
 
 def _report_all(done, names: dict[str, str], report) -> None:

@@ -92,7 +92,7 @@ def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:
 def _announce(kind: str) -> None:
     if notify is None:
         return
-    estimate = _times().get(kind, FIRST_ESTIMATE)
+    estimate = compile_times().get(kind, FIRST_ESTIMATE)
     where = cache_base()
     cached = f"; cached in {where}" if where is not None else ""
     notify(
@@ -105,7 +105,8 @@ def _duration(seconds: float) -> str:
     return f"{seconds:.0f} s" if seconds < 90 else f"{seconds / 60:.0f} min"
 
 
-def _times() -> dict[str, float]:
+def compile_times() -> dict[str, float]:
+    """The last compile time [s] of each kind of run on this machine (compile-times.json)."""
     base = cache_base()
     try:
         data = json.loads((base / TIMES_FILE).read_text()) if base is not None else {}
@@ -118,7 +119,7 @@ def _remember(kind: str, seconds: float) -> None:
     base = cache_base()
     if base is None:
         return
-    times = _times()
+    times = compile_times()
     times[kind] = round(seconds, 1)
     try:
         base.mkdir(parents=True, exist_ok=True)

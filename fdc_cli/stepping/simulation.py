@@ -11,7 +11,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..model.signals import INPUT_NAMES
-from ..simulation import integrators, kernel, step_kernel
+from ..simulation import compilation, integrators, kernel, step_kernel
 from ..simulation.assembly import RunInfo, assemble_results
 from ..simulation.budget import check_size
 from ..simulation.layout import N_SIGNALS
@@ -36,8 +36,11 @@ def bound_step(run: PreparedRun, sig: np.ndarray) -> Callable[[int, int, int], N
     if hasattr(function, "overloads"):  # compiled (not FDC_DISABLE_JIT)
         import numba
 
+        from ..simulation.compilation import compile_calls, kind_of
+
+        # compiled (or loaded) as fdc sim's loop is: a long compile is announced
+        compile_calls([(function, (0, 0, *arrays, 0))], f"{kind_of(run)}, stepped")
         signature = tuple(numba.typeof(a) for a in (0, 0, *arrays, 0))
-        function.compile(signature)
         entry = function.overloads[signature].entry_point
 
     def step(k0: int, k1: int, flags: int) -> None:
@@ -65,6 +68,7 @@ class Simulation:
     def _start(self, scenario) -> None:
         started = wallclock.perf_counter()
         run = self._run = PreparedRun(scenario, self._loaded.resources)
+        compilation.prepare(run)  # fdc sim's kernels: a long compile is announced
         integrators.start(run)
         self._columns = signal_columns(run)
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))

@@ -43,3 +43,15 @@ def test_fdc_warmup_of_a_scenario_reports_its_kind_then_is_done(fdc, tmp_path):
     again = fdc("warmup", "-j", "1", scenario)
     assert again.code == 0 and "already compiled for these scenarios" in again.err
     assert "plain: " not in again.err
+
+
+def test_the_longest_compile_goes_first(monkeypatch):
+    from fdc_cli.batch import warmup
+    from fdc_cli.simulation import compilation
+
+    monkeypatch.setattr(compilation, "compile_times", lambda: {"plain": 70.0})
+    plain = warmup.Kind("plain", "", PLAIN)
+    control = warmup.Kind("control laws", "", PLAIN)
+    autopilot = warmup.Kind("autopilot", "", PLAIN)
+    order = sorted([plain, autopilot, control], key=warmup._expected_seconds, reverse=True)
+    assert [k.name for k in order] == ["control laws", "autopilot", "plain"]

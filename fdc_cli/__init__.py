@@ -115,4 +115,4 @@ def simulate(scenario, *, base_dir=".", aircraft=None, progress=None, allow_larg
     except UnknownSignals as exc:  # a check's signal: with its line, for a file
         if loaded.source is None:
             raise
-        raise loaded.source.problems(exc) from None
+        raise loaded.source.problems(exc.problems) from None

@@ -124,7 +124,7 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, as_json):
         )
     except UnknownSignals as exc:  # a check of a signal the run does not record
         progress.close()
-        raise loaded.problems(exc) from None
+        raise loaded.problems(exc.problems) from None
     except SimulationInterrupted as stop:
         progress.close()
         write_interrupted(stop.results, out)

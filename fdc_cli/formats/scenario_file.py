@@ -6,7 +6,6 @@ Reference: docs/scenario-file.md; the JSON Schema is `fdc schema`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from dataclasses import field as dataclass_field
 from pathlib import Path
 
 from pydantic import ValidationError
@@ -23,7 +22,6 @@ from .aircraft_file import BUNDLED_DIR, _is_bundled_name
 from .controller_file import WithController, include_controller
 from .documents import (
     Document,
-    format_location,
     parse_yaml_text,
     problems_from_pydantic,
     read_document,
@@ -39,20 +37,15 @@ class ScenarioFile:
     path: Path
     text: str  # the file's text, plus the --set overrides as comment lines
     resources: Resources  # the aircraft model, trim points and input tables
-    document: Document | None = dataclass_field(default=None, repr=False, compare=False)
+    document: Document  # for the lines of problems found later (problems)
 
     @property
     def base_dir(self) -> Path:
         return self.path.parent
 
-    def problems(self, error) -> InputFileError:
-        """An engine.UnknownSignals (or any [(location, message)]) as the problems of this
-        file, with their lines."""
-        located = error.problems if hasattr(error, "problems") else error
-        if self.document is None:
-            return InputFileError(
-                [Problem(str(self.path), format_location(at), why) for at, why in located]
-            )
+    def problems(self, located: list[tuple[tuple, str]]) -> InputFileError:
+        """Problems found after reading ([(location, message)], e.g. engine.UnknownSignals'
+        problems) as those of this file, with their lines."""
         return InputFileError([self.document.problem(at, why) for at, why in located])
 
 

@@ -19,6 +19,15 @@ class ExitStatus(IntEnum):
     TERMINATED = 143  # SIGTERM (CI runners, `timeout`, containers): as for Ctrl-C
 
 
+def format_location(location: tuple) -> str:
+    """Where a value is in a document, in the --set syntax: ('inputs', 'deltae', 0, 'start')
+    -> 'inputs.deltae[0].start', ('checks', 1, 'signal') -> 'checks[1].signal'."""
+    text = ""
+    for part in location:
+        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
+    return text
+
+
 class FdcError(Exception):
     """Base of the errors a user can cause; the CLI prints them without a traceback."""
 

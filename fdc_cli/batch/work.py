@@ -24,7 +24,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import ExitStatus
+from ..errors import ExitStatus, format_location
 
 #: status -> the exit status it stands for
 STATUS_CODES = {
@@ -190,7 +190,7 @@ def _execute(item: WorkItem, started: float) -> list[dict]:
     except UnknownSignals as exc:  # a check or metric of a signal the run does not record
         own = [(at, why) for at, why in exc.problems if at[0] == "checks"]
         lines = [str(p) for p in loaded.problems(own).problems]
-        lines += [f"{_where(at)}: {why}" for at, why in exc.problems if at[0] != "checks"]
+        lines += [f"{format_location(at)}: {why}" for at, why in exc.problems if at[0] != "checks"]
         return failure_records(item, "invalid", "\n".join(lines), time.perf_counter() - started)
     except SimulationInterrupted:
         return failure_records(item, "interrupted", "interrupted", time.perf_counter() - started)
@@ -228,15 +228,10 @@ def _extra_checks(item: WorkItem) -> list:
 def _named_signals(extra_checks: list, metrics: list) -> dict[tuple, str]:
     """Every signal the campaign's checks and metrics will look up, by where it was given
     (the scenario's own checks are the engine's)."""
-    named = {("campaign check", c.name, "signal"): c.signal
-             for c in extra_checks if getattr(c, "signal", None)}  # fmt: skip
-    named.update({("metric", m.name, "signal"): m.signal for m in metrics})
+    named = {("campaign", "checks", k, "signal"): c.signal
+             for k, c in enumerate(extra_checks) if getattr(c, "signal", None)}  # fmt: skip
+    named.update({("campaign", "metrics", k, "signal"): m.signal for k, m in enumerate(metrics)})
     return named
-
-
-def _where(location: tuple) -> str:
-    kind, name, field_name = location
-    return f"{kind} {name!r}: {field_name}"
 
 
 def _metrics(item: WorkItem) -> list:

@@ -7,7 +7,7 @@ import math
 
 import click
 
-from ..errors import InputFileError, Problem, UsageError
+from ..errors import InputFileError, Problem, UsageError, format_location
 from .conventions import fixed
 
 AID_OPTIONS = ("ils", "vor", "dme", "vordme")
@@ -52,7 +52,7 @@ def _inline_aid(kind, position, runway_heading, course, glide_path):
 
 def _problems(source: str, exc) -> list[Problem]:
     """Problems of an aid given on the command line (field paths as for --set)."""
-    from ..formats.documents import format_location, unknown_field
+    from ..formats.documents import unknown_field
     from ..navigation.navaids import NavaidsSection
 
     problems = []

@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from ..errors import InputFileError, Problem
+from ..errors import InputFileError, Problem, format_location
 from ..fields import FieldProblems
 
 if sys.version_info >= (3, 11):
@@ -46,14 +46,6 @@ class Document:
     def problem(self, location: Path_, message: str) -> Problem:
         field = format_location(location)
         return Problem(str(self.path), field, message, self.line_of(location))
-
-
-def format_location(location: Path_) -> str:
-    """('inputs', 'deltae', 0, 'start') -> 'inputs.deltae[0].start' (the --set syntax)."""
-    text = ""
-    for part in location:
-        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
-    return text
 
 
 #: input files larger than this are refused unread [bytes]

@@ -15,10 +15,9 @@ from pathlib import Path
 import numpy as np
 from pydantic import ValidationError
 
-from ..errors import InputFileError, Problem
+from ..errors import InputFileError, Problem, format_location
 from ..model.propulsion import BEAVER_ENGINE
 from .aircraft_file import AircraftFile, format_product, read_aircraft_file
-from .documents import format_location
 
 #: Columns of AM: FDC's aerodynamic regressor, as products of model variables.
 AM_REGRESSOR = (

@@ -14,7 +14,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from ..errors import ExitStatus, FdcError
+from ..errors import ExitStatus, FdcError, format_location
 from . import compilation, integrators
 from .assembly import RunInfo, assemble_results
 from .budget import check_size
@@ -32,13 +32,8 @@ class UnknownSignals(FdcError):
     exit_status = ExitStatus.USAGE
 
     def __init__(self, problems: list[tuple[tuple, str]]):
-        super().__init__("\n".join(f"{_where(at)}: {message}" for at, message in problems))
+        super().__init__("\n".join(f"{format_location(at)}: {message}" for at, message in problems))
         self.problems = problems
-
-
-def _where(location: tuple) -> str:
-    return "".join(f"[{p}]" if isinstance(p, int) else (f".{p}" if k else p)
-                   for k, p in enumerate(location))  # fmt: skip
 
 
 class SimulationInterrupted(FdcError):

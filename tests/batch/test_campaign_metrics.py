@@ -53,6 +53,6 @@ def test_a_metric_of_an_unknown_signal_is_refused_before_the_run_with_a_suggesti
     )
     records = run_campaign(plan_campaign(path, tmp_path / "out"), 1)
     assert [r["status"] for r in records] == ["invalid", "invalid"]
-    assert "metric 'speed': signal: no signal 'Vv'; did you mean" in records[0]["message"]
+    assert "campaign.metrics[1].signal: no signal 'Vv'; did you mean" in records[0]["message"]
     assert records[0]["exit_code"] == 2
     assert not (tmp_path / "out" / "runs").exists() or not any((tmp_path / "out").rglob("*.h5"))

@@ -1,8 +1,11 @@
-"""Event labels that never overlap: each label is measured with the Agg renderer and put on
-the first row (from the top of its axes down) where it collides with no label already there.
+"""Event labels that never overlap each other or the data: each label is measured with the
+Agg renderer and put on the first row (from the top down) where it collides with no label
+already there, in an event strip: an axes of their own above the data axes (`draw_strip`),
+sharing their time axis, with the events' lines and nothing else.
 
 Labels are queued while a figure is drawn (`queue_label`) and placed once the figure's layout
-is known (`finish_figure`), since their room depends on the final size of the axes.
+is known (`finish_figure`), since their room depends on the final size of the axes; the
+strip's height is estimated before (`strip_rows`, `strip_height_in`) with a margin.
 """
 
 from __future__ import annotations
@@ -15,6 +18,11 @@ from matplotlib.font_manager import FontProperties
 GAP_PT = 4.0  # horizontal room kept between labels of a row [pt]
 PAD_PT = 3.0  # between a label and its event line, and below the axes top [pt]
 ROW_GAP_PT = 1.5  # between rows [pt]
+FONT_SIZE = 7.0  # of event labels [pt]
+#: behind a label in the event strip: the other events' lines pass under it
+BACKGROUND = {"facecolor": "white", "edgecolor": "none", "pad": 0.1}
+MAX_STRIP_ROWS = 4  # labels beyond are listed in a note on the last row
+DECORATION_IN = 2.2  # a column's width that is not its axes': y label, ticks, legend [in]
 
 
 @dataclass(frozen=True)
@@ -24,7 +32,7 @@ class Label:
     x: float
     text: str
     color: str = "red"
-    fontsize: float = 7.0
+    fontsize: float = FONT_SIZE
 
 
 def text_size_pt(text: str, fontsize: float, dpi: float = 100.0) -> tuple[float, float]:
@@ -79,8 +87,48 @@ def queue_label(ax, label: Label) -> None:
     ax._fdc_labels.append(label)
 
 
-def _root(fig):
+def root_figure(fig):
+    """The Figure of a Figure or SubFigure."""
     return fig.figure if getattr(fig, "figure", None) is not None else fig
+
+
+_root = root_figure
+
+
+def _line_pt() -> float:
+    return text_size_pt("Ag", FONT_SIZE)[1] + ROW_GAP_PT
+
+
+def strip_rows(labels: list[Label], xlim: tuple[float, float], column_width_in: float) -> int:
+    """The rows the labels need in a strip over a column `column_width_in` wide whose x axis
+    spans `xlim` (the axes' width estimated on the narrow side), at most MAX_STRIP_ROWS."""
+    width_pt = max(0.5 * column_width_in, column_width_in - DECORATION_IN) * 72.0
+    x0, x1 = xlim
+    positions = [(lab.x - x0) / (x1 - x0) * width_pt for lab in labels]
+    widths = [text_size_pt(lab.text, lab.fontsize)[0] for lab in labels]
+    rows = assign_rows(positions, widths, width_pt, MAX_STRIP_ROWS)
+    return max(1, min(MAX_STRIP_ROWS, 1 + max(r for r, _ in rows)))
+
+
+def strip_height_in(rows: int) -> float:
+    """The height of an event strip of `rows` rows [in] (with half a row to spare)."""
+    return ((rows + 0.5) * _line_pt() + 2 * PAD_PT) / 72.0
+
+
+def draw_strip(ax, labels: list[Label]) -> None:
+    """Make `ax` the event strip of its figure: the events' lines, no value axis, and the
+    labels queued for placement once the layout is known."""
+    for x in sorted({(lab.x, lab.color) for lab in labels}):
+        ax.axvline(x[0], color=x[1], linestyle="--", linewidth=1.0, alpha=0.8)
+    ax.set_ylim(0.0, 1.0)
+    ax.set_yticks([])
+    ax.xaxis.set_tick_params(labelbottom=False, length=0)
+    for side in ("top", "left", "right"):
+        ax.spines[side].set_visible(False)
+    ax.set_ylabel("events", fontsize=7, rotation=0, ha="right", va="center")
+    ax._fdc_strip = True
+    for lab in labels:
+        queue_label(ax, lab)
 
 
 def finish_figure(fig) -> list:
@@ -108,8 +156,9 @@ def _all_axes(fig) -> list:
 
 
 def place_labels(ax, labels: list[Label]) -> list:
-    """Place labels in rows under the top of `ax` (its current size); labels with no room are
-    collected into one note at the bottom of the axes. Returns the Text artists."""
+    """Place labels in rows under the top of `ax` (its current size; an event strip's whole
+    height, else the top 60 %); labels with no room are collected into one note (at the
+    bottom of the axes, or on the strip's last row). Returns the Text artists."""
     root = _root(ax.figure)
     dpi = root.dpi
     box = ax.get_window_extent()
@@ -120,9 +169,13 @@ def place_labels(ax, labels: list[Label]) -> list:
         return []
     sizes = [text_size_pt(lab.text, lab.fontsize, dpi) for lab in inside]
     line = max(h for _, h in sizes) + ROW_GAP_PT
-    max_rows = max(1, int(0.6 * height_pt // line))
+    strip = getattr(ax, "_fdc_strip", False)
+    max_rows = max(1, int((height_pt - PAD_PT if strip else 0.6 * height_pt) // line))
     positions = [(lab.x - x0) / (x1 - x0) * width_pt for lab in inside]
     rows = assign_rows(positions, [w for w, _ in sizes], width_pt, max_rows)
+    if strip and max_rows > 1 and any(r < 0 for r, _ in rows):  # the last row for the note
+        max_rows -= 1
+        rows = assign_rows(positions, [w for w, _ in sizes], width_pt, max_rows)
     texts, left_over = [], []
     for lab, (row, align) in zip(inside, rows):
         if row < 0:
@@ -133,14 +186,17 @@ def place_labels(ax, labels: list[Label]) -> list:
             lab.text, (lab.x, 1.0), xycoords=("data", "axes fraction"),
             xytext=(dx, -PAD_PT - row * line), textcoords="offset points",
             ha=align, va="top", fontsize=lab.fontsize, color=lab.color,
+            bbox=BACKGROUND if strip else None,
         )  # fmt: skip
         text.set_in_layout(False)
         texts.append(text)
     if left_over:
         note = "; ".join(f"{lab.text} at {lab.x:.4g} s" for lab in left_over)
+        at = (PAD_PT, -PAD_PT - max_rows * line) if strip else (PAD_PT, PAD_PT)
         text = ax.annotate(
-            note, (0.0, 0.0), xycoords="axes fraction", xytext=(PAD_PT, PAD_PT),
-            textcoords="offset points", ha="left", va="bottom", fontsize=6, color="0.3",
+            note, (0.0, 1.0 if strip else 0.0), xycoords="axes fraction", xytext=at,
+            textcoords="offset points", ha="left", va="top" if strip else "bottom", fontsize=6,
+            color="0.3", clip_on=strip,
         )  # fmt: skip
         text.set_in_layout(False)
         texts.append(text)

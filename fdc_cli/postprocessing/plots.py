@@ -11,11 +11,13 @@ No function here touches pyplot's global state: figures are `matplotlib.figure.F
 objects (pass `fig=` to draw into one you made, e.g. with `plt.figure()` to show it).
 Axis labels carry the units of the HDF5 attributes; with `deg=True` signals in rad, rad/s
 and rad/s^2 are converted to degrees. Stop events of a run (and of ensemble members) and
-recorded events or mode changes are marked.
+recorded events or mode changes are marked: a line through every axes, the names in an
+event strip above them (labels.py), where no data line runs.
 
 This module draws; what it draws comes from its neighbours, whose public names it re-exports:
-`runs` (results and their labels), `selection` (signals, units, time windows), `presets` (the
-figures of each preset), `events` (stops and mode changes), `figure_files` (saving).
+`runs` (results and their labels), `selection` (signals, units, time windows), `panels`
+(which signals share an axes), `presets` (the figures of each preset), `events` (stops and
+mode changes), `figure_files` (saving).
 """
 
 from __future__ import annotations
@@ -29,11 +31,19 @@ from matplotlib.figure import Figure, SubFigure
 
 from .events import Event, events_of
 from .figure_files import FORMATS, save_figures
-from .labels import Label, finish_figure, queue_label
-from .mode_bands import draw_timeline, is_timeline_signal, timeline_rows
+from .labels import (
+    Label,
+    draw_strip,
+    finish_figure,
+    root_figure,
+    strip_height_in,
+    strip_rows,
+)
+from .mode_bands import draw_timeline, timeline_rows
+from .panels import TIMELINE, Panel, axes_plan
 from .presets import FDC_FIGURES, PRESETS, FigureSpec, available_specs
 from .runs import Run, RunsLike, as_runs, describe
-from .selection import SYMBOLS, axis_label, display_units, select_signals, time_mask
+from .selection import axis_label, display_units, select_signals, time_mask
 from .ticks import format_value_axis
 
 MEMBER_MODES = ("band", "percentile", "all")
@@ -47,10 +57,11 @@ def _quiet(function, *args, **kwargs):
         return function(*args, **kwargs)
 
 
-def _draw_signal(ax, t, values, *, color, label, members, percentiles):
+def _draw_signal(ax, t, values, *, color, label, members, percentiles, style="-"):
     """One signal of one run on ax; returns the number of lines drawn."""
     if values.ndim == 1:
-        ax.plot(t, values, color=color, label=label, linewidth=1.4)
+        ax.plot(t, values, color=color, label=label, linewidth=1.4, linestyle=style,
+                zorder=ZORDER.get(style, 2.0))  # fmt: skip
         return 1
     if members == "all":
         for k, row in enumerate(values):
@@ -77,17 +88,15 @@ def _draw_signal(ax, t, values, *, color, label, members, percentiles):
     return 1
 
 
-def _mark_events(ax, run_events, color, labelled_axes: bool, skip_modes: bool) -> None:
-    """Event lines (and their labels on the labelled axes; see labels.py); crosses where
-    ensemble members stopped."""
+def _mark_events(ax, run_events, color, skip_modes: bool) -> None:
+    """Event lines (their labels are in the event strip above the axes, see labels.py);
+    crosses where ensemble members stopped."""
     labelled = False
     for event, value in run_events:
         if event.member is None:
             if skip_modes and event.kind == "mode":
                 continue
             ax.axvline(event.time, color=color, linestyle="--", linewidth=1.0, alpha=0.8)
-            if labelled_axes:
-                queue_label(ax, Label(event.time, event.label, color))
         elif value is not None and np.isfinite(value):
             ax.plot([event.time], [value], marker="x", color="red", markersize=6, linestyle="",
                     label=None if labelled else "member stopped")  # fmt: skip
@@ -101,43 +110,6 @@ def _member_value(values, member, t, time):
     return float(row[ok[-1]]) if len(ok) else None
 
 
-CONTROLLER_GROUPS = ("autopilot", "control")
-
-
-def reference_target(name: str, names: Sequence[str]) -> str | None:
-    """The response a reference is drawn over: 'autopilot/theta_ref' -> 'states/theta' (and
-    'control/H_ref' -> 'states/H') when that response is among `names`, else None."""
-    group, _, bare = name.rpartition("/")
-    if group.split("/")[0] not in CONTROLLER_GROUPS or not bare.endswith("_ref"):
-        return None
-    for other in names:
-        other_group, _, other_bare = other.rpartition("/")
-        if other_bare == bare[:-4] and other_group.split("/")[0] not in CONTROLLER_GROUPS:
-            return other
-    return None
-
-
-TIMELINE = "#modes"  # the slot of the mode bands among the axes of a figure
-
-
-def axes_plan(names: Sequence[str]) -> tuple[list[str], dict[str, list[str]]]:
-    """(what each axes shows: TIMELINE or a signal, {response: references drawn over it}).
-
-    The autopilot's mode, phase and capture signals become one band axes (first); a
-    reference shares the axes of its response."""
-    rest = [n for n in names if not is_timeline_signal(n)]
-    overlays: dict[str, list[str]] = {}
-    for name in rest:
-        target = reference_target(name, rest)
-        if target is not None:
-            overlays.setdefault(target, []).append(name)
-    paired = {r for refs in overlays.values() for r in refs}
-    slots = [n for n in rest if n not in paired]
-    if len(rest) < len(names):
-        slots.insert(0, TIMELINE)
-    return slots, overlays
-
-
 def _draw_timeline(ax, runs, names, time_window) -> None:
     rows = []
     for run in runs:
@@ -149,60 +121,124 @@ def _draw_timeline(ax, runs, names, time_window) -> None:
     draw_timeline(ax, rows or [("modes", [])], note)
 
 
-def _signal_axes(ax, runs, name, references, options, labelled: bool, skip_modes: bool):
-    """Draw one signal (and the references over it) of every run on ax."""
-    deg, time_window = options["deg"], options["time_window"]
-    colors = [f"C{k % 10}" for k in range(len(runs))]
+ZORDER = {"-": 2.0, ":": 2.1, "--": 2.2}  # commands over the deflections they ask for
+
+
+def _trace_label(run, panel: Panel, trace, compare: bool) -> str:
+    label = trace.label or axis_label(trace.name, "")
+    if not compare:
+        return label
+    return run.label if trace is panel.traces[0] else f"{run.label}: {label}"
+
+
+def _panel_axes(ax, runs, panel: Panel, options, skip_modes: bool) -> None:
+    """Draw the lines of a panel (a signal and the references over it, or deflections with
+    their commands) of every run on ax."""
     compare = len(runs) > 1
     units_shown, low, high = None, np.inf, -np.inf
-    for run, color in zip(runs, colors):
-        res = run.results
-        if name not in res:
-            continue
-        mask = time_mask(res.time, time_window)
-        t = res.time[mask]
-        units, factor = display_units(res.units_of(name), deg)
-        units_shown = units if units_shown is None else units_shown
-        values = np.asarray(res[name], dtype=float)[..., mask] * factor
-        label = run.label if compare or res.members is not None or not references else None
-        _draw_signal(ax, t, values, color=color, label=label or axis_label(name, ""),
-                     members=options["members"], percentiles=options["percentiles"])  # fmt: skip
-        drawn = [values]
-        for ref in references:
-            if ref in res:
-                ref_values = np.asarray(res[ref], dtype=float)[..., mask] * factor
-                ref_values = ref_values[0] if ref_values.ndim == 2 else ref_values
-                ax.plot(
-                    t,
-                    ref_values,
-                    color="k" if not compare else color,
-                    linestyle="--",
-                    linewidth=1.1,
-                    label=_reference_label(ref, run.label if compare else ""),
-                )
-                drawn.append(ref_values)
-        finite = np.concatenate([np.ravel(v)[np.isfinite(np.ravel(v))] for v in drawn])
-        if finite.size:
-            low, high = min(low, finite.min()), max(high, finite.max())
-        marks = []
-        for event in events_of(res):
-            if mask.any() and t[0] - 1e-9 <= event.time <= t[-1] + 1e-9:
-                value = None
-                if event.member is not None:
-                    value = _member_value(values, event.member, t, event.time)
-                marks.append((event, value))
-        _mark_events(ax, marks, "red" if not compare else color, labelled, skip_modes)
-    ax.set_ylabel(axis_label(name, units_shown or ""))
+    legend = len(panel.traces) > 1 or compare
+    for k, run in enumerate(runs):
+        res, run_color = run.results, f"C{k % 10}"
+        mask = time_mask(res.time, options["time_window"])
+        t, first = res.time[mask], None
+        for trace in panel.traces:
+            if trace.name not in res:
+                continue
+            units, factor = display_units(res.units_of(trace.name), options["deg"])
+            units_shown = units if units_shown is None else units_shown
+            values = np.asarray(res[trace.name], dtype=float)[..., mask] * factor
+            color = run_color if compare or trace.color is None else trace.color
+            label = _trace_label(run, panel, trace, compare)
+            if trace is panel.traces[0] or trace.style == "-":
+                legend = legend or values.ndim == 2
+                _draw_signal(ax, t, values, color=color, label=label, members=options["members"],
+                             percentiles=options["percentiles"], style=trace.style)  # fmt: skip
+            else:  # a reference or command: the first member of an ensemble
+                values = values[0] if values.ndim == 2 else values
+                ax.plot(t, values, color=color, linestyle=trace.style, linewidth=1.1,
+                        label=label, zorder=ZORDER.get(trace.style, 2.2))  # fmt: skip
+            first = values if first is None else first
+            finite = np.ravel(values)[np.isfinite(np.ravel(values))]
+            if finite.size:
+                low, high = min(low, finite.min()), max(high, finite.max())
+        if first is not None:
+            _mark_events(ax, _marks(res, first, t, mask), "red" if not compare else run_color,
+                         skip_modes)  # fmt: skip
+    ax.set_ylabel(axis_label(panel.title or panel.name, units_shown or ""))
     ax.grid(True, alpha=0.4)
     format_value_axis(ax, units_shown or "", (low, high) if low <= high else None)
-    if compare or runs[0].results.members is not None or references:
-        ax.legend(fontsize=7, loc="best")
+    if legend:  # beside the axes: a legend never hides data
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.005, 1.0), borderaxespad=0.0,
+                  frameon=False)  # fmt: skip
 
 
-def _reference_label(name: str, run_label: str) -> str:
-    bare = name.rpartition("/")[2][:-4]
-    text = f"{SYMBOLS.get(bare, bare)} reference"
-    return f"{run_label}: {text}" if run_label else text
+def _marks(res, values, t, mask) -> list:
+    """(event, value of its ensemble member or None) of the events within the samples."""
+    marks = []
+    for event in events_of(res):
+        if mask.any() and t[0] - 1e-9 <= event.time <= t[-1] + 1e-9:
+            value = None
+            if event.member is not None and values.ndim == 2:
+                value = _member_value(values, event.member, t, event.time)
+            marks.append((event, value))
+    return marks
+
+
+def event_labels(runs: list[Run], time_window, skip_modes: bool) -> list[Label]:
+    """The labels of the runs' events in the time window (stops, recorded events, and mode
+    changes unless the mode bands show them), in the colour of their lines."""
+    found = []
+    compare = len(runs) > 1
+    for k, run in enumerate(runs):
+        t = run.results.time[time_mask(run.results.time, time_window)]
+        color = f"C{k % 10}" if compare else "red"
+        for event in events_of(run.results):
+            shown = event.member is None and not (skip_modes and event.kind == "mode")
+            if shown and len(t) and t[0] - 1e-9 <= event.time <= t[-1] + 1e-9:
+                found.append(Label(event.time, event.label, color))
+    return found
+
+
+def _plan(runs: list[Run], signals, strict: bool, time_window=None):
+    """(the signals selected, what each axes shows, the event labels)."""
+    names = select_signals(runs[0].results, signals, strict=strict)
+    for run in runs[1:]:
+        names += [n for n in select_signals(run.results, signals, strict=False) if n not in names]
+    if not names:
+        raise KeyError(f"none of the signals {', '.join(signals)} is in the results")
+    slots = axes_plan(names, runs[0].results.units_of, compare=len(runs) > 1)
+    return names, slots, event_labels(runs, time_window, skip_modes=TIMELINE in slots)
+
+
+def _strip_rows(runs, events, time_window, column_width_in: float) -> int:
+    """How many rows of labels the event strip needs (0: no strip); the x limits are the
+    data's with matplotlib's 5 % margins."""
+    if not events:
+        return 0
+    spans = [r.results.time[time_mask(r.results.time, time_window)] for r in runs]
+    t0, t1 = min(float(s[0]) for s in spans), max(float(s[-1]) for s in spans)
+    pad = 0.05 * (t1 - t0)
+    return strip_rows(events, (t0 - pad, t1 + pad), column_width_in)
+
+
+def _make_axes(container, nrows: int, ncols: int, rows: int):
+    """(the event strip or None, the axes of the grid in column-major order); the strip is
+    made last, so that the figure's first axes is still the first signal's."""
+    if not rows:
+        axes = container.subplots(nrows, ncols, sharex=True, squeeze=False)
+        return None, list(axes.T.flat) if ncols > 1 else list(axes.flat)
+    # the data axes share what the figure's height leaves (title, time axis, gaps aside)
+    height_in = container.bbox.height / root_figure(container).dpi
+    axes_in = max(0.5, (height_in - 0.9 - strip_height_in(rows)) / nrows - 0.3)
+    ratio = strip_height_in(rows) / axes_in
+    grid = container.add_gridspec(nrows + 1, ncols, height_ratios=[ratio] + [1.0] * nrows)
+    flat = []
+    for j in range(ncols):
+        for i in range(nrows):
+            ax = container.add_subplot(grid[i + 1, j], sharex=flat[0] if flat else None)
+            ax.xaxis.set_tick_params(labelbottom=False)
+            flat.append(ax)
+    return container.add_subplot(grid[0, 0], sharex=flat[0]), flat
 
 
 def draw_time_history(
@@ -219,36 +255,34 @@ def draw_time_history(
     strict: bool = True,
     finish: bool = True,
 ) -> list:
-    """Draw the signals of the runs into a Figure or SubFigure, one axes per signal.
+    """Draw the signals of the runs into a Figure or SubFigure, one axes per signal or per
+    panel of signals sharing one (panels.axes_plan).
 
     Signals are names or globs, selected in the first run (the others are drawn where they
     have them). Autopilot modes and captures are drawn as named bands on one axes, references
-    (autopilot/theta_ref, control/H_ref) over their responses. finish: place the event labels
+    (autopilot/theta_ref, control/H_ref) over their responses, deflections of one kind on one
+    axes with their commands dashed over them. finish: place the event labels
     now (False: the caller calls labels.finish_figure once the whole figure is drawn).
     Returns the axes.
     """
     runs = as_runs(runs)
     if members not in MEMBER_MODES:
         raise ValueError(f"members {members!r}: expected one of {', '.join(MEMBER_MODES)}")
-    names = select_signals(runs[0].results, signals, strict=strict)
-    for run in runs[1:]:
-        names += [n for n in select_signals(run.results, signals, strict=False) if n not in names]
-    if not names:
-        raise KeyError(f"none of the signals {', '.join(signals)} is in the results")
-    slots, overlays = axes_plan(names)
+    names, slots, events = _plan(runs, signals, strict, time_window)
     ncols = ncols or (1 if len(slots) <= ONE_COLUMN else 2)
     nrows = math.ceil(len(slots) / ncols)
-    axes = container.subplots(nrows, ncols, sharex=True, squeeze=False)
-    flat = list(axes.T.flat) if ncols > 1 else list(axes.flat)  # fill columns first
+    width_in = container.bbox.width / root_figure(container).dpi / ncols
+    strip, flat = _make_axes(container, nrows, ncols,
+                             _strip_rows(runs, events, time_window, width_in))  # fmt: skip
     options = {"deg": deg, "time_window": time_window, "members": members,
                "percentiles": percentiles}  # fmt: skip
-    first_signal = next((k for k, slot in enumerate(slots) if slot != TIMELINE), -1)
     for k, slot in enumerate(slots):
         if slot == TIMELINE:
             _draw_timeline(flat[k], runs, names, time_window)
         else:
-            _signal_axes(flat[k], runs, slot, overlays.get(slot, []), options,
-                         labelled=k == first_signal, skip_modes=TIMELINE in slots)  # fmt: skip
+            _panel_axes(flat[k], runs, slot, options, skip_modes=TIMELINE in slots)
+    if strip is not None:
+        draw_strip(strip, events)
     finish_time_grid(flat, len(slots), nrows, ncols)
     heading = title or "time history"
     if isinstance(container, SubFigure) and title:  # in figure_grid, whose title names the run
@@ -260,18 +294,25 @@ def draw_time_history(
     return flat[: len(slots)]
 
 
-def _slot_count(runs: list[Run], signals, strict: bool = False) -> int:
-    """The number of axes the signals take (mode bands share one, references their response)."""
-    return len(axes_plan(select_signals(runs[0].results, signals, strict=strict))[0])
+def _slot_count(runs: list[Run], signals, strict: bool = False, time_window=None,
+                width: float | None = None) -> tuple[int, float]:  # fmt: skip
+    """(the number of axes the signals take: mode bands share one, references their
+    response, deflections of one kind theirs; the height of the event strip [in])."""
+    _, slots, events = _plan(runs, signals, strict, time_window)
+    ncols = 1 if len(slots) <= ONE_COLUMN else 2
+    column = (width or (8.0 if ncols == 1 else 11.0)) / ncols
+    rows = _strip_rows(runs, events, time_window, column)
+    return len(slots), strip_height_in(rows) if rows else 0.0
 
 
-def _figure(fig, n_axes: int, ncols: int | None = None, width: float | None = None) -> Figure:
+def _figure(fig, n_axes: int, ncols: int | None = None, width: float | None = None,
+            strip: float = 0.0) -> Figure:  # fmt: skip
     if fig is not None:
         return fig
     ncols = ncols or (1 if n_axes <= ONE_COLUMN else 2)
     rows = math.ceil(n_axes / ncols)
     width = width or (8.0 if ncols == 1 else 11.0)
-    return Figure(figsize=(width, 1.0 + 1.9 * rows), layout="constrained")
+    return Figure(figsize=(width, 1.0 + 1.9 * rows + strip), layout="constrained")
 
 
 def time_history(
@@ -287,15 +328,15 @@ def time_history(
     ncols: int | None = None,
     width: float | None = None,
 ) -> Figure:
-    """A figure with one axes per signal (names or globs) against time; see draw_time_history.
+    """A figure of signals (names or globs) against time; see draw_time_history.
 
     runs: Results, (label, Results), Run or a list of them (overlaid, with a legend).
     members (ensembles): 'band' mean with min–max band, 'percentile' mean with the
     `percentiles` band, 'all' every member and the mean. width: figure width [in].
     """
     first = as_runs(runs)
-    count = _slot_count(first, signals, strict=True)
-    fig = _figure(fig, count, ncols, width)
+    count, strip = _slot_count(first, signals, True, time_window, width)
+    fig = _figure(fig, count, ncols, width, strip)
     draw_time_history(
         fig,
         first,
@@ -325,8 +366,8 @@ def preset_figures(
     runs = as_runs(runs)
     figures = []
     for spec in available_specs(runs, preset):
-        count = _slot_count(runs, spec.signals)
-        fig = _figure(None, count, options.get("ncols"), width)
+        count, strip = _slot_count(runs, spec.signals, False, options.get("time_window"), width)
+        fig = _figure(None, count, options.get("ncols"), width, strip)
         draw_time_history(fig, runs, spec.signals, title=spec.title, strict=False, **options)
         figures.append(fig)
     return figures
@@ -352,10 +393,12 @@ def figure_grid(
     specs = available_specs(runs, preset)
     columns = min(columns, len(specs))
     rows = math.ceil(len(specs) / columns)
-    counts = [_slot_count(runs, s.signals) for s in specs]
-    per_column = [options.get("ncols") or (1 if c <= ONE_COLUMN else 2) for c in counts]
-    tallest = max(math.ceil(c / n) for c, n in zip(counts, per_column))
-    height = rows * (1.2 + 1.7 * tallest) + 0.6
+    column = width / columns if width else None
+    sizes = [_slot_count(runs, s.signals, False, options.get("time_window"), column)
+             for s in specs]  # fmt: skip
+    per_column = [options.get("ncols") or (1 if c <= ONE_COLUMN else 2) for c, _ in sizes]
+    tallest = max(math.ceil(c / n) for (c, _), n in zip(sizes, per_column))
+    height = rows * (1.2 + 1.7 * tallest + max(strip for _, strip in sizes)) + 0.6
     fig = Figure(figsize=(width or 7.5 * columns, height), layout="constrained")
     subfigures = np.atleast_1d(fig.subfigures(rows, columns, squeeze=False)).ravel()
     for spec, sub in zip(specs, subfigures):

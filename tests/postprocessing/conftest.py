@@ -1,1 +1,1 @@
-from tests.postprocessing.fixtures import loaded, result_files  # noqa: F401
+from tests.postprocessing.fixtures import autopilot_file, loaded, result_files  # noqa: F401

@@ -49,3 +49,13 @@ def loaded(result_files):
     from fdc_cli.formats.hdf5_results import read_results
 
     return {key: read_results(path) for key, path in result_files.items()}
+
+
+@pytest.fixture(scope="session")
+def autopilot_file(tmp_path_factory):
+    """The bundled go-around to 200 s (ALH and LOC armed, LOC coupled and GS armed at 36 s,
+    GS coupled at 91 s, GA and RAH at 193 s, power reduced then added): an autopilot run with
+    many mode changes, close ones among them, and engine inputs."""
+    path = tmp_path_factory.mktemp("autopilot") / "go-around.h5"
+    simulate_file("apilot-go-around.yaml", path, "time.duration=200")
+    return path

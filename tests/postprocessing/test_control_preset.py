@@ -1,5 +1,5 @@
 """The `control` plot preset shows a scenario's control laws: references with the
-responses, commands with the applied increments, every block output, with units."""
+responses, commands over the applied increments, every block output, with units."""
 
 from __future__ import annotations
 
@@ -24,5 +24,10 @@ def test_the_control_preset_draws_references_commands_and_blocks():
     assert "H [m]" in labels[0] and "H_ref [m]" not in labels[0]  # drawn over its response
     altitude = next(ax for ax in figures[0].get_axes() if ax.get_ylabel() == "H [m]")
     assert "H reference" in [line.get_label() for line in altitude.get_lines()]
-    assert "deltae_command [rad]" in labels[1] and "deltae_applied [rad]" in labels[1]
+    # the elevator command dashed over the increment applied, in the elevator's colour; a
+    # block merely named *_command has its own axes
+    assert "Δδe [rad]" in labels[1] and "climb_command [rad]" in labels[1]
+    elevator = next(ax for ax in figures[1].get_axes() if ax.get_ylabel() == "Δδe [rad]")
+    styles = {line.get_label(): line.get_linestyle() for line in elevator.get_lines()}
+    assert styles == {"Δδe": "-", "Δδe command": "--"}
     assert "attitude_limited [rad]" in labels[2]  # units inferred along the wiring

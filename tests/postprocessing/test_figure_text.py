@@ -94,7 +94,7 @@ def test_autopilot_preset_draws_named_bands_and_references_over_responses():
 def test_mode_changes_are_labelled_by_name_where_there_are_no_bands():
     res = autopilot_results(stop_reason="altitude below 250 m")
     fig = plots.time_history(res, ["theta"], deg=True)
-    texts = [t for t in fig.axes[0].texts]
+    texts = list(fig.axes[-1].texts)  # the event strip, made last
     words = [t.get_text() for t in texts]
     assert {"LOC coupled", "GS armed", "GS coupled", "GA", "altitude below 250 m"} <= set(words)
     assert not any("→" in w for w in words)

@@ -31,9 +31,10 @@ def test_fdc_figures_are_the_four_standard_figures(loaded):
     assert labels[0] == ["V [m/s]", "α [rad]", "β [rad]", "H [m]"]
     assert labels[1] == ["p [rad/s]", "q [rad/s]", "r [rad/s]"]
     assert labels[2] == ["ψ [rad]", "θ [rad]", "φ [rad]"]
-    assert labels[3] == [
-        "δe [rad]", "δa [rad]", "δr [rad]", "uw [m/s]", "vw [m/s]", "ww [m/s]"
-    ]  # fmt: skip
+    # the three surfaces share an axes (one colour each, named in its legend)
+    assert labels[3] == ["deflections [rad]", "uw [m/s]", "vw [m/s]", "ww [m/s]"]
+    surfaces = visible_axes(figs[3])[0]
+    assert [t.get_text() for t in surfaces.get_legend().get_texts()] == ["δe", "δa", "δr"]
     for fig in figs:
         title = fig._suptitle.get_text()
         assert "oloop1-elevator-block.yaml" in title
@@ -154,7 +155,7 @@ def test_presets(loaded):
         for fig in figs:
             assert all("[" in ax.get_ylabel() for ax in visible_axes(fig))
     labels = [ax.get_ylabel() for ax in visible_axes(plots.preset_figures(res, "controls")[0])]
-    assert labels == ["δe [rad]", "δa [rad]", "δr [rad]", "δf [rad]", "n [rpm]", "pz [inHg]"]
+    assert labels == ["deflections [rad]", "n [rpm]", "pz [inHg]"]
     with pytest.raises(KeyError, match="navigation"):
         plots.preset_figures(res, "navigation")
     with pytest.raises(KeyError, match="presets"):
@@ -164,7 +165,7 @@ def test_presets(loaded):
 def test_grid_holds_every_figure(loaded):
     fig = plots.figure_grid(loaded["single"])
     assert len(fig.subfigs) == 4
-    assert len(visible_axes(fig)) == 4 + 3 + 3 + 6
+    assert len(visible_axes(fig)) == 4 + 3 + 3 + 4
 
 
 @pytest.mark.parametrize("suffix", [".png", ".pdf", ".svg"])

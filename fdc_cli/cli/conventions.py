@@ -10,6 +10,7 @@ run, in this order, by tests/cli/test_cli_examples.py.
 from __future__ import annotations
 
 import json
+import math
 import re
 
 import click
@@ -97,12 +98,31 @@ def example_lines(help_text: str) -> list[str]:
 _printed = {"json": False}
 
 
+def json_text(data) -> str:
+    """The JSON layout of every command: indented by 2, numpy values and paths as their JSON
+    equivalents, NaN and infinities as null (strict JSON that any reader accepts)."""
+    return json.dumps(_strict(data), indent=2, allow_nan=False, default=_plain)
+
+
 def echo_json(data) -> None:
-    """Print a command's JSON result on standard output: one object per command. A command
-    that fails after printing it (a batch with failed runs: the object says so) gets no
-    second object from cli/main.json_failure."""
-    click.echo(json.dumps(data, indent=2, default=_plain))
+    """Print a command's JSON result (or its failure's error object) on standard output: one
+    object per command. A command that fails after printing it (a batch with failed runs:
+    the object says so) gets no second object from cli/main.json_failure."""
+    click.echo(json_text(data))
     _printed["json"] = True
+
+
+def _strict(value):
+    """value with numpy arrays and scalars made plain and non-finite floats made None."""
+    if isinstance(value, dict):
+        return {k: _strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict(v) for v in value]
+    if hasattr(value, "tolist") and not isinstance(value, (str, bytes)):
+        return _strict(value.tolist())
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 def json_printed(reset: bool = False) -> bool:

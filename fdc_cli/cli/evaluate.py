@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 import click
@@ -102,7 +101,9 @@ def evaluate(aircraft, point_file, assignments, as_json):
         "outputs": {s.name: float(y[0, k]) for k, s in enumerate(OUTPUTS)},
     }
     if as_json:
-        click.echo(json.dumps(result, indent=2))
+        from .conventions import echo_json
+
+        echo_json(result)
         return
     click.echo(_report(result, BY_NAME, point_file))
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 import click
@@ -302,7 +301,9 @@ def _analyse(
         _plot(plot, lin, analysis, f"{subset} model about {trimfile}", bode_pairs, step_inputs)
         click.echo(f"wrote {plot}", err=True)
     if show == "json":
-        click.echo(json.dumps(linear_document(lin, extra), indent=1))
+        from .conventions import echo_json
+
+        echo_json(linear_document(lin, extra))
     else:
         if show == "matrices":
             click.echo(format_matrices(lin) + "\n")
@@ -338,16 +339,10 @@ def _closed_loop(scenario_file, at_time, as_json) -> None:
         data = analysis.to_dict()
         for key in ("controllability_rank", "observability_rank"):
             data.pop(key, None)
-        click.echo(
-            json.dumps(
-                {
-                    "scenario": str(scenario_file),
-                    "time": at_time,
-                    "states": list(model.states),
-                    **data,
-                },
-                indent=1,
-            )
+        from .conventions import echo_json
+
+        echo_json(
+            {"scenario": str(scenario_file), "time": at_time, "states": list(model.states), **data}
         )
         return
     title = (

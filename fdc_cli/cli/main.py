@@ -114,9 +114,9 @@ def wants_json(argv: list[str]) -> bool:
 
 def json_failure(status: int, messages: list[str]) -> None:
     """The JSON object a `--json` command prints on stdout when it fails."""
-    import json
+    from .conventions import echo_json
 
-    click.echo(json.dumps({"ok": False, "exit_status": int(status), "errors": messages}))
+    echo_json({"ok": False, "exit_status": int(status), "errors": messages})
 
 
 def usage_message(exc: click.ClickException) -> str:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 import click
@@ -109,8 +108,9 @@ def margins(scenario_file, loops, at_time, as_json, plot):
         for model, m in results:
             extra = {k: model.info[k] for k in ("break_input", "signal")}
             rows.append({**m.to_dict(), **extra})
-        click.echo(json.dumps({"scenario": str(scenario_file), "time": t, "loops": rows},
-                              indent=1))  # fmt: skip
+        from .conventions import echo_json
+
+        echo_json({"scenario": str(scenario_file), "time": t, "loops": rows})
         return
     title = (
         f"loop margins of {scenario_file} at t = {t:g} s (each loop broken alone, the others "

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 import click
@@ -203,7 +202,9 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
         raise UsageError("--time must not be negative")
     result, info = _signals_at(section, x0, names, position, psi_deg, time, seed)
     if as_json:
-        click.echo(json.dumps(result, indent=2))
+        from .conventions import echo_json
+
+        echo_json(result)
         return
     click.echo(_report(result, info))
 

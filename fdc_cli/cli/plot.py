@@ -132,11 +132,12 @@ def plot(results_file, signals, preset, output, compare, deg, rad, time_window, 
 
     config = user_config()
     degrees = angles_in_degrees(deg, rad, config)
-    if _is_summary(results_file):
+    first, summary = read_plotted(results_file)
+    if summary is not None:
         if len(signals) > 1:
             raise UsageError(f"{results_file} is a summary: name one metric column to plot")
         return plot_summary(results_file, signals[0] if signals else None, against, color,
-                            output, bins)  # fmt: skip
+                            output, bins, summary=summary)  # fmt: skip
     if against or color:
         raise UsageError("--against and --color apply to campaign summaries "
                          "(fdc campaign run writes summary.h5)")  # fmt: skip
@@ -162,7 +163,8 @@ def plot(results_file, signals, preset, output, compare, deg, rad, time_window, 
         ) from None
     if output is not None and Path(output).suffix.lower() not in plots.FORMATS:
         raise UsageError(f"-o {output}: figures are written as {', '.join(plots.FORMATS)}")
-    runs = [plots.Run.from_path(path) for path in files]
+    runs = [plots.Run(first, Path(results_file).name, str(results_file))]
+    runs += [plots.Run.from_path(path) for path in files[1:]]
     options = {"deg": degrees, "time_window": window, "members": members,
                "percentiles": (low, high), "width": config.width_in}  # fmt: skip
     displayed = show and has_display()
@@ -210,24 +212,33 @@ def _draw_and_save(plots, runs, names, preset, options, output, displayed, confi
             click.echo(f"wrote {default}")
 
 
-def _is_summary(path: str) -> bool:
-    """A campaign or batch summary (.csv, or HDF5 with the summary format) rather than results."""
+def read_plotted(path) -> tuple[object, tuple[dict, dict] | None]:
+    """(Results, None) of a results file or (None, (columns, attributes)) of a campaign or
+    batch summary (.csv, or HDF5 with the summary format), the file read once: in a child
+    process with a time limit first (a damaged file can make the HDF5 library loop), then
+    here."""
     if Path(path).suffix.lower() == ".csv":
-        return True
+        return None, read_summary(path)
+    from ..formats.hdf5_guard import check_readable
+
+    check_readable(path, lambda: _read_plotted(path), "results file")
+    return _read_plotted(path)
+
+
+def _read_plotted(path):
+    from ..batch.summary import SUMMARY_FORMAT, read_summary_h5
+    from ..formats.hdf5_results import read_results
+
     try:
         import h5py
 
-        from ..batch.summary import SUMMARY_FORMAT
-        from ..formats.hdf5_guard import check_readable
-
-        def read_format():
-            with h5py.File(path, "r") as f:
-                return f.attrs.get("format")
-
-        check_readable(path, read_format)  # a damaged file can make the HDF5 library loop
-        return read_format() == SUMMARY_FORMAT
+        with h5py.File(path, "r") as f:
+            summary = f.attrs.get("format") == SUMMARY_FORMAT
     except (OSError, ValueError):
-        return False
+        summary = False  # read_results says what is wrong with it
+    if summary:
+        return None, read_summary_h5(path, guard=False)
+    return read_results(path), None
 
 
 def read_summary(path) -> tuple[dict, dict]:
@@ -255,12 +266,14 @@ def read_summary(path) -> tuple[dict, dict]:
     return {k: [value(r.get(k) or "") for r in rows] for k in rows[0]}, {}
 
 
-def plot_summary(path, metric, against=None, color=None, output=None, bins=30) -> None:
+def plot_summary(path, metric, against=None, color=None, output=None, bins=30,
+                 summary: tuple[dict, dict] | None = None) -> None:  # fmt: skip
     """`fdc plot SUMMARY METRIC` and `fdc campaign plot`: the histogram of a summary's metric,
-    or its scatter --against a column (--color a second one); 'wrote FILE'."""
+    or its scatter --against a column (--color a second one); 'wrote FILE'. summary: its
+    (columns, attributes) when already read."""
     from ..postprocessing.campaign_plots import campaign_figure
 
-    columns, attrs = read_summary(path)
+    columns, attrs = summary if summary is not None else read_summary(path)
     metrics = ", ".join(k for k in columns if not k.startswith("check.")) or "none"
     if not metric:
         raise UsageError(f"{path} is a summary: name one metric column to plot ({metrics})")

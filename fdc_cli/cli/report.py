@@ -27,7 +27,7 @@ def report(source, output, deg, rad):
     file. The page needs nothing else to be read: publish it as a CI artifact.
     """
     from ..postprocessing import report as pages
-    from .plot import _is_summary, angles_in_degrees, figure_style, read_summary, user_config
+    from .plot import angles_in_degrees, figure_style, read_plotted, user_config
 
     config = user_config()
     degrees = angles_in_degrees(deg, rad, config)
@@ -41,12 +41,10 @@ def report(source, output, deg, rad):
 
     check_outputs({"-o": output}, [source])
     with figure_style(config):
-        if _is_summary(source):
-            columns, attrs = read_summary(source)
-            page = pages.summary_page(columns, attrs, str(source), deg=degrees)
+        results, summary = read_plotted(source)
+        if summary is not None:
+            page = pages.summary_page(*summary, str(source), deg=degrees)
         else:
-            from ..formats.hdf5_results import read_results
-
-            page = pages.run_page(read_results(source, guard=True), str(source), deg=degrees)
+            page = pages.run_page(results, str(source), deg=degrees)
     pages.write_page(page, output)
     click.echo(f"wrote {output}")

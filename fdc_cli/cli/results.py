@@ -263,7 +263,9 @@ def results(
         data = info_dict(results_file, res, selected)
         if rows is not None:
             data["stats"] = [r.to_dict() for r in rows]
-        click.echo(json.dumps(data, indent=1, allow_nan=False))
+        from .conventions import echo_json
+
+        echo_json(data)
     elif rows is not None:
         from .plot import angles_in_degrees, user_config
 

@@ -295,7 +295,12 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
             none = TrimError(f"no point of the sweep could be trimmed: {failed[0]['error']}")
         if none and as_json:  # one JSON object on stdout: the failure's (cli/main.py)
             raise none
-        click.echo(json.dumps(rows, indent=2) if as_json else _sweep_table(name, rows))
+        if as_json:
+            from .conventions import echo_json
+
+            echo_json(rows)
+        else:
+            click.echo(_sweep_table(name, rows))
         if none:
             raise none
         for result, row in zip(results, rows):
@@ -313,7 +318,9 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
     if as_json:
         data = result.to_dict()
         data["aircraft"] = {"name": model.name, "file": model.file, "sha256": model.file_sha256}
-        click.echo(json.dumps(data, indent=2))
+        from .conventions import echo_json
+
+        echo_json(data)
     else:
         click.echo(format_result(result, model))
     for warning in result.warnings:

@@ -1,12 +1,13 @@
 """Compiling the kernels of the bundled scenarios ahead of their first use (`fdc warmup`).
 
-Every kind of run (plain, autopilot, control laws, turbulence, the linear model, adaptive
-methods) has its own compiled loop; compiling one takes a minute or more, once per install or
-source version, and then loads from numba's cache in a fraction of a second
-(simulation/compilation.py). `warm_up` prepares each bundled scenario (trim and encoding, no
-integration), keeps one scenario per distinct set of compiled argument types, and compiles
-those in `jobs` processes at once: on a machine with several cores the kinds compile side by
-side.
+A run's compiled loop differs by what its arguments hold, not by their values: with the
+autopilot, with control laws, both, or neither (turbulence, the linear model and navigation
+aids are data in the same arrays), and an adaptive method calls other kernels. Compiling one
+takes a minute or more, once per install or source version, and then loads from numba's cache
+in a fraction of a second (simulation/compilation.py). `warm_up` classifies each scenario
+from its validated sections (no trim, no encoding), keeps one scenario per kind, and prepares
+and compiles each kind once in one of `jobs` processes: on a machine with several cores the
+kinds compile side by side.
 """
 
 from __future__ import annotations
@@ -20,71 +21,82 @@ from pathlib import Path
 
 #: the bundled scenarios (relative to the project's root) whose kernels are compiled
 BUNDLED = ("scenarios/*.yaml", "scenarios/control/*.yaml", "scenarios/ci/*.yaml")
+#: the parts of a kind's name that change the compiled code (compilation.kind_of names more)
+COMPILED_PARTS = ("autopilot", "control laws")
 
 
 @dataclass(frozen=True)
 class Kind:
-    """A kind of run: its description and the scenario that stands for it."""
+    """A kind of run: its name, the key of its compiled code, the scenario that stands for it
+    and the others of the kind (tried in turn when it cannot be prepared)."""
 
     name: str
     signature: str
     scenario: Path
+    alternatives: tuple[Path, ...] = ()
 
 
 def bundled_scenarios(root: Path) -> list[Path]:
     return sorted(p for pattern in BUNDLED for p in root.glob(pattern))
 
 
-def _prepared(path: Path):
-    """The scenario at `path` and its PreparedRun as one member (an ensemble's kernels are
-    those of a single run: the same array types)."""
-    from ..formats.scenario_file import read_scenario
-    from ..simulation.run import PreparedRun
-
-    loaded = read_scenario(path)
-    scenario = loaded.scenario.model_copy(update={"ensemble": None})
-    return scenario, PreparedRun(scenario, loaded.resources)
-
-
-def _signature(scenario, run) -> str:
-    """The compiled argument types of a run's kernels, as text (equal text: one compile)."""
-    import numba
-
+def kind_of_scenario(scenario) -> tuple[str, str]:
+    """(name, signature) of a validated Scenario's compiled code: 'plain', 'autopilot',
+    'control laws' or 'autopilot, control laws'; an adaptive method's has its own."""
     from ..simulation.scenario import ADAPTIVE
 
+    parts = [name for name, present in zip(COMPILED_PARTS, (scenario.autopilot is not None,
+                                                            scenario.control is not None))
+             if present]  # fmt: skip
+    name = ", ".join(parts) or "plain"
     adaptive = scenario.integrator.method in ADAPTIVE
-    arguments = (run.config, run.model, run.member_arrays(0)) if adaptive else (
-        run.state, *run.loop_arrays, *run.start_arguments())  # fmt: skip
-    return ("adaptive:" if adaptive else "") + repr([numba.typeof(a) for a in arguments])
+    return name, ("adaptive: " if adaptive else "") + name
 
 
 def kinds(paths: Iterable[Path]) -> tuple[list[Kind], list[str]]:
-    """One Kind per distinct compiled signature among the scenarios at `paths`, and a message
-    for each scenario that could not be prepared (it is skipped)."""
+    """One Kind per kind of compiled code among the scenarios at `paths` (read and
+    validated, not prepared), and a message for each scenario that could not be read (it is
+    skipped)."""
     from ..errors import FdcError
-    from ..simulation.compilation import kind_of
+    from ..formats.scenario_file import read_scenario
 
-    found: dict[str, Kind] = {}
+    found: dict[str, tuple[str, list[Path]]] = {}
     skipped = []
     for path in paths:
         try:
-            scenario, run = _prepared(path)
+            scenario = read_scenario(path).scenario
         except FdcError as exc:
             skipped.append(f"{path}: skipped ({exc.messages()[0]})")
             continue
-        signature = _signature(scenario, run)
-        found.setdefault(signature, Kind(kind_of(run), signature, path))
-    return list(found.values()), skipped
+        name, signature = kind_of_scenario(scenario)
+        found.setdefault(signature, (name, []))[1].append(path)
+    return [Kind(name, signature, group[0], tuple(group[1:]))
+            for signature, (name, group) in found.items()], skipped  # fmt: skip
 
 
-def _compile(path: str) -> tuple[str, float]:
-    """In a worker: compile (or load) the kernels of the scenario at `path`; (path, seconds)."""
+def _compile(kind: Kind) -> tuple[Kind, float | None, list[str]]:
+    """In a worker: prepare the kind's scenario (an ensemble's kernels are those of a single
+    run) and compile (or load) its kernels; (kind, seconds or None when none of its
+    scenarios could be prepared, the messages of those skipped)."""
+    from ..errors import FdcError
+    from ..formats.scenario_file import read_scenario
     from ..simulation import compilation
+    from ..simulation.run import PreparedRun
     from ..simulation.scenario import ADAPTIVE
 
     compilation.notify = None  # the parent reports
-    scenario, run = _prepared(Path(path))
-    return path, compilation.prepare(run, scenario.integrator.method in ADAPTIVE)
+    skipped = []
+    for path in (kind.scenario, *kind.alternatives):
+        try:
+            loaded = read_scenario(path)
+            scenario = loaded.scenario.model_copy(update={"ensemble": None})
+            run = PreparedRun(scenario, loaded.resources)
+        except FdcError as exc:
+            skipped.append(f"{path}: skipped ({exc.messages()[0]})")
+            continue
+        seconds = compilation.prepare(run, scenario.integrator.method in ADAPTIVE)
+        return Kind(kind.name, kind.signature, path), seconds, skipped
+    return kind, None, skipped
 
 
 def warm_up(
@@ -103,15 +115,13 @@ def warm_up(
     for line in skipped:
         if report:
             report(line)
-    names = {str(k.scenario): k.name for k in found}
-    work = [str(k.scenario) for k in sorted(found, key=_expected_seconds, reverse=True)]
+    work = sorted(found, key=_expected_seconds, reverse=True)
     if jobs <= 1 or len(work) <= 1:
-        done = map(_compile, work)
-        _report_all(done, names, report)
+        _report_all(map(_compile, work), report)
     else:
         context = multiprocessing.get_context("spawn")  # no inherited numba threads
         with context.Pool(min(jobs, len(work))) as pool:
-            _report_all(pool.imap_unordered(_compile, work), names, report)
+            _report_all(pool.imap_unordered(_compile, work), report)
     if stamp is not None:
         stamp.touch()
     return time.perf_counter() - started
@@ -133,16 +143,29 @@ def _stamp(paths: list[Path]) -> Path | None:
 
 
 def _expected_seconds(kind: Kind) -> float:
-    """How long the kind took to compile last time here, else a guess by what it holds
-    (control laws and the autopilot add the most code): the longest compile first, so that
-    the processes finish together."""
+    """How long the kind took to compile last time here (the longest of the kinds of run
+    compiled with its code), else a guess by what it holds (control laws and the autopilot
+    add the most code): the longest compile first, so that the processes finish together."""
     from ..simulation.compilation import compile_times
 
     guess = 60.0 * (1 + 2 * ("control laws" in kind.name) + ("autopilot" in kind.name))
-    return compile_times().get(kind.name, guess)
+    known = [seconds for name, seconds in compile_times().items()
+             if _compiled_name(name) == kind.name]  # fmt: skip
+    return max(known, default=guess)
 
 
-def _report_all(done, names: dict[str, str], report) -> None:
-    for path, seconds in done:
-        if report:
-            report(f"{names[path]}: {seconds:.1f} s ({Path(path).name})")
+def _compiled_name(name: str) -> str:
+    """'autopilot, turbulence' -> 'autopilot': what of a kind's name compiles code."""
+    return ", ".join(p for p in name.split(", ") if p in COMPILED_PARTS) or "plain"
+
+
+def _report_all(done, report) -> None:
+    for kind, seconds, skipped in done:
+        if not report:
+            continue
+        for line in skipped:
+            report(line)
+        if seconds is None:
+            report(f"{kind.name}: not compiled (none of its scenarios could be prepared)")
+        else:
+            report(f"{kind.name}: {seconds:.1f} s ({kind.scenario.name})")

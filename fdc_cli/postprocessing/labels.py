@@ -43,6 +43,14 @@ def text_size_pt(text: str, fontsize: float, dpi: float = 100.0) -> tuple[float,
     return width * 72.0 / dpi, height * 72.0 / dpi
 
 
+def fitted(text: str, fontsize: float, width_pt: float, dpi: float = 100.0) -> str:
+    """text, cut with '…' to at most width_pt [pt] wide."""
+    cut = text
+    while len(cut) > 1 and text_size_pt(cut, fontsize, dpi)[0] > width_pt:
+        cut = cut[:-2].rstrip() + "…"
+    return cut
+
+
 def _overlaps(a: tuple[float, float], b: tuple[float, float]) -> bool:
     return a[0] < b[1] + GAP_PT and b[0] < a[1] + GAP_PT
 
@@ -50,18 +58,24 @@ def _overlaps(a: tuple[float, float], b: tuple[float, float]) -> bool:
 def assign_rows(
     positions_pt: list[float], widths_pt: list[float], width_pt: float, max_rows: int
 ) -> list[tuple[int, str]]:
-    """(row, 'right' or 'left' alignment) of each label, row -1 when no row has room.
+    """(row, 'right', 'left' or 'start' alignment) of each label, row -1 when no row has room.
 
     A label ends PAD_PT before its position (right-aligned) unless it would leave the axes on
-    the left; then it starts PAD_PT after it. Rows are filled from the top.
+    the left; then it starts PAD_PT after it, unless it would leave them on the right too: then
+    it starts at the axes' left edge ('start', cut to their width). Rows are filled from the
+    top.
     """
     rows: list[list[tuple[float, float]]] = []
     order = sorted(range(len(positions_pt)), key=lambda k: positions_pt[k])
     result: list[tuple[int, str]] = [(-1, "right")] * len(positions_pt)
     for k in order:
         x, w = positions_pt[k], widths_pt[k]
-        align = "right" if x - PAD_PT - w >= 0.0 or x + PAD_PT + w > width_pt else "left"
-        span = (x - PAD_PT - w, x - PAD_PT) if align == "right" else (x + PAD_PT, x + PAD_PT + w)
+        if x - PAD_PT - w >= 0.0:
+            align, span = "right", (x - PAD_PT - w, x - PAD_PT)
+        elif x + PAD_PT + w <= width_pt:
+            align, span = "left", (x + PAD_PT, x + PAD_PT + w)
+        else:
+            align, span = "start", (0.0, min(w, width_pt))
         for row in range(max_rows):
             if row == len(rows):
                 rows.append([])
@@ -181,11 +195,13 @@ def place_labels(ax, labels: list[Label]) -> list:
         if row < 0:
             left_over.append(lab)
             continue
-        dx = -PAD_PT if align == "right" else PAD_PT
+        dx = {"right": -PAD_PT, "left": PAD_PT, "start": 0.0}[align]
+        start = align == "start"
         text = ax.annotate(
-            lab.text, (lab.x, 1.0), xycoords=("data", "axes fraction"),
+            fitted(lab.text, lab.fontsize, width_pt, dpi) if start else lab.text,
+            (x0 if start else lab.x, 1.0), xycoords=("data", "axes fraction"),
             xytext=(dx, -PAD_PT - row * line), textcoords="offset points",
-            ha=align, va="top", fontsize=lab.fontsize, color=lab.color,
+            ha="left" if start else align, va="top", fontsize=lab.fontsize, color=lab.color,
             bbox=BACKGROUND if strip else None,
         )  # fmt: skip
         text.set_in_layout(False)

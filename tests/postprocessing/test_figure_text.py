@@ -52,6 +52,12 @@ def test_rows_are_shared_when_there_is_room_and_overflow_goes_to_a_note():
     assert labels.assign_rows([2.0], [50.0], 400.0, 1) == [(0, "left")]
     # with one row only, the colliding label has none
     assert labels.assign_rows([100.0, 101.0], [50.0, 50.0], 400.0, 1)[1][0] == -1
+    # wider than the room on either side of its line: from the axes' left edge, cut to fit
+    assert labels.assign_rows([300.0], [350.0], 400.0, 1) == [(0, "start")]
+    long = "stop condition: altitude H below 30 m at t = 196.21 s"
+    cut = labels.fitted(long, 7.0, 100.0)
+    assert cut.endswith("…") and long.startswith(cut[:-1])
+    assert labels.text_size_pt(cut, 7.0)[0] <= 100.0 < labels.text_size_pt(long, 7.0)[0]
 
 
 def test_text_sizes_grow_with_the_text_and_the_font():

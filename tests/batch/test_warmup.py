@@ -55,3 +55,20 @@ def test_the_longest_compile_goes_first(monkeypatch):
     autopilot = warmup.Kind("autopilot", "", PLAIN)
     order = sorted([plain, autopilot, control], key=warmup._expected_seconds, reverse=True)
     assert [k.name for k in order] == ["control laws", "autopilot", "plain"]
+
+
+def test_kinds_are_told_from_the_validated_scenario_without_preparing_it(monkeypatch):
+    from fdc_cli.simulation import run
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a scenario was prepared (trimmed) to classify it")
+
+    monkeypatch.setattr(run.PreparedRun, "__init__", refuse)
+    control = ROOT / "scenarios" / "control" / "yaw-damper.yaml"
+    found, skipped = kinds([PLAIN, AUTOPILOT, TURBULENT, control])
+    assert skipped == []
+    assert [(k.name, k.scenario, k.alternatives) for k in found] == [
+        ("plain", PLAIN, (TURBULENT,)),  # the next of its kind, should the first not prepare
+        ("autopilot", AUTOPILOT, ()),
+        ("control laws", control, ()),
+    ]

@@ -249,3 +249,23 @@ def test_sim_json_plan_and_summary_one_object_also_when_a_check_fails(fdc, tmp_p
     assert data["results"] == str(out) and data["complete"] is True
     assert data["simulated_time"] == 2.0 and data["samples"] == 21
     assert [c["passed"] for c in data["checks"]] == [False, True, True, True, True]
+
+
+def test_every_json_object_is_strict_and_laid_out_alike(fdc):
+    import numpy as np
+
+    from fdc_cli.cli.conventions import json_text
+
+    data = {"nan": float("nan"), "x": np.float64(1.5), "v": np.array([1.0, np.inf]), "p": ROOT}
+    text = json_text(data)
+    assert json.loads(text) == {"nan": None, "x": 1.5, "v": [1.0, None], "p": str(ROOT)}
+    assert text.startswith('{\n  "nan": null,')
+    # commands that formatted their own JSON print it in the same layout now, and so does
+    # the error object of a failure
+    for args in (
+        ("eval", "--json"),
+        ("nav", "--ils", "0,0,0", "--runway-heading", "90", "--at", "0,-5000,262", "--json"),
+        ("signals", "--nope", "--json"),
+    ):
+        out = fdc(*args).out
+        assert out == json_text(json.loads(out)) + "\n", args

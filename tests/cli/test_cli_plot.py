@@ -135,3 +135,17 @@ def test_autopilot_presets_show_the_mode_history(fdc, tmp_path, preset):
     result = fdc("plot", results, "--preset", preset, "-o", out)
     assert result.code == 0, result.err
     assert out.stat().st_size > 10_000
+
+
+def test_a_results_file_is_read_once_in_a_guarded_child(fdc, result_files, tmp_path,
+                                                       monkeypatch):  # fmt: skip
+    from fdc_cli.formats import hdf5_guard
+
+    probed = []
+    real = hdf5_guard.probe
+    monkeypatch.setattr(
+        hdf5_guard, "probe", lambda read, seconds: probed.append(1) or real(read, seconds)
+    )
+    out = tmp_path / "V.png"
+    assert fdc("plot", result_files["single"], "V", "-o", out).code == 0
+    assert len(probed) == 1  # one child reads it (whether a summary or results), not two

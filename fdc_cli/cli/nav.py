@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 import click
 
-from ..errors import InputFileError, Problem, UsageError
+from ..errors import InputFileError, Problem, UsageError, format_location
 from .conventions import fixed
 
 AID_OPTIONS = ("ils", "vor", "dme", "vordme")
@@ -52,7 +51,7 @@ def _inline_aid(kind, position, runway_heading, course, glide_path):
 
 def _problems(source: str, exc) -> list[Problem]:
     """Problems of an aid given on the command line (field paths as for --set)."""
-    from ..formats.documents import format_location, unknown_field
+    from ..formats.documents import unknown_field
     from ..navigation.navaids import NavaidsSection
 
     problems = []
@@ -203,7 +202,9 @@ def nav(ils, vor, dme, vordme, scenario, aid_names, at, heading, runway_heading,
         raise UsageError("--time must not be negative")
     result, info = _signals_at(section, x0, names, position, psi_deg, time, seed)
     if as_json:
-        click.echo(json.dumps(result, indent=2))
+        from .conventions import echo_json
+
+        echo_json(result)
         return
     click.echo(_report(result, info))
 

@@ -9,6 +9,7 @@ lin = linearize(point, ac)              # a LinearModel, as `fdc linearize`
 res = simulate("scenarios/oloop1-elevator-block.yaml")   # Results, as `fdc sim`
 res = read_results("run.h5")            # Results of a results file
 sim = Simulation("scenarios/oloop1-elevator-block.yaml")   # stepped: sim.step(), sim.run(until=…)
+envs = FlightVectorEnv(scenario, num_envs=256, task="attitude")   # gymnasium (the gym extra)
 
 docs/python-api.md describes these with examples.
 """
@@ -20,6 +21,8 @@ import os
 from .version import __version__
 
 __all__ = [
+    "FlightEnv",
+    "FlightVectorEnv",
     "Simulation",
     "__version__",
     "linearize",
@@ -31,11 +34,22 @@ __all__ = [
 
 
 def __getattr__(name: str):
-    """Simulation, imported on first use (the command line never needs it)."""
+    """Simulation and the gymnasium environments, imported on first use (the command line
+    never needs them; the environments need the `gym` extra)."""
     if name == "Simulation":
         from .stepping import Simulation
 
         return Simulation
+    if name in ("FlightEnv", "FlightVectorEnv"):
+        try:
+            from .stepping import environment
+        except ModuleNotFoundError as error:
+            if error.name != "gymnasium":
+                raise
+            raise ModuleNotFoundError(
+                f"fdc_cli.{name} needs gymnasium: pip install 'fdc[gym]'", name="gymnasium"
+            ) from None
+        return getattr(environment, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 

@@ -32,17 +32,26 @@ def member_outcomes(run: PreparedRun, interrupted: bool) -> tuple[list[str], lis
     """(stop reason, simulated time [s]) of every member, and whether a guard stopped one."""
     reasons, times, guard_stop = [], [], False
     for i in range(len(run.members)):
-        code, step = int(run.status[i, kernel.ST_REASON]), int(run.status[i, kernel.ST_STEP])
-        if code == 0:
+        reason, guard = stop_message(run, i)
+        if not reason:
             reasons.append("interrupted" if interrupted else "completed")
             times.append(run.steps_done * run.h)
             continue
-        message, guard = run.stop_reason(code)
         guard_stop |= guard
-        kind = "model validity" if guard else "stop condition"
-        reasons.append(f"{kind}: {message} at t = {step * run.h:.6g} s")
-        times.append(step * run.h)
+        reasons.append(reason)
+        times.append(int(run.status[i, kernel.ST_STEP]) * run.h)
     return reasons, times, guard_stop
+
+
+def stop_message(run: PreparedRun, i: int) -> tuple[str, bool]:
+    """Why member i stopped ("model validity: … at t = … s", or "" running) and whether a
+    model-validity guard stopped it."""
+    code, step = int(run.status[i, kernel.ST_REASON]), int(run.status[i, kernel.ST_STEP])
+    if code == 0:
+        return "", False
+    message, guard = run.stop_reason(code)
+    kind = "model validity" if guard else "stop condition"
+    return f"{kind}: {message} at t = {step * run.h:.6g} s", guard
 
 
 def _recorded_span(run: PreparedRun) -> tuple[np.ndarray, np.ndarray]:

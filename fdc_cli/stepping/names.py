@@ -47,6 +47,15 @@ class Signals(Mapping):
         except KeyError:
             raise KeyError(f"no signal {name!r}; known: {', '.join(self._columns)}") from None
 
+    def table(self, names: list[str]) -> np.ndarray:
+        """(members, len(names)): the signals named, one column each (a copy)."""
+        try:
+            return self._values[:, [self._columns[name] for name in names]]
+        except KeyError as error:
+            raise KeyError(
+                f"no signal {error.args[0]!r}; known: {', '.join(self._columns)}"
+            ) from None
+
     def __iter__(self) -> Iterator[str]:
         return iter(self._columns)
 

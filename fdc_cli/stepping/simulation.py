@@ -12,7 +12,7 @@ import numpy as np
 from ..errors import UsageError
 from ..model.signals import INPUT_NAMES
 from ..simulation import compilation, integrators, kernel, step_kernel
-from ..simulation.assembly import RunInfo, assemble_results
+from ..simulation.assembly import RunInfo, assemble_results, stop_message
 from ..simulation.budget import check_size
 from ..simulation.layout import N_SIGNALS
 from ..simulation.run import PreparedRun
@@ -70,6 +70,7 @@ class Simulation:
         run = self._run = PreparedRun(scenario, self._loaded.resources)
         compilation.prepare(run)  # fdc sim's kernels: a long compile is announced
         integrators.start(run)
+        self._initial = run.state.copy()  # for restart()
         self._columns = signal_columns(run)
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))
         self._step = bound_step(run, self._sig)
@@ -98,6 +99,12 @@ class Simulation:
     def scenario(self):
         """The validated scenario flown (fdc_cli.simulation.scenario.Scenario)."""
         return self._run.scenario
+
+    @property
+    def prepared_members(self) -> list:
+        """The members as prepared for the run (simulation.preparation.Member: each one's
+        scenario, initial state x0, trim inputs u0, seed)."""
+        return self._run.members
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -133,6 +140,11 @@ class Simulation:
         """(members,) bool: whether a member has stopped (a stop condition or a guard)."""
         return self._run.status[:, kernel.ST_REASON] != 0
 
+    def stop_reason(self, member: int) -> str:
+        """Why a member stopped, as the results' metadata says it ("model validity: airspeed V
+        above 90 m/s at t = 12.3 s"); "" for a running member."""
+        return stop_message(self._run, member)[0]
+
     # --- changing it -----------------------------------------------------------------------
 
     def set_commands(self, commands: Mapping | None = None, /, **by_name) -> None:
@@ -165,6 +177,18 @@ class Simulation:
             except (ValueError, IndexError) as exc:
                 raise UsageError(f"state {name}: {exc}") from None
         run.status[:, kernel.ST_HISTORY] = 0
+        self._rerecord, self._fresh = step_kernel.RERECORD, False
+
+    def restart(self, members) -> None:
+        """Put members (a (members,) bool mask, or indices) back in their initial state (the
+        whole state vector of t = 0), their commands zero and running again (a stop
+        cleared), while t goes on: the others are not touched. Pilot inputs, wind and
+        turbulence stay on the scenario's clock."""
+        run = self._run
+        rows = np.flatnonzero(members) if np.asarray(members).dtype == bool else members
+        run.state[rows] = self._initial[rows]
+        run.ensemble.command[rows] = 0.0
+        run.status[rows] = 0
         self._rerecord, self._fresh = step_kernel.RERECORD, False
 
     def reset(self, seed: int | None = None) -> None:

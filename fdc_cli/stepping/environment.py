@@ -23,8 +23,10 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from ..errors import UsageError
-from ..model.signals import INPUT_NAMES
+from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..simulation import kernel
 from ..simulation.layout import RECORDED
+from .names import Signals
 from .simulation import Simulation
 from .tasks import Task, make_task
 
@@ -88,6 +90,7 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
         self.observation_names = self._observation_names(observations)
         self.action_names, self.action_scale = self._actions(actions, action_bounds)
         self.observation_units = self._units()
+        self._layout_observations()
         self.single_observation_space = spaces.Box(
             -UNBOUNDED, UNBOUNDED, (len(self.observation_names),), np.float32
         )
@@ -124,6 +127,18 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
         if problems:
             raise UsageError("\n".join(dict.fromkeys(problems)))
         return names, np.array([float(bounds[n]) for n in names])
+
+    def _layout_observations(self) -> None:
+        """Where each observation comes from: the task's signals, the simulation's; these from
+        the state vector alone (no signal evaluation) when they are all aircraft states."""
+        names = self.observation_names
+        self._task_positions = [(j, n) for j, n in enumerate(names) if n in self.task.signals]
+        self._signal_positions = [j for j, n in enumerate(names) if n not in self.task.signals]
+        self._signal_names = [names[j] for j in self._signal_positions]
+        read = {*self._signal_names, *self.task.reads}
+        states = {name: j for j, name in enumerate(STATE_NAMES)}
+        self._state_columns = states if read <= states.keys() else None
+        self._action_columns = [INPUT_NAMES.index(n) for n in self.action_names]
 
     def _units(self) -> list[str]:
         units = signal_units()
@@ -163,25 +178,26 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
             self._reset_all(seed)
             none = np.zeros(n, dtype=bool)
             return self._observe(self._task_values()), np.zeros(n), none, none.copy(), {}
-        sim = self.simulation
+        sim, run = self.simulation, self.simulation._run
         actions = np.asarray(actions, dtype=float)
-        if actions.shape != (n, len(self.action_names)):
+        if actions.shape != (n, len(self.action_names)) or not np.isfinite(actions).all():
             raise UsageError(
                 f"actions: shape {actions.shape}, not ({n}, {len(self.action_names)}) "
-                f"(members, {', '.join(self.action_names)})"
+                f"(members, {', '.join(self.action_names)}), or not finite"
             )
-        increments = np.clip(actions, -1.0, 1.0) * self.action_scale
-        sim.set_commands({name: increments[:, j] for j, name in enumerate(self.action_names)})
-        was_stopped = sim.stopped
-        restart = self._pending.copy()
-        run = sim._run
-        sim.run(until=min(run.steps_done + self.model_steps, run.n_steps) * run.h)
+        run.ensemble.command[:, self._action_columns] = (
+            np.clip(actions, -1.0, 1.0) * self.action_scale
+        )
+        sim._commands_changed()
+        status = run.status[:, kernel.ST_REASON]
+        was_stopped = status != 0
+        restart = self._pending
+        sim._advance(min(run.steps_done + self.model_steps, run.n_steps))
         if restart.any():
             sim.restart(restart)
         values = self._task_values()
         rewards = self.task.reward(values)
-        stopped = sim.stopped
-        terminated = stopped & ~was_stopped
+        terminated = (status != 0) & ~was_stopped
         rewards[restart] = 0.0
         self._pending = terminated.copy()
         end = run.steps_done >= run.n_steps
@@ -191,16 +207,21 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
                 self._infos(terminated))  # fmt: skip
 
     def _task_values(self) -> dict[str, np.ndarray]:
-        self._signals = self.simulation.signals
+        """The task's signals, from the state vector when it holds every signal read."""
+        sim = self.simulation
+        if self._state_columns is None:
+            self._signals = sim.signals
+        else:
+            self._signals = Signals(sim._run.state, self._state_columns, sim.t)
         return self.task.values(self._signals)
 
     def _observe(self, values: dict[str, np.ndarray]) -> np.ndarray:
-        names = self.observation_names
-        signals = [n for n in names if n not in values]
-        table = self._signals.table(signals) if signals else None
-        columns = {n: table[:, j] for j, n in enumerate(signals)}
-        return np.stack([values[n] if n in values else columns[n] for n in names],
-                        axis=1).astype(np.float32)  # fmt: skip
+        obs = np.empty((self.num_envs, len(self.observation_names)), dtype=np.float32)
+        if self._signal_names:
+            obs[:, self._signal_positions] = self._signals.table(self._signal_names)
+        for j, name in self._task_positions:
+            obs[:, j] = values[name]
+        return obs
 
     def _infos(self, terminated: np.ndarray) -> dict:
         if not terminated.any():

@@ -21,6 +21,8 @@ from .names import Signals, apply_commands, signal_columns
 
 #: members from which run() without a controller advances on all cores
 PARALLEL_MEMBERS = 64
+#: the recorded groups whose signals at an instant do not depend on the commands
+UNCOMMANDED = frozenset({"states", "wind", "turbulence"})
 
 Controller = Callable[[float, Signals], Mapping | None]
 
@@ -75,6 +77,9 @@ class Simulation:
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))
         self._step = bound_step(run, self._sig)
         self._fresh = False  # whether _sig holds the signals at t
+        # whether the recorded signals depend on the commands (the states, wind and
+        # turbulence at an instant do not: new commands need no new sample of them)
+        self._commands_recorded = any(c.group not in UNCOMMANDED for c in run.columns)
         self._rerecord = 0  # step_kernel.RERECORD: the sample at t is to be recorded again
         self._controlled_at = -1  # the step of the last controller call
         self._started = started
@@ -153,7 +158,13 @@ class Simulation:
         changed; recorded in the inputs."""
         changed = apply_commands(self._run.ensemble.command, {**(commands or {}), **by_name})
         if changed:
-            self._rerecord, self._fresh = step_kernel.RERECORD, False
+            self._commands_changed()
+
+    def _commands_changed(self) -> None:
+        """The commands changed at t: the sample at t is recorded again if it shows them."""
+        self._fresh = False
+        if self._commands_recorded:
+            self._rerecord = step_kernel.RERECORD
 
     def set_state(self, values: Mapping | None = None, /, member: int | None = None,
                   **by_name) -> None:  # fmt: skip
@@ -238,7 +249,7 @@ class Simulation:
         while True:
             if k % every == 0 and k != self._controlled_at:
                 if apply_commands(command, controller(k * h, self.signals)):
-                    self._rerecord, self._fresh = step_kernel.RERECORD, False
+                    self._commands_changed()
                 self._controlled_at = k
             if k >= k_end or status[:, kernel.ST_REASON].all():  # (all stopped)
                 break

@@ -91,6 +91,7 @@ class Task:
     signals: ClassVar[dict[str, tuple[str, str]]] = {}
     observations: ClassVar[tuple[str, ...]] = ()
     actions: ClassVar[tuple[str, ...]] = ("deltae", "deltaa", "deltar")
+    reads: ClassVar[tuple[str, ...]] = ()  # the simulation's signals that values() reads
 
     def __init__(self, spec, simulation) -> None:
         self.spec = spec
@@ -115,6 +116,7 @@ class Attitude(Task):
     }
     observations = ("V", "alpha", "beta", "p", "q", "r", "theta", "phi",
                     "theta_error", "phi_error")  # fmt: skip
+    reads = ("theta", "phi")
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
         n = len(initial["theta"])
@@ -139,6 +141,7 @@ class Altitude(Task):
     }
     observations = ("V", "alpha", "q", "theta", "Hdot", "H_error", "V_error")
     actions = ("deltae", "n")
+    reads = ("H", "V")
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
         n = len(initial["H"])
@@ -170,6 +173,7 @@ class ILS(Task):
     observations = ("V", "alpha", "beta", "p", "q", "r", "theta", "phi", "loc_error",
                     "gs_error", "yf", "d_gs")  # fmt: skip
     actions = ("deltae", "deltaa", "deltar", "n")
+    reads = ("xe", "ye", "H")
 
     def __init__(self, spec: ILSTask, simulation) -> None:
         super().__init__(spec, simulation)

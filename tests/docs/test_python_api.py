@@ -25,7 +25,8 @@ def test_the_page_covers_the_library_operations():
     for call in ("load_aircraft(", "fdc_cli.trim(", "fdc_cli.linearize(", ".to_control()",
                  "fdc_cli.simulate(", "read_scenario(", "read_results(", ".to_xarray(",
                  "xr.open_dataset(", ".to_dataframe(", "fdc_cli.Simulation(", "controller=",
-                 ".set_state(", ".reset(", ".results()"):  # fmt: skip
+                 ".set_state(", ".reset(", ".results()", "FlightVectorEnv(", "envs.step(",
+                 "gymnasium.make("):  # fmt: skip
         assert call in code, call
 
 
@@ -33,6 +34,7 @@ def test_the_examples_run(tmp_path, monkeypatch, capsys):
     pytest.importorskip("xarray")
     pytest.importorskip("pandas")
     pytest.importorskip("h5netcdf")
+    pytest.importorskip("gymnasium")
     shutil.copytree(ROOT / "scenarios", tmp_path / "scenarios")
     monkeypatch.chdir(tmp_path)
     namespace: dict = {"__name__": "__main__"}

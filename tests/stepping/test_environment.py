@@ -37,7 +37,9 @@ def test_the_single_aircraft_environment_passes_check_env_without_a_warning():
 
 
 def test_the_vector_environment_has_batched_spaces_of_named_signals():
-    envs = FlightVectorEnv(level(2.0), num_envs=4, task={"type": "altitude"},
+    spread = {**level(2.0), "ensemble": {"members": 4, "vary": [
+        {"path": "initial.trim.speed", "uniform": [40.0, 50.0]}]}}  # fmt: skip
+    envs = FlightVectorEnv(spread, num_envs=4, task={"type": "altitude"},
                            observations=["V", "alpha", "q", "theta", "H", "H_error"],
                            actions=["deltae", "deltaa", "deltar", "n"])  # fmt: skip
     assert envs.num_envs == 4 and envs.metadata["autoreset_mode"].value == "NextStep"
@@ -48,6 +50,9 @@ def test_the_vector_environment_has_batched_spaces_of_named_signals():
     obs, infos = envs.reset(seed=3)
     assert obs.dtype == np.float32 and obs.shape == (4, 6) and obs in envs.observation_space
     assert infos == {}
+    drawn = [m.scenario.initial.trim.speed for m in envs.simulation.prepared_members]
+    np.testing.assert_allclose(obs[:, 0], drawn, rtol=1e-6)  # each member trimmed at its V
+    assert np.ptp(obs[:, 0]) > 1.0 and (obs[:, 5] == 0).all()  # H_error: H0 is the reference
     envs.action_space.seed(0)
     obs, rewards, terminated, truncated, infos = envs.step(envs.action_space.sample())
     assert obs.dtype == np.float32 and obs in envs.observation_space

@@ -21,12 +21,12 @@ MEMBERS, DURATION, RATE_HZ = 256, 60.0, 10.0
 OVERRIDES = [f"time.duration={DURATION:g}", f"ensemble.members={MEMBERS}", "record=[states]"]
 
 
-def environment_rate(repeat: int = 3) -> float:
+def environment_rate(overrides: list[str], repeat: int = 3) -> float:
     """Member model steps per second of whole episodes (reset, then steps to truncation)."""
     from fdc_cli.formats.scenario_file import read_scenario
     from fdc_cli.stepping.environment import FlightVectorEnv
 
-    scenario = read_scenario(OLOOP1, OVERRIDES).scenario
+    scenario = read_scenario(OLOOP1, overrides).scenario
     task = {"type": "attitude", "pitch_deg": [-3.0, 3.0], "roll_deg": [-10.0, 10.0]}
     envs = FlightVectorEnv(scenario, task=task, rate_hz=RATE_HZ)
     rng = np.random.default_rng(0)
@@ -44,21 +44,27 @@ def environment_rate(repeat: int = 3) -> float:
 
 
 def main() -> None:
-    rate = environment_rate()
-    integration, _, _ = fdc_run(OVERRIDES, repeat=2)
-    sim_rate = MEMBERS * round(DURATION * 100) / integration
     reference = jsbsim_steps_per_second()
-    line = (
-        f"gym: vector env {MEMBERS} members, numpy policy {RATE_HZ:g} Hz over 100 Hz RK4: "
-        f"{rate:12,.0f} member model steps/s   fdc sim of the same ensemble {sim_rate:,.0f} "
-        f"({rate / sim_rate:.2f}×, target ≥ 0.5×)"
-    )
-    if reference:
-        line += f"   JSBSim single aircraft {reference:,.0f} steps/s ({rate / reference:.1f}×, "
-        line += "target ≥ 5×)"
-    else:
-        line += "   (JSBSim not installed: no reference)"
-    print(line)
+    for method in ("rk4", "ab2"):
+        overrides = [*OVERRIDES, f"integrator.method={method}"]
+        rate = environment_rate(overrides)
+        integration, _, _ = fdc_run(overrides, repeat=2)
+        sim_rate = MEMBERS * round(DURATION * 100) / integration
+        if method == "rk4":
+            line = (f"gym: vector env {MEMBERS} members, numpy policy {RATE_HZ:g} Hz over "
+                    "100 Hz RK4: ")  # fmt: skip
+        else:
+            line = "gym: the same with AB2 (one model evaluation per step, as JSBSim's): "
+        line += (
+            f"{rate:12,.0f} member model steps/s   fdc sim of the same ensemble "
+            f"{sim_rate:,.0f} ({rate / sim_rate:.2f}×, target ≥ 0.5×)"
+        )
+        if reference:
+            line += f"   JSBSim single aircraft {reference:,.0f} steps/s ({rate / reference:.1f}×"
+            line += ", target ≥ 5×)" if method == "rk4" else ")"
+        elif method == "rk4":
+            line += "   (JSBSim not installed: no reference)"
+        print(line)
 
 
 if __name__ == "__main__":

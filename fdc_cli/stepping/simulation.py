@@ -12,7 +12,7 @@ import numpy as np
 from ..errors import UsageError
 from ..model.signals import INPUT_NAMES
 from ..simulation import compilation, integrators, kernel, step_kernel
-from ..simulation.assembly import RunInfo, assemble_results
+from ..simulation.assembly import RunInfo, assemble_results, stop_message
 from ..simulation.budget import check_size
 from ..simulation.layout import N_SIGNALS
 from ..simulation.run import PreparedRun
@@ -21,6 +21,8 @@ from .names import Signals, apply_commands, signal_columns
 
 #: members from which run() without a controller advances on all cores
 PARALLEL_MEMBERS = 64
+#: the recorded groups whose signals at an instant do not depend on the commands
+UNCOMMANDED = frozenset({"states", "wind", "turbulence"})
 
 Controller = Callable[[float, Signals], Mapping | None]
 
@@ -70,10 +72,14 @@ class Simulation:
         run = self._run = PreparedRun(scenario, self._loaded.resources)
         compilation.prepare(run)  # fdc sim's kernels: a long compile is announced
         integrators.start(run)
+        self._initial = run.state.copy()  # for restart()
         self._columns = signal_columns(run)
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))
         self._step = bound_step(run, self._sig)
         self._fresh = False  # whether _sig holds the signals at t
+        # whether the recorded signals depend on the commands (the states, wind and
+        # turbulence at an instant do not: new commands need no new sample of them)
+        self._commands_recorded = any(c.group not in UNCOMMANDED for c in run.columns)
         self._rerecord = 0  # step_kernel.RERECORD: the sample at t is to be recorded again
         self._controlled_at = -1  # the step of the last controller call
         self._started = started
@@ -98,6 +104,12 @@ class Simulation:
     def scenario(self):
         """The validated scenario flown (fdc_cli.simulation.scenario.Scenario)."""
         return self._run.scenario
+
+    @property
+    def prepared_members(self) -> list:
+        """The members as prepared for the run (simulation.preparation.Member: each one's
+        scenario, initial state x0, trim inputs u0, seed)."""
+        return self._run.members
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -133,6 +145,11 @@ class Simulation:
         """(members,) bool: whether a member has stopped (a stop condition or a guard)."""
         return self._run.status[:, kernel.ST_REASON] != 0
 
+    def stop_reason(self, member: int) -> str:
+        """Why a member stopped, as the results' metadata says it ("model validity: airspeed V
+        above 90 m/s at t = 12.3 s"); "" for a running member."""
+        return stop_message(self._run, member)[0]
+
     # --- changing it -----------------------------------------------------------------------
 
     def set_commands(self, commands: Mapping | None = None, /, **by_name) -> None:
@@ -141,7 +158,13 @@ class Simulation:
         changed; recorded in the inputs."""
         changed = apply_commands(self._run.ensemble.command, {**(commands or {}), **by_name})
         if changed:
-            self._rerecord, self._fresh = step_kernel.RERECORD, False
+            self._commands_changed()
+
+    def _commands_changed(self) -> None:
+        """The commands changed at t: the sample at t is recorded again if it shows them."""
+        self._fresh = False
+        if self._commands_recorded:
+            self._rerecord = step_kernel.RERECORD
 
     def set_state(self, values: Mapping | None = None, /, member: int | None = None,
                   **by_name) -> None:  # fmt: skip
@@ -165,6 +188,18 @@ class Simulation:
             except (ValueError, IndexError) as exc:
                 raise UsageError(f"state {name}: {exc}") from None
         run.status[:, kernel.ST_HISTORY] = 0
+        self._rerecord, self._fresh = step_kernel.RERECORD, False
+
+    def restart(self, members) -> None:
+        """Put members (a (members,) bool mask, or indices) back in their initial state (the
+        whole state vector of t = 0), their commands zero and running again (a stop
+        cleared), while t goes on: the others are not touched. Pilot inputs, wind and
+        turbulence stay on the scenario's clock."""
+        run = self._run
+        rows = np.flatnonzero(members) if np.asarray(members).dtype == bool else members
+        run.state[rows] = self._initial[rows]
+        run.ensemble.command[rows] = 0.0
+        run.status[rows] = 0
         self._rerecord, self._fresh = step_kernel.RERECORD, False
 
     def reset(self, seed: int | None = None) -> None:
@@ -214,7 +249,7 @@ class Simulation:
         while True:
             if k % every == 0 and k != self._controlled_at:
                 if apply_commands(command, controller(k * h, self.signals)):
-                    self._rerecord, self._fresh = step_kernel.RERECORD, False
+                    self._commands_changed()
                 self._controlled_at = k
             if k >= k_end or status[:, kernel.ST_REASON].all():  # (all stopped)
                 break

@@ -48,14 +48,7 @@ def load_aircraft(name_or_path="beaver"):
 
 def _aircraft(aircraft):
     """An aircraft model as given, or loaded from a bundled name or a data file."""
-    model = load_aircraft(aircraft) if isinstance(aircraft, (str, os.PathLike)) else aircraft
-    if model.propulsion.type != "piston-dpt":
-        raise ValueError(
-            f"{model.name}: {model.propulsion.type} aircraft are not yet supported by trim, "
-            "linearize and simulate (they take piston-dpt aircraft); its state derivative is "
-            "available: aircraft.derivatives(x, u)"
-        )
-    return model
+    return load_aircraft(aircraft) if isinstance(aircraft, (str, os.PathLike)) else aircraft
 
 
 def trim(aircraft="beaver", *, method="root", **condition):
@@ -78,14 +71,14 @@ def trim(aircraft="beaver", *, method="root", **condition):
 def linearize(point, aircraft="beaver", *, outputs=None):
     """Linearise an aircraft about a trim (a TrimResult) as `fdc linearize` does.
 
-    Returns the full analysis.linearize.LinearModel (12 states; the 6 controls and 6 wind
-    inputs; outputs: `outputs` or the default 16); `.longitudinal()`, `.lateral()`,
-    `.to_control()` follow.
+    Returns the full analysis.linearize.LinearModel (the aircraft's states: the Beaver's 12,
+    the F-16's 13 with the engine's power level; its controls and the 6 wind inputs; outputs:
+    `outputs` or the default: the states, Hdot and for the Beaver pb2V, qc_V, rb2V);
+    `.longitudinal()`, `.lateral()`, `.to_control()` follow.
     """
-    from .analysis.linearize import DEFAULT_OUTPUTS
     from .analysis.linearize import linearize as linearise
 
-    return linearise(_aircraft(aircraft), point.x, point.u, outputs=outputs or DEFAULT_OUTPUTS)
+    return linearise(_aircraft(aircraft), point.x, point.u, outputs=outputs)
 
 
 def read_results(path):

@@ -2,9 +2,13 @@
 
     ẋ = A·Δx + B·Δu,   y = C·Δx + D·Δu
 
-with x the 12 states, u the 6 controls followed by the 6 body-axis wind inputs
-[uw, vw, ww, uwdot, vwdot, wwdot], and y any named signals (states, state derivatives such as
-"Vdot", or model outputs such as "Hdot", "pb2V", "Ay"; default FDC's 16 outputs).
+with x the aircraft's states (the Beaver's 12; the F-16's 13, its engine's power level `pow`
+last), u its controls (the Beaver's 6; the F-16's deltae, deltaa, deltar, deltaf, throttle)
+followed by the 6 body-axis wind inputs [uw, vw, ww, uwdot, vwdot, wwdot], and y any named
+signals (states, state derivatives such as "Vdot", or model outputs such as "Hdot", "pb2V",
+"Ay"; default FDC's 16 outputs). An aircraft whose model computes no additional outputs
+(`Aircraft.has_outputs`: the jet-power-lag F-16 so far) gives its states and derivatives;
+its default outputs are its states and Hdot.
 
 Scheme: central differences with Richardson extrapolation. For each variable v_j the step is
 h_j = step·max(1, |v_j|) (step = 1e-4: 1e-4 rad for angles, 4.5 mm/s at 45 m/s, 0.18 rpm at
@@ -28,8 +32,9 @@ import numpy as np
 from ..errors import UsageError
 from ..model.signals import (
     BY_NAME,
-    DERIVATIVE_NAMES,
     INPUT_NAMES,
+    JET_ENGINE_INPUTS,
+    JET_ENGINE_STATES,
     OUTPUT_NAMES,
     STATE_NAMES,
     WIND_NAMES,
@@ -37,9 +42,12 @@ from ..model.signals import (
 
 DEFAULT_OUTPUTS = (*STATE_NAMES, "Hdot", "pb2V", "qc_V", "rb2V")
 ALL_INPUTS = (*INPUT_NAMES, *WIND_NAMES)
+#: the propulsion models' own states: longitudinal, kept in the longitudinal model
+ENGINE_STATES = tuple(s.name for s in JET_ENGINE_STATES)
+_ENGINE_SIGNALS = {s.name: s for s in (*JET_ENGINE_INPUTS, *JET_ENGINE_STATES)}
 LONGITUDINAL = {
     "states": ("V", "alpha", "q", "theta"),
-    "inputs": ("deltae", "deltaf", "n", "pz", "uw", "ww", "uwdot", "wwdot"),
+    "inputs": ("deltae", "deltaf", "n", "pz", "throttle", "uw", "ww", "uwdot", "wwdot"),
     "extra_state": "H",
     "extra_outputs": ("Hdot", "qc_V"),
 }
@@ -51,18 +59,36 @@ LATERAL = {
 }
 SUBSETS = ("full", "longitudinal", "lateral")
 
-# every signal a linear model can output: states, then derivatives, then the model outputs
-# (Hdot is both a derivative and an output; the derivative, identical without wind, is used)
-_SIGNAL_INDEX: dict[str, int] = {}
-for _k, _n in enumerate((*STATE_NAMES, *DERIVATIVE_NAMES, *OUTPUT_NAMES)):
-    _SIGNAL_INDEX.setdefault(_n, _k)
-
 
 def units(name: str) -> str:
-    """Unit of a state, input or output signal."""
+    """Unit of a state, input or output signal (an engine's too: throttle, pow, powdot)."""
     if name in BY_NAME:
         return BY_NAME[name].units
+    if name in _ENGINE_SIGNALS:
+        return _ENGINE_SIGNALS[name].units
+    if name.endswith("dot") and name[:-3] in _ENGINE_SIGNALS:
+        return f"{_ENGINE_SIGNALS[name[:-3]].units}/s"
     return "?"
+
+
+def default_outputs(aircraft) -> tuple[str, ...]:
+    """The default outputs of an aircraft's linear model: FDC's 16 (DEFAULT_OUTPUTS) for one
+    whose model computes the additional outputs, else its states and Hdot."""
+    if aircraft.has_outputs:
+        return DEFAULT_OUTPUTS
+    return (*aircraft.state_names, "Hdot")
+
+
+def signal_index(aircraft) -> dict[str, int]:
+    """Every signal a linear model of `aircraft` can output, by its column in
+    [states, derivatives, outputs] (Hdot is both a derivative and an output; the
+    derivative, identical without wind, is taken)."""
+    names = aircraft.state_names
+    outputs = OUTPUT_NAMES if aircraft.has_outputs else ()
+    index: dict[str, int] = {}
+    for k, name in enumerate((*names, *(f"{n}dot" for n in names), *outputs)):
+        index.setdefault(name, k)
+    return index
 
 
 @dataclass
@@ -123,6 +149,8 @@ class LinearModel:
         if spec is None:
             raise UsageError(f"subset {which!r}: expected one of {', '.join(SUBSETS)}")
         states = spec["states"] + ((spec["extra_state"],) if extra else ())
+        if which == "longitudinal":  # an engine's own states act along the x axis
+            states = states[:4] + tuple(n for n in ENGINE_STATES if n in self.states) + states[4:]
         inputs = tuple(n for n in spec["inputs"] if n in self.inputs)
         outputs = tuple(n for n in (*states, *spec["extra_outputs"]) if n in self.outputs)
         return self.subset(states, inputs, outputs)
@@ -135,7 +163,7 @@ class LinearModel:
 
     @property
     def controls(self) -> tuple[str, ...]:
-        return tuple(n for n in self.inputs if n in INPUT_NAMES)
+        return tuple(n for n in self.inputs if n in INPUT_NAMES or n in _ENGINE_SIGNALS)
 
     def to_statespace(self, name: str | None = None):
         """The model as a python-control `control.StateSpace` (continuous time) whose states,
@@ -233,23 +261,34 @@ def linearize(
     u0,
     *,
     wind=None,
-    outputs: Sequence[str] = DEFAULT_OUTPUTS,
+    outputs: Sequence[str] | None = None,
     step: float = 1e-4,
     scheme: str = "richardson",
 ) -> LinearModel:
-    """Linearise `aircraft` about state x0 (12,), controls u0 (6,) and wind (6,, default 0).
+    """Linearise `aircraft` about state x0 (n_x,), controls u0 (n_u,) and wind (6,, default 0).
 
-    scheme "richardson" (default, O(h⁴)) or "central" (plain central differences, O(h²)).
-    Returns the full model: 12 states, 12 inputs (controls then wind), the named outputs.
+    outputs: signal names (default `default_outputs(aircraft)`); scheme "richardson"
+    (default, O(h⁴)) or "central" (plain central differences, O(h²)).
+    Returns the full model: the aircraft's states, its controls then the wind, the outputs.
     """
-    outputs = tuple(outputs)
-    unknown = [n for n in outputs if n not in _SIGNAL_INDEX]
+    outputs = default_outputs(aircraft) if outputs is None else tuple(outputs)
+    index = signal_index(aircraft)
+    unknown = [n for n in outputs if n not in index]
     if unknown:
-        raise UsageError(f"unknown output signal(s): {', '.join(unknown)} (see `fdc signals`)")
+        extra = (
+            ""
+            if aircraft.has_outputs
+            else (f"; {aircraft.name}'s model gives its states and their derivatives only")
+        )
+        raise UsageError(
+            f"unknown output signal(s): {', '.join(unknown)} (see `fdc signals`){extra}"
+        )
     if scheme not in ("richardson", "central"):
         raise UsageError(f"scheme {scheme!r}: expected 'richardson' or 'central'")
-    x0 = np.asarray(x0, dtype=float).reshape(12)
-    u0 = np.asarray(u0, dtype=float).reshape(6)
+    states, controls = aircraft.state_names, aircraft.input_names
+    n_x, n_u = len(states), len(controls)
+    x0 = np.asarray(x0, dtype=float).reshape(n_x)
+    u0 = np.asarray(u0, dtype=float).reshape(n_u)
     w0 = np.zeros(6) if wind is None else np.asarray(wind, dtype=float).reshape(6)
     v0 = np.concatenate([x0, u0, w0])
     k = v0.size
@@ -260,9 +299,14 @@ def linearize(
         rows.append(v0 + np.diag(f * h))
         rows.append(v0 - np.diag(f * h))
     V = np.vstack(rows)
-    xdot, Y = aircraft.evaluate(V[:, :12], V[:, 12:18], V[:, 18:])
-    S = np.hstack([V[:, :12], xdot, Y])  # states, derivatives, outputs
-    pick = [_SIGNAL_INDEX[n] for n in outputs]
+    X, U, W = V[:, :n_x], V[:, n_x : n_x + n_u], V[:, n_x + n_u :]
+    if aircraft.has_outputs:
+        xdot, Y = aircraft.evaluate(X, U, W)
+    else:
+        xdot = aircraft.derivatives(X, U, W)
+        Y = np.zeros((V.shape[0], 0))
+    S = np.hstack([X, xdot, Y])  # states, derivatives, outputs
+    pick = [index[n] for n in outputs]
     F = np.hstack([xdot, S[:, pick]])  # the derivative then the outputs
     estimates = []
     for j, f in enumerate(factors):
@@ -270,35 +314,43 @@ def linearize(
         minus = F[1 + (2 * j + 1) * k : 1 + (2 * j + 2) * k]
         estimates.append(((plus - minus) / (2.0 * f * h[:, None])).T)
     J = estimates[0] if len(estimates) == 1 else (4.0 * estimates[1] - estimates[0]) / 3.0
+    names = (*states, *controls, *WIND_NAMES)
     if not np.all(np.isfinite(J)):
-        bad = [n for n, ok in zip((*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES),
-                                  np.isfinite(J).all(axis=0)) if not ok]  # fmt: skip
+        bad = [n for n, ok in zip(names, np.isfinite(J).all(axis=0)) if not ok]
         raise UsageError(
             "the model has no finite derivatives at this operating point (with respect to "
             f"{', '.join(bad)}): a state or input is outside the range the model covers"
         )
-    A, B = J[:12, :12], J[:12, 12:]
-    C, D = J[12:, :12], J[12:, 12:]
+    A, B = J[:n_x, :n_x], J[:n_x, n_x:]
+    C, D = J[n_x:, :n_x], J[n_x:, n_x:]
     # outputs that are states are exact identities: remove differencing round-off
     for row, name in enumerate(outputs):
-        if name in STATE_NAMES:
+        if name in states:
             C[row] = 0.0
-            C[row, STATE_NAMES.index(name)] = 1.0
+            C[row, states.index(name)] = 1.0
             D[row] = 0.0
-    names = (*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES)
     point = {n: float(v) for n, v in zip(names, v0)}
+    residual = float(np.linalg.norm(xdot[0, [*range(6), *range(12, n_x)]]))
     return LinearModel(
         A.copy(),
         B.copy(),
         C.copy(),
         D.copy(),
-        STATE_NAMES,
-        ALL_INPUTS,
+        states,
+        (*controls, *WIND_NAMES),
         outputs,
         point,
-        F[0, 12:].copy(),
-        {"scheme": scheme, "step": step, "residual_norm": float(np.linalg.norm(xdot[0, :6]))},
+        F[0, n_x:].copy(),
+        {"scheme": scheme, "step": step, "residual_norm": residual},
     )
 
 
-__all__ = ["DEFAULT_OUTPUTS", "SUBSETS", "LinearModel", "linearize", "units"]
+__all__ = [
+    "DEFAULT_OUTPUTS",
+    "SUBSETS",
+    "LinearModel",
+    "default_outputs",
+    "linearize",
+    "signal_index",
+    "units",
+]

@@ -9,7 +9,8 @@ Mode names come from the eigenvectors, through participation factors p_k = |l_k�
 and right eigenvectors; independent of the states' units): oscillatory modes dominated by
 α and q are the short period, by V and θ the phugoid, by lateral states the Dutch roll; real
 lateral modes dominated by p are roll subsidence, otherwise spiral; modes dominated by H are
-the altitude (density) mode. States that only integrate others and feed nothing back (ψ, xe,
+the altitude (density) mode, by an engine's own state (the jet engine's power level pow) the
+engine's power lag. States that only integrate others and feed nothing back (ψ, xe,
 ye in the full model) are split off first: their zero eigenvalues are the heading and
 position modes.
 """
@@ -24,6 +25,7 @@ import numpy as np
 
 _LONG = ("V", "alpha", "q", "theta", "u", "w")
 _LAT = ("beta", "p", "r", "phi", "psi", "v")
+_ENGINE = ("pow",)
 _INTEGRATOR_NAMES = {
     "psi": "heading",
     "xe": "position north (xe)",
@@ -175,6 +177,8 @@ def _name(lam: complex, share: dict[str, float], scale: float) -> str:
         return _INTEGRATOR_NAMES.get(best, f"{best} integrator")
     if alt > max(long, lat):
         return "altitude"
+    if total(_ENGINE) > max(long, lat):
+        return "engine power lag"
     if lam.imag != 0.0:
         if lat > long:
             return "Dutch roll"

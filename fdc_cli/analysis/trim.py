@@ -6,6 +6,9 @@ flight-path angle γ is solved), plus an optional steady turn, pull-up or roll. 
 
     z = [α, β, δe, δa, δr, pz or γ]          (rad, inch Hg)
 
+(for an aircraft with a jet engine, the throttle in place of pz, and the engine's power level
+at its equilibrium with the throttle; trim_equations.py)
+
 are solved so that the six dynamic equations V̇ = α̇ = β̇ = ṗ = q̇ = ṙ = 0 hold, with the
 attitude and body rates that the condition implies filled in by the constraints of 06 §6.1
 (coordinated-turn bank angle, rate-of-climb pitch attitude, kinematic rates). The root solve
@@ -26,7 +29,7 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from ..errors import TrimError, UsageError
-from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
+from ..model.signals import INPUT_NAMES, STATE_NAMES
 from .trim_condition import ROLL_AXES, SPEED_TYPES, TrimCondition, true_airspeed
 from .trim_equations import TrimEquations, climb_pitch, coordinated_bank
 from .trim_solvers import continuation, solve_fdc, solve_root
@@ -43,15 +46,24 @@ _LABELS = {
     "deltaf": ("δf", "flap", "rad"),
     "n": ("n", "engine-speed", "rpm"),
     "pz": ("pz", "engine", "inHg"),
+    "throttle": ("throttle", "throttle", "1"),
 }
+RIGID_BODY = 12  # the rigid body's states; a propulsion model's own follow
+
+
+def dynamic_states(n_states: int) -> list[int]:
+    """The states a trim holds steady: V, α, β, p, q, r and any of the propulsion model's."""
+    return [*range(6), *range(RIGID_BODY, n_states)]
 
 
 @dataclass
 class TrimResult:
-    """A trimmed flight condition: state x (12), inputs u (6), derivative xdot (12).
+    """A trimmed flight condition: state x (n_x), inputs u (n_u), derivative xdot (n_x), in
+    the order of the aircraft's `state_names` and `input_names` (the Beaver's 12 and 6).
 
-    residual: [V̇, α̇, β̇, ṗ, q̇, ṙ] at the solution (m/s^2, rad/s, rad/s^2); the remaining
-    derivatives (ψ̇, θ̇, φ̇, ẋe, ẏe, Ḣ) are the intended steady motion.
+    residual: [V̇, α̇, β̇, ṗ, q̇, ṙ] at the solution (m/s^2, rad/s, rad/s^2), then the
+    derivatives of the propulsion model's own states (the jet engine's pow: %/s); the
+    remaining derivatives (ψ̇, θ̇, φ̇, ẋe, ẏe, Ḣ) are the intended steady motion.
     """
 
     condition: TrimCondition
@@ -63,22 +75,33 @@ class TrimResult:
     method: str = "root"
     evaluations: int = 0
     unknowns: np.ndarray | None = None  # the solved z, for warm starts
+    state_names: tuple[str, ...] = STATE_NAMES
+    input_names: tuple[str, ...] = INPUT_NAMES
 
     @property
     def residual(self) -> np.ndarray:
-        return self.xdot[:6].copy()
+        return self.xdot[dynamic_states(len(self.xdot))]
+
+    @property
+    def residual_names(self) -> tuple[str, ...]:
+        """The derivatives of `residual` by name (Vdot … rdot, then e.g. powdot)."""
+        return tuple(self.derivative_names[k] for k in dynamic_states(len(self.xdot)))
+
+    @property
+    def derivative_names(self) -> tuple[str, ...]:
+        return tuple(f"{n}dot" for n in self.state_names)
 
     @property
     def residual_norm(self) -> float:
-        return float(np.linalg.norm(self.xdot[:6]))
+        return float(np.linalg.norm(self.residual))
 
     @property
     def state(self) -> dict[str, float]:
-        return {n: float(v) for n, v in zip(STATE_NAMES, self.x)}
+        return {n: float(v) for n, v in zip(self.state_names, self.x)}
 
     @property
     def inputs(self) -> dict[str, float]:
-        return {n: float(v) for n, v in zip(INPUT_NAMES, self.u)}
+        return {n: float(v) for n, v in zip(self.input_names, self.u)}
 
     @property
     def gamma(self) -> float:
@@ -96,12 +119,12 @@ class TrimResult:
         return {
             "state": self.state,
             "inputs": self.inputs,
-            "residual": {n: float(v) for n, v in zip(DERIVATIVE_NAMES[:6], self.xdot[:6])},
+            "residual": {n: float(v) for n, v in zip(self.residual_names, self.residual)},
             "residual_norm": self.residual_norm,
             "converged": bool(self.converged),
             "warnings": list(self.warnings),
             "condition": self.condition.to_dict(),
-            "derivatives": {n: float(v) for n, v in zip(DERIVATIVE_NAMES, self.xdot)},
+            "derivatives": {n: float(v) for n, v in zip(self.derivative_names, self.xdot)},
             "gamma": self.gamma,
             "method": self.method,
         }
@@ -171,7 +194,7 @@ def condition_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
     """(TrimCondition field, message) of every given value outside the aircraft's atmosphere
     model or limits (an impossible request, not a trim failure)."""
     env = aircraft.envelope
-    problems = []
+    problems = _engine_problems(aircraft, c)
     if not 0.0 <= c.altitude <= env.altitude_max:
         problems.append(("altitude", f"altitude {c.altitude:g} m is outside the atmosphere "
                          f"model (allowed: 0 to {env.altitude_max:g} m)"))  # fmt: skip
@@ -188,16 +211,38 @@ def condition_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
     return problems
 
 
+def _engine_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
+    """Given values the aircraft has no input for (engine speed, manifold pressure, flaps),
+    and airspeed types its atmosphere model does not convert."""
+    names = aircraft.input_names
+    engine = f"its {aircraft.propulsion.type} engine takes {', '.join(names[4:])}"
+    problems = [
+        (field, f"{aircraft.name} has no {what} input ({engine})")
+        for field, name, what in (("rpm", "n", "engine-speed"), ("pz", "pz", "manifold-pressure"))
+        if getattr(c, field) is not None and name not in names
+    ]
+    if c.flaps and "deltaf" not in aircraft.envelope.input_limits:
+        problems.append(("flaps", f"{aircraft.name} has no flaps (deltaf is held at 0)"))
+    if c.speed_type != "true" and aircraft.atmosphere != "fdc-troposphere":
+        problems.append(("speed_type", f"{c.speed_type} airspeeds are converted with FDC's "
+                         f"atmosphere; {aircraft.name} flies in its {aircraft.atmosphere} "
+                         "atmosphere: give a true airspeed"))  # fmt: skip
+    return problems
+
+
 def _fmt(name: str, value: float) -> str:
     unit = _LABELS[name][2]
     if unit == "rad":
         return f"{math.degrees(value):.1f}°"
+    if unit == "1":
+        return f"{value:.4f}"
     return f"{value:.1f} inch Hg" if unit == "inHg" else f"{value:.0f} rpm"
 
 
 def _describe_value(name: str, value: float) -> str:
     symbol, what, _ = _LABELS[name]
-    return f"{what} {symbol} = {_fmt(name, value)}"
+    named = what if symbol == what else f"{what} {symbol}"
+    return f"{named} = {_fmt(name, value)}"
 
 
 def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations) -> TrimResult:
@@ -206,7 +251,7 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
     X, U = problem.assemble(np.asarray(z, dtype=float)[None, :])
     x, u = X[0], U[0]
     xdot = aircraft.derivatives(x, u)
-    norm = float(np.linalg.norm(xdot[:6]))
+    norm = float(np.linalg.norm(xdot[dynamic_states(len(xdot))]))
     env = aircraft.envelope
     V = problem.V
     low, high = env.airspeed_valid
@@ -241,7 +286,7 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
         )
     if problem.solve_gamma and abs(xdot[11] / V) > 0.95:
         raise TrimError(f"{what} has no sensible flight-path angle")
-    for k, name in enumerate(INPUT_NAMES):
+    for k, name in enumerate(aircraft.input_names):
         if name not in env.input_limits:
             continue
         lo, hi = env.input_limits[name]
@@ -254,7 +299,7 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
                 f"{_fmt(name, limit).replace(' inch Hg', '')}{hint}"
             )
         margin = NEAR_LIMIT * (hi - lo)
-        if k not in (3, 4) and (value - lo < margin or hi - value < margin):
+        if name not in ("deltaf", "n") and (value - lo < margin or hi - value < margin):
             near = lo if value - lo < margin else hi
             warnings.append(
                 f"{_describe_value(name, value)} is close to its limit {_fmt(name, near)}"
@@ -264,7 +309,7 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
             f"airspeed {V:.4g} m/s is outside the model's valid range "
             f"{low:g}–{high:g} m/s (true airspeed); results are extrapolated"
         )
-    power = aircraft.outputs(x, u)["P"]
+    power = aircraft.outputs(x, u)["P"] if aircraft.has_outputs else 0.0
     if power < 0:
         warnings.append(
             f"the engine delivers negative power (P = {power:.3g} kW: the propeller is "
@@ -280,6 +325,8 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
         method=method,
         evaluations=evaluations,
         unknowns=np.asarray(z, dtype=float),
+        state_names=aircraft.state_names,
+        input_names=aircraft.input_names,
     )
 
 
@@ -288,8 +335,10 @@ EQUILIBRIUM_TOLERANCE = 1e-6
 
 
 def equilibrium_residual(aircraft, x, u) -> float:
-    """|[Vdot alphadot betadot pdot qdot rdot]| at (x, u), in still air (SI units)."""
-    return float(np.linalg.norm(aircraft.derivatives(np.asarray(x), np.asarray(u))[:6]))
+    """|[Vdot alphadot betadot pdot qdot rdot]| (and the derivatives of the propulsion
+    model's own states) at (x, u), in still air (SI units)."""
+    xdot = aircraft.derivatives(np.asarray(x), np.asarray(u))
+    return float(np.linalg.norm(xdot[dynamic_states(len(xdot))]))
 
 
 def not_equilibrium(residual: float, what: str) -> str | None:

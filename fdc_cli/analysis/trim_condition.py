@@ -100,12 +100,12 @@ class TrimCondition:
 
     def resolved(self, nominal) -> TrimCondition:
         """This condition with an unset speed and rpm taken from `nominal`, the aircraft's
-        nominal point (fdc_cli.model.aircraft.Nominal: true airspeed [m/s], input n [rpm])."""
-        return replace(
-            self,
-            speed=nominal.airspeed if self.speed is None else self.speed,
-            rpm=nominal.input("n") if self.rpm is None else self.rpm,
-        )
+        nominal point (fdc_cli.model.aircraft.Nominal: true airspeed [m/s], input n [rpm];
+        an aircraft without an engine-speed input keeps rpm unset)."""
+        rpm = self.rpm
+        if rpm is None and "n" in nominal.names:
+            rpm = nominal.input("n")
+        return replace(self, speed=nominal.airspeed if self.speed is None else self.speed, rpm=rpm)
 
     @property
     def turning(self) -> bool:

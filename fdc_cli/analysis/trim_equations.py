@@ -1,9 +1,14 @@
 """The trim equations of spec 06 §6.1: constraints and residuals, vectorised over candidates.
 
-The unknowns z = [α, β, δe, δa, δr, pz or γ (, ψ̇)] (rad, inch Hg, rad/s) fill a state and input
-vector through the constraint equations (coordinated-turn bank angle, rate-of-climb pitch
-attitude, kinematic body rates); the residuals are the six dynamic derivatives
-[V̇, α̇, β̇, ṗ, q̇, ṙ] there (and the bank equation when ψ̇ is solved).
+The unknowns z = [α, β, δe, δa, δr, thrust input or γ (, ψ̇)] (rad, the engine's unit, rad/s)
+fill a state and input vector through the constraint equations (coordinated-turn bank angle,
+rate-of-climb pitch attitude, kinematic body rates); the residuals are the six dynamic
+derivatives [V̇, α̇, β̇, ṗ, q̇, ṙ] there (and the bank equation when ψ̇ is solved).
+
+The thrust input is the propulsion model's (THRUST_INPUTS): the Beaver's manifold pressure pz
+(its engine speed n fixed by the condition), the jet engine's throttle. A propulsion model's
+own states (the jet engine's power level) are held at their equilibrium with the inputs
+(`Aircraft.steady_engine_states`), so their derivatives are zero by construction.
 """
 
 from __future__ import annotations
@@ -13,8 +18,10 @@ import math
 import numpy as np
 
 from ..errors import UsageError
-from ..model.atmosphere import atmosphere
 from .trim_condition import TrimCondition
+
+#: propulsion model -> (the input a trim solves for thrust, its start value; None: nominal)
+THRUST_INPUTS = {"piston-dpt": ("pz", 25.0), "jet-power-lag": ("throttle", None)}
 
 
 def coordinated_bank(G, alpha, beta, gamma):
@@ -44,8 +51,8 @@ def climb_pitch(alpha, beta, phi, gamma):
 class TrimEquations:
     """The trim equations F(z) = 0 for one resolved condition (speed and rpm set).
 
-    `speed` is the true airspeed [m/s]; the unknowns z are [α, β, δe, δa, δr, pz or γ] and,
-    for a coordinated turn at a given bank, ψ̇ [rad/s].
+    `speed` is the true airspeed [m/s]; the unknowns z are [α, β, δe, δa, δr, thrust input
+    (pz, throttle) or γ] and, for a coordinated turn at a given bank, ψ̇ [rad/s].
     """
 
     def __init__(self, aircraft, condition: TrimCondition, speed: float):
@@ -53,7 +60,13 @@ class TrimEquations:
         self.c = condition
         self.V = speed
         self.H = condition.altitude
-        self.g = float(atmosphere(self.H)[0])
+        self.g = aircraft.gravity(self.H)
+        self.thrust_input, guess = THRUST_INPUTS[aircraft.propulsion.type]
+        self.thrust_guess = aircraft.nominal.input(self.thrust_input) if guess is None else guess
+        names = aircraft.input_names
+        self._columns = [names.index(n) for n in ("deltae", "deltaa", "deltar", "deltaf")]
+        self._thrust = names.index(self.thrust_input)
+        self._rpm = names.index("n") if "n" in names else None
         psidot = condition.turn_rate or 0.0
         if condition.radius is not None:
             psidot = speed / condition.radius
@@ -72,12 +85,13 @@ class TrimEquations:
         self.evaluations = 0
 
     def assemble(self, Z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """States (N, 12) and inputs (N, 6) for candidate unknowns Z (N, size)."""
+        """States (N, n_x) and inputs (N, n_u) of the aircraft for candidate unknowns Z
+        (N, size)."""
         c = self.c
         n = Z.shape[0]
         alpha, beta = Z[:, 0], Z[:, 1]
         gamma = Z[:, 5] if self.solve_gamma else np.full(n, self.gamma)
-        pz = np.full(n, c.pz) if self.solve_gamma else Z[:, 5]
+        thrust = np.full(n, c.pz) if self.solve_gamma else Z[:, 5]
         psidot = Z[:, 6] if self.solve_psidot else np.full(n, self.psidot)
         if c.bank:
             phi = np.full(n, c.bank)
@@ -92,7 +106,7 @@ class TrimEquations:
         else:
             ca, sa = np.cos(alpha), np.sin(alpha)
         sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
-        X = np.zeros((n, 12))
+        X = np.zeros((n, len(self.ac.states)))
         X[:, 0] = self.V
         X[:, 1], X[:, 2] = alpha, beta
         X[:, 3] = phidot * ca - psidot * sth
@@ -100,9 +114,14 @@ class TrimEquations:
         X[:, 5] = -thetadot * sphi + psidot * cphi * cth + phidot * sa
         X[:, 6], X[:, 7], X[:, 8] = c.heading, theta, phi
         X[:, 11] = self.H
-        U = np.empty((n, 6))
-        U[:, 0:3] = Z[:, 2:5]
-        U[:, 3], U[:, 4], U[:, 5] = c.flaps, c.rpm, pz
+        U = np.empty((n, len(self.ac.inputs)))
+        for k, column in enumerate(self._columns[:3]):
+            U[:, column] = Z[:, 2 + k]
+        U[:, self._columns[3]] = c.flaps
+        if self._rpm is not None:
+            U[:, self._rpm] = c.rpm
+        U[:, self._thrust] = thrust
+        X[:, 12:] = self.ac.steady_engine_states(U)
         return X, U
 
     def residuals(self, Z: np.ndarray) -> np.ndarray:
@@ -137,7 +156,7 @@ class TrimEquations:
         alphas = np.linspace(-0.1, 0.5, 61)
         Z = np.zeros((alphas.size, self.size))
         Z[:, 0] = alphas
-        Z[:, 5] = 0.0 if self.solve_gamma else 25.0
+        Z[:, 5] = 0.0 if self.solve_gamma else self.thrust_guess
         if self.solve_psidot:
             Z[:, 6] = self.g * math.tan(self.c.bank) / self.V
         F = self.residuals(Z)

@@ -123,13 +123,14 @@ def _plot(path, lin, analysis, title, bode_pairs, step_inputs) -> None:
     type=click.Choice(["full", "longitudinal", "lateral"]),
     default="full",
     show_default=True,
-    help="full 12-state model or a decoupled one",
+    help="full model (the aircraft's states) or a decoupled one",
 )
 @click.option(
     "--outputs",
     "output_names",
     metavar="NAMES",
-    help="comma-separated output signals (default: the 12 states, Hdot, pb2V, qc_V, rb2V)",
+    help="comma-separated output signals (default: the states and Hdot, for the Beaver "
+    "also pb2V, qc_V, rb2V)",
 )
 @click.option(
     "--matrices", is_flag=True, help="print A, B, C, D (labelled, SI and rad) before the modes"
@@ -199,7 +200,7 @@ def linearize(
     if trimfile is None:
         from ..analysis.trim import trim as solve
 
-        model = load_aircraft(aircraft or "beaver", tools=True)
+        model = load_aircraft(aircraft or "beaver")
         request = condition_from_options(**condition)
         check_condition(model, request)
         result = solve(model, request)
@@ -237,7 +238,7 @@ def _from_trim_file(trimfile, aircraft):
 
     point = read_trim(trimfile)
     warnings = []
-    model = load_aircraft(trim_aircraft(point) if aircraft is None else aircraft, tools=True)
+    model = load_aircraft(trim_aircraft(point) if aircraft is None else aircraft)
     if point.aircraft_sha256 and model.file_sha256 and point.aircraft_sha256 != model.file_sha256:
         warnings.append(
             f"the aircraft file {model.file} has changed since the trim was made "
@@ -263,12 +264,12 @@ def _analyse(
     """Linearise about (x, u), print the modes (show: 'modes', 'matrices' with A, B, C, D
     first, 'json'), write the files asked for."""
 
-    from ..analysis.linearize import DEFAULT_OUTPUTS
+    from ..analysis.linearize import default_outputs
     from ..analysis.linearize import linearize as linearise
     from ..analysis.modes import analyse
     from ..formats.linear_file import linear_document, write_linear
 
-    outputs = DEFAULT_OUTPUTS
+    outputs = default_outputs(model)
     if output_names:
         outputs = tuple(n.strip() for n in output_names.split(",") if n.strip())
         if not outputs:

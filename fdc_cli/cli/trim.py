@@ -69,20 +69,18 @@ def parse_sweep(text: str) -> tuple[str, str, list[float]]:
     return name, FIELDS[user][0], [to_si(user, start + k * step) for k in range(count)]
 
 
-def _fmt_value(name: str, value: float) -> tuple[str, str]:
-    from ..model.signals import BY_NAME
-
+def _fmt_value(name: str, value: float, units: dict[str, str]) -> tuple[str, str]:
     if name in _ANGLES:
-        unit = BY_NAME[name].units.replace("rad", "deg")
-        return fixed(value * RAD_TO_DEG, "12.6f"), unit
-    return fixed(value, "12.6f"), BY_NAME[name].units
+        return fixed(value * RAD_TO_DEG, "12.6f"), units[name].replace("rad", "deg")
+    return fixed(value, "12.6f"), units[name]
 
 
 def format_result(result, aircraft) -> str:
-    """The human-readable trim table (angles in degrees)."""
+    """The human-readable trim table (angles in degrees), in the aircraft's signal names."""
     lines = [f"trim: {result.condition.describe()}  ({aircraft.name}, method {result.method})", ""]
-    state = [(n, *_fmt_value(n, v)) for n, v in result.state.items()]
-    inputs = [(n, *_fmt_value(n, v)) for n, v in result.inputs.items()]
+    units = {s.name: s.units for s in (*aircraft.states, *aircraft.inputs)}
+    state = [(n, *_fmt_value(n, v, units)) for n, v in result.state.items()]
+    inputs = [(n, *_fmt_value(n, v, units)) for n, v in result.inputs.items()]
     inputs.append(("gamma", fixed(result.gamma * RAD_TO_DEG, "12.6f"), "deg"))
     for k in range(max(len(state), len(inputs))):
         left = "{:<6} {} {:<7}".format(*state[k]) if k < len(state) else " " * 27
@@ -90,16 +88,24 @@ def format_result(result, aircraft) -> str:
         lines.append(f"  {left}   {right}".rstrip())
     lines.append("")
     lines.append(
-        f"residual |[Vdot alphadot betadot pdot qdot rdot]| = {result.residual_norm:.2e}"
+        f"residual |[{' '.join(result.residual_names)}]| = {result.residual_norm:.2e}"
         f"  ({'converged' if result.converged else 'NOT converged'})"
     )
     return "\n".join(lines)
 
 
-_SWEEP_COLUMNS = ("V", "alpha", "beta", "theta", "phi", "deltae", "deltaa", "deltar", "pz")
+_SWEEP_COLUMNS = ("V", "alpha", "beta", "theta", "phi", "deltae", "deltaa", "deltar")
 
 
-def _sweep_rows(name, field, values, results):
+def _engine_columns(model) -> tuple[str, ...]:
+    """The engine's solved input (pz, throttle) and its own states (pow) of a sweep's rows."""
+    from ..analysis.trim_equations import THRUST_INPUTS
+
+    states = model.state_names[12:]
+    return (THRUST_INPUTS[model.propulsion.type][0], *states)
+
+
+def _sweep_rows(name, field, values, results, model):
     from ..analysis.trim_request import to_user_unit
 
     rows = []
@@ -109,7 +115,7 @@ def _sweep_rows(name, field, values, results):
             row.update({"converged": False, "error": str(result)})
         else:
             signals = {**result.state, **result.inputs}
-            for col in _SWEEP_COLUMNS:
+            for col in _SWEEP_COLUMNS + _engine_columns(model):
                 v = signals[col]
                 row[f"{col}_deg" if col in _ANGLES else col] = (
                     v * RAD_TO_DEG if col in _ANGLES else v
@@ -149,7 +155,9 @@ def _plot_sweep(path, name, rows, condition, model) -> None:
 
     if not str(path).lower().endswith(FORMATS):
         raise UsageError(f"--plot {path}: images are written as {', '.join(FORMATS)}")
-    rpm = condition.rpm if condition.rpm is not None else model.nominal.input("n")
+    rpm = condition.rpm
+    if rpm is None and "n" in model.input_names:
+        rpm = model.nominal.input("n")
     title = sweep_title(name, condition.altitude, rpm, model.name)
     save_figures(trim_curve_from_rows(rows, name, title=title), path)
 
@@ -223,7 +231,10 @@ def check_condition(model, condition) -> None:
 
     problems = condition_problems(model, condition)
     if problems:  # the condition's fields altitude, flaps, rpm, pz are the options' names
-        raise UsageError("; ".join(f"--{field}: {message}" for field, message in problems))
+        options = {"speed_type": "airspeed-type"}
+        raise UsageError(
+            "; ".join(f"--{options.get(field, field)}: {message}" for field, message in problems)
+        )
 
 
 def condition_from_options(**options):
@@ -235,6 +246,13 @@ def condition_from_options(**options):
 
 @click.command("trim")
 @click.argument("aircraft", required=False, default="beaver")
+@click.option(
+    "-a",
+    "--aircraft",
+    "aircraft_option",
+    metavar="AIRCRAFT",
+    help="aircraft data file or bundled name (the same as the argument; e.g. f16)",
+)
 @condition_options
 @click.option(
     "--method",
@@ -261,10 +279,11 @@ def condition_from_options(**options):
     type=click.Path(dir_okay=False),
     help="with --sweep: save the elevator trim curve (-δe) as an image",
 )
-def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_options):
-    """Trim the aircraft (default: the bundled Beaver) in steady flight.
+def trim(aircraft, aircraft_option, method, output, as_json, sweep_spec, plot, **condition_options):
+    """Trim the aircraft (default: the bundled Beaver; `f16` the F-16) in steady flight.
 
-    Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with pz solved;
+    Without --gamma, --climb-rate or --pz the trim is level flight (γ = 0) with the engine's
+    thrust input solved (the Beaver's pz, the F-16's throttle, its power level at equilibrium);
     without --speed or --rpm, the aircraft's nominal airspeed or engine speed.
     Exit status 3 when no steady condition exists (the message says why), 2 for bad
     arguments.
@@ -277,14 +296,18 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
     if plot and not sweep_spec:
         raise UsageError("--plot needs --sweep")
     condition = condition_from_options(**condition_options)
-    model = load_aircraft(aircraft, tools=True)
+    given = click.get_current_context().get_parameter_source("aircraft")
+    explicit = given is not click.core.ParameterSource.DEFAULT
+    if aircraft_option and explicit and aircraft_option != aircraft:
+        raise UsageError(f"give the aircraft once: {aircraft} or --aircraft {aircraft_option}")
+    model = load_aircraft(aircraft_option or aircraft)
     from ..formats.outputs import check_outputs
 
     check_outputs({"-o": output, "--plot": plot}, [model.file])
     if sweep_spec:
         name, field, values = parse_sweep(sweep_spec)
         results = sweep(model, condition, field, values, method=method)
-        rows = _sweep_rows(name, field, values, results)
+        rows = _sweep_rows(name, field, values, results, model)
         if output:
             _write_sweep(output, rows)
         if plot:
@@ -295,7 +318,7 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
             none = TrimError(f"no point of the sweep could be trimmed: {failed[0]['error']}")
         if none and as_json:  # one JSON object on stdout: the failure's (cli/main.py)
             raise none
-        click.echo(json.dumps(rows, indent=2) if as_json else _sweep_table(name, rows))
+        click.echo(json.dumps(rows, indent=2) if as_json else _sweep_table(name, rows, model))
         if none:
             raise none
         for result, row in zip(results, rows):
@@ -320,7 +343,7 @@ def trim(aircraft, method, output, as_json, sweep_spec, plot, **condition_option
         click.echo(f"fdc: warning: {warning}", err=True)
 
 
-def _sweep_table(name, rows) -> str:
+def _sweep_table(name, rows, model) -> str:
     cols = [
         name,
         "alpha_deg",
@@ -329,7 +352,7 @@ def _sweep_table(name, rows) -> str:
         "deltae_deg",
         "deltaa_deg",
         "deltar_deg",
-        "pz",
+        *_engine_columns(model),
         "gamma_deg",
         "residual_norm",
     ]

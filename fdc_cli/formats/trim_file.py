@@ -13,7 +13,9 @@
     converged: true
     warnings: []
 
-State and inputs use the canonical signal names in SI units and radians; the condition is
+State and inputs use the aircraft's signal names in SI units and radians (the Beaver's twelve
+states and six inputs; an aircraft with a jet engine, the F-16, has the state `pow` [%] after
+the twelve and the input `throttle` in place of n and pz); the condition is
 what the user asked for, as a trim request (fdc_cli.analysis.trim_request: the fields of a
 scenario's initial.trim) with `_deg` / `_deg_s` names for angles and rates. Unset condition
 fields are omitted. FDC `.tri` and `.lin` files are read too (state
@@ -40,7 +42,16 @@ from pydantic import Field, ValidationError, create_model
 from ..analysis.trim_request import TrimRequest, user_from_condition
 from ..errors import InputFileError, Problem, UsageError
 from ..fields import Number, Strict
-from ..model.signals import DERIVATIVE_NAMES, INPUT_NAMES, STATE_NAMES
+from ..model.constants import TROPOPAUSE
+from ..model.signals import (
+    CONTROL_SURFACES,
+    INPUT_NAMES,
+    JET_ENGINE_INPUTS,
+    JET_ENGINE_STATES,
+    PISTON_ENGINE_INPUTS,
+    STATE_NAMES,
+)
+from ..units import FT
 from .documents import Document, problems_from_pydantic, read_document
 
 FORMAT = "fdc-trim/1"
@@ -64,14 +75,31 @@ class ConditionSpec(TrimRequest):
     method: Literal["root", "fdc"] = "root"
 
 
-def _vector_model(title: str, names: tuple[str, ...], required: bool):
-    fields = {n: ((Number, ...) if required else (Number | None, None)) for n in names}
+#: the engines' signals: (its inputs, its own states, the top of its aircraft's atmosphere [m])
+ENGINES = {
+    "piston-dpt": (tuple(s.name for s in PISTON_ENGINE_INPUTS), (), TROPOPAUSE),
+    "jet-power-lag": (
+        tuple(s.name for s in JET_ENGINE_INPUTS),
+        tuple(s.name for s in JET_ENGINE_STATES),
+        50000.0 * FT,
+    ),
+}
+_SURFACES = tuple(s.name for s in CONTROL_SURFACES)
+_ENGINE_INPUTS = tuple(n for inputs, _, _ in ENGINES.values() for n in inputs)
+_ENGINE_STATES = tuple(n for _, states, _ in ENGINES.values() for n in states)
+
+
+def _vector_model(title: str, required: tuple[str, ...], optional: tuple[str, ...] = ()):
+    fields = {n: (Number, ...) for n in required}
+    fields.update({n: (Number | None, None) for n in optional})
     return create_model(title, __base__=Strict, **fields)
 
 
-StateSpec = _vector_model("State", STATE_NAMES, True)
-InputSpec = _vector_model("Inputs", INPUT_NAMES, True)
-DerivativeSpec = _vector_model("Derivatives", DERIVATIVE_NAMES, False)
+StateSpec = _vector_model("State", STATE_NAMES, _ENGINE_STATES)
+InputSpec = _vector_model("Inputs", _SURFACES, _ENGINE_INPUTS)
+DerivativeSpec = _vector_model(
+    "Derivatives", (), tuple(f"{n}dot" for n in (*STATE_NAMES, *_ENGINE_STATES))
+)
 
 
 class TrimFile(Strict):
@@ -91,11 +119,14 @@ class TrimFile(Strict):
 
 @dataclass
 class TrimPoint:
-    """A trim read from a file: state x (12,), inputs u (6,), and what is known about it."""
+    """A trim read from a file: state x, inputs u (in the order of state_names, input_names:
+    the Beaver's 12 and 6 by default), and what is known about it."""
 
     x: list[float]
     u: list[float]
     path: str
+    state_names: tuple[str, ...] = STATE_NAMES
+    input_names: tuple[str, ...] = INPUT_NAMES
     condition: dict | None = None  # the condition as TrimCondition keyword arguments (SI)
     aircraft_name: str = ""
     aircraft_file: str | None = None
@@ -193,7 +224,7 @@ def trim_to_dict(result, aircraft, path: str | Path | None = None) -> dict:
         "condition": condition_to_file(result.condition, result.method),
         "state": result.state,
         "inputs": result.inputs,
-        "derivatives": {n: float(v) for n, v in zip(DERIVATIVE_NAMES, result.xdot)},
+        "derivatives": {n: float(v) for n, v in zip(result.derivative_names, result.xdot)},
         "residual_norm": result.residual_norm,
         "converged": bool(result.converged),
         "warnings": list(result.warnings),
@@ -271,19 +302,23 @@ def read_trim(path: str | Path) -> TrimPoint:
         spec = TrimFile.model_validate(document.data)
     except ValidationError as exc:
         raise InputFileError(problems_from_pydantic(document, exc)) from None
-    _check_point(spec, document)
+    engine = _check_point(spec, document)
+    engine_inputs, engine_states, _ = ENGINES[engine]
+    state_names, input_names = (*STATE_NAMES, *engine_states), (*_SURFACES, *engine_inputs)
     condition = condition_from_file(spec.condition, str(path)) if spec.condition else None
     aircraft_file = spec.aircraft.file
     if aircraft_file and not Path(aircraft_file).is_absolute():
         aircraft_file = str(path.parent / aircraft_file)
     derivatives = None
     if spec.derivatives is not None:
-        values = [getattr(spec.derivatives, n) for n in DERIVATIVE_NAMES]
+        values = [getattr(spec.derivatives, f"{n}dot") for n in state_names]
         derivatives = None if any(v is None for v in values) else values
     return TrimPoint(
-        x=[getattr(spec.state, n) for n in STATE_NAMES],
-        u=[getattr(spec.inputs, n) for n in INPUT_NAMES],
+        x=[getattr(spec.state, n) for n in state_names],
+        u=[getattr(spec.inputs, n) for n in input_names],
         path=str(path),
+        state_names=state_names,
+        input_names=input_names,
         condition=condition,
         aircraft_name=spec.aircraft.name,
         aircraft_file=aircraft_file,
@@ -295,20 +330,31 @@ def read_trim(path: str | Path) -> TrimPoint:
     )
 
 
-def _check_point(spec: TrimFile, document) -> None:
-    """A flight condition the model covers: a positive airspeed, an altitude in the
-    atmosphere model (one problem each, at its line)."""
-    from ..model.constants import TROPOPAUSE
-
+def _check_point(spec: TrimFile, document) -> str:
+    """The engine whose inputs and states the point has (ENGINES), and a flight condition
+    the model covers: a positive airspeed, an altitude in the atmosphere model (one problem
+    each, at its line)."""
+    given = {n for n in _ENGINE_INPUTS if getattr(spec.inputs, n) is not None}
+    given |= {n for n in _ENGINE_STATES if getattr(spec.state, n) is not None}
+    engine = next((e for e, (i, s, _) in ENGINES.items() if given == {*i, *s}), None)
+    if engine is None:
+        layouts = "; ".join(
+            f"{', '.join(i)} (and the state {', '.join(s)})" if s else ", ".join(i)
+            for i, s, _ in ENGINES.values()
+        )
+        message = f"the engine's inputs and states must be those of one engine: {layouts}"
+        raise InputFileError([document.problem(("inputs",), message)])
+    top = ENGINES[engine][2]
     problems = []
     if not spec.state.V > 0.0:
         problems.append(document.problem(("state", "V"), f"{spec.state.V:g} m/s: the "
                                          "airspeed must be positive"))  # fmt: skip
-    if not 0.0 <= spec.state.H <= TROPOPAUSE:
+    if not 0.0 <= spec.state.H <= top:
         problems.append(document.problem(("state", "H"), f"{spec.state.H:g} m is outside the "
-                                         f"atmosphere model (0 to {TROPOPAUSE:g} m)"))  # fmt: skip
+                                         f"atmosphere model (0 to {top:g} m)"))  # fmt: skip
     if problems:
         raise InputFileError(problems)
+    return engine
 
 
 def _read_fdc(path: Path) -> TrimPoint:

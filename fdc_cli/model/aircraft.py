@@ -14,8 +14,10 @@ import numpy as np
 from . import equations_of_motion as eom
 from . import thrust_equations as jet
 from .aerodynamics import encode_terms
+from .atmosphere import atmosphere as fdc_atmosphere
+from .atmosphere import stevens_lewis_atmosphere
 from .inertia import inertia_coefficients, inertia_tensor
-from .jet_engine import JET_PARAMETERS, THRUST_TABLES
+from .jet_engine import JET_PARAMETERS, THRUST_TABLES, steady_power
 from .propulsion import ENGINE_PARAMETERS, PROPULSION_MODELS
 from .signals import CONTROL_SURFACES, INPUT_NAMES, OUTPUT_NAMES, STATES, Signal
 from .tables import Table, pack_tables
@@ -183,6 +185,27 @@ class Aircraft:
     @property
     def state_names(self) -> tuple[str, ...]:
         return tuple(s.name for s in self.states)
+
+    @property
+    def has_outputs(self) -> bool:
+        """Whether the model computes the additional outputs (`outputs`, `evaluate`)."""
+        return self.propulsion.type == "piston-dpt"
+
+    def gravity(self, H: float) -> float:
+        """The gravitational acceleration [m/s^2] of the aircraft's atmosphere at altitude H [m]."""
+        if self.atmosphere == "stevens-lewis":
+            return float(stevens_lewis_atmosphere(float(H))[0])
+        return float(fdc_atmosphere(H)[0])
+
+    def steady_engine_states(self, U) -> np.ndarray:
+        """The propulsion model's own states (after the twelve) in equilibrium with the inputs
+        U (N, n_u), (N, n_engine_states): none for piston-dpt; jet-power-lag's power level
+        `pow` [percent] at the commanded power of the throttle (dpow/dt = 0)."""
+        U = np.asarray(U, dtype=float)
+        if not self.propulsion.states:
+            return np.zeros((U.shape[0], 0))
+        throttle = U[:, self.input_names.index("throttle")]
+        return steady_power(throttle, self.engine)[:, None]
 
     # --- evaluation -------------------------------------------------------------------------
 

@@ -20,6 +20,8 @@ and the angular momentum come from the aircraft file.
 
 from __future__ import annotations
 
+import numpy as np
+
 from ._jit import inline_kernel
 from .tables import interpolate
 
@@ -43,6 +45,16 @@ def commanded_power(throttle, e):
     if throttle <= e[J_BREAK]:
         return e[J_LOW] * throttle
     return e[J_HIGH] * throttle + e[J_OFFSET]
+
+
+def steady_power(throttle, engine) -> np.ndarray:
+    """The power level [percent] in equilibrium with the throttle (0..1; an array): the
+    commanded power, where dpow/dt is zero on either side of military power (power_rate).
+    engine: the parameters by name (JET_PARAMETERS)."""
+    throttle = np.asarray(throttle, dtype=float)
+    low = engine["gain_low_percent"] * throttle
+    high = engine["gain_high_percent"] * throttle + engine["offset_high_percent"]
+    return np.where(throttle <= engine["throttle_break"], low, high)
 
 
 @inline_kernel

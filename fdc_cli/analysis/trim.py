@@ -201,7 +201,7 @@ def condition_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
     limits = env.input_limits
     for field_name, name, value in (("flaps", "deltaf", c.flaps), ("rpm", "n", c.rpm),
                                     ("pz", "pz", c.pz)):  # fmt: skip
-        if value is None or name not in limits:
+        if value is None or name not in limits or (name == "deltaf" and not _has_flaps(aircraft)):
             continue
         lo, hi = limits[name]
         if not lo <= value <= hi:
@@ -221,13 +221,18 @@ def _engine_problems(aircraft, c: TrimCondition) -> list[tuple[str, str]]:
         for field, name, what in (("rpm", "n", "engine-speed"), ("pz", "pz", "manifold-pressure"))
         if getattr(c, field) is not None and name not in names
     ]
-    if c.flaps and "deltaf" not in aircraft.envelope.input_limits:
+    if c.flaps and not _has_flaps(aircraft):
         problems.append(("flaps", f"{aircraft.name} has no flaps (deltaf is held at 0)"))
     if c.speed_type != "true" and aircraft.atmosphere != "fdc-troposphere":
         problems.append(("speed_type", f"{c.speed_type} airspeeds are converted with FDC's "
                          f"atmosphere; {aircraft.name} flies in its {aircraft.atmosphere} "
                          "atmosphere: give a true airspeed"))  # fmt: skip
     return problems
+
+
+def _has_flaps(aircraft) -> bool:
+    """Whether the aircraft's flaps move (limits other than none or 0 to 0)."""
+    return tuple(aircraft.envelope.input_limits.get("deltaf", (0.0, 0.0))) != (0.0, 0.0)
 
 
 def _fmt(name: str, value: float) -> str:

@@ -95,17 +95,21 @@ def test_piston_aircraft_refuse_what_their_equations_lack(tmp_path, old, new, fi
     assert problem.field == field and "not yet for piston-dpt" in problem.message
 
 
-def test_the_tools_refuse_a_jet_aircraft_for_now():
-    """Simulation, trim, linearisation and evaluation take piston-dpt aircraft so far: one
-    message at the engine's type, not a wrong answer."""
+def test_the_simulation_refuses_a_jet_aircraft_for_now():
+    """The simulation's compiled loop takes piston-dpt aircraft so far: one message at the
+    engine's type, saying what does take it (trim and linearisation), not a wrong answer."""
     import fdc_cli
 
     with pytest.raises(InputFileError) as info:
         load_aircraft("f16", tools=True)
     (problem,) = info.value.problems
-    assert problem.field == "propulsion.engine.type" and "not yet supported" in problem.message
-    with pytest.raises(ValueError, match="not yet supported by trim"):
-        fdc_cli.trim("f16")
+    assert problem.field == "propulsion.engine.type"
+    assert "fdc sim" in problem.message and "does not take jet-power-lag" in problem.message
+    assert "fdc trim" in problem.message and "fdc linearize" in problem.message
+    scenario = {"aircraft": "f16", "time": {"duration": 1.0}}
+    with pytest.raises(InputFileError, match="does not take jet-power-lag aircraft yet"):
+        fdc_cli.simulate(scenario)
+    assert fdc_cli.trim("f16", speed=150.0).converged
 
 
 @pytest.mark.parametrize("suffix", ["yaml", "toml"])

@@ -232,3 +232,53 @@ def test_the_linear_model_files_keep_the_f16s_names(tmp_path, linear_30):
     units = json.loads((tmp_path / "lin.json").read_text())["units"]
     assert units["pow"] == "%" and units["throttle"] == "1"
     assert signal_units("powdot") == "%/s"
+
+
+def run(capsys, *args):
+    from fdc_cli.cli.main import main
+
+    with pytest.raises(SystemExit) as info:
+        main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return info.value.code, out, err
+
+
+def test_the_command_line_trims_and_linearises_the_f16(tmp_path, capsys):
+    """`fdc trim f16 -o`, the trim file read back in the F-16's names, `fdc linearize` of
+    it; the table and the JSON name the throttle, the power level and its derivative."""
+    path = tmp_path / "f16.yaml"
+    code, out, err = run(capsys, "trim", "f16", "--speed", 502 * FT, "-o", path)
+    assert code == 0, err
+    assert "throttle" in out and "pow" in out and "powdot]|" in out
+    code, out, err = run(capsys, "trim", "-a", "f16", "--speed", 502 * FT, "--json")
+    data = json.loads(out)
+    assert printed(data["inputs"]["throttle"], "0.1385") and "n" not in data["inputs"]
+    assert data["residual"]["powdot"] == 0.0 and data["aircraft"]["name"].startswith("F-16")
+    from fdc_cli.formats.trim_file import read_trim
+
+    point = read_trim(path)
+    assert point.state_names[-1] == "pow" and point.input_names[-1] == "throttle"
+    assert point.u == pytest.approx(list(data["inputs"].values()), rel=1e-15)
+    code, out, err = run(capsys, "linearize", path, "--json")
+    assert code == 0, err
+    lin = json.loads(out)
+    assert lin["states"][-1] == "pow" and "throttle" in lin["inputs"]
+    assert lin["residual_norm"] <= 1e-10 and "engine power lag" in {m["name"] for m in lin["modes"]}
+    code, _, err = run(capsys, "trim", "f16", "--pz", 20)
+    assert code == 2 and "--pz: F-16 (Stevens & Lewis) has no manifold-pressure input" in err
+
+
+def test_a_trim_file_mixing_two_engines_is_refused(tmp_path):
+    from fdc_cli.errors import InputFileError
+    from fdc_cli.formats.trim_file import read_trim
+
+    path = tmp_path / "mixed.yaml"
+    from fdc_cli.model.signals import STATE_NAMES
+
+    state = dict.fromkeys(STATE_NAMES, 0.0)
+    state["V"] = 150.0
+    inputs = {"deltae": 0.0, "deltaa": 0.0, "deltar": 0.0, "deltaf": 0.0, "n": 1800.0,
+              "throttle": 0.2}  # fmt: skip
+    path.write_text(json.dumps({"state": state, "inputs": inputs}))
+    with pytest.raises(InputFileError, match="those of one engine"):
+        read_trim(path)

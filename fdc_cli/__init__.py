@@ -68,17 +68,29 @@ def trim(aircraft="beaver", *, method="root", **condition):
     return solve(_aircraft(aircraft), condition_from_user(condition), method=method)
 
 
-def linearize(point, aircraft="beaver", *, outputs=None):
+def linearize(point, aircraft=None, *, outputs=None):
     """Linearise an aircraft about a trim (a TrimResult) as `fdc linearize` does.
 
+    aircraft: a model, a bundled name or a data file; default the aircraft the point was
+    trimmed for (the Beaver for a point without one).
     Returns the full analysis.linearize.LinearModel (the aircraft's states: the Beaver's 12,
     the F-16's 13 with the engine's power level; its controls and the 6 wind inputs; outputs:
     `outputs` or the default: the states, Hdot and for the Beaver pb2V, qc_V, rb2V);
     `.longitudinal()`, `.lateral()`, `.to_control()` follow.
     """
     from .analysis.linearize import linearize as linearise
+    from .errors import UsageError
 
-    return linearise(_aircraft(aircraft), point.x, point.u, outputs=outputs)
+    if aircraft is None:
+        aircraft = getattr(point, "aircraft", None) or "beaver"
+    model = _aircraft(aircraft)
+    names = getattr(point, "state_names", model.state_names)
+    if tuple(names) != model.state_names:
+        raise UsageError(
+            f"the trim point has the states {', '.join(names)}; {model.name} has "
+            f"{', '.join(model.state_names)}: linearise it with the aircraft it was trimmed for"
+        )
+    return linearise(model, point.x, point.u, outputs=outputs)
 
 
 def read_results(path):

@@ -11,7 +11,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from ..model.signals import BY_NAME, INPUT_NAMES, STATE_NAMES
+from ..model.signals import BY_NAME
 
 MAX_NAMES = 12  # names listed in one cell before "… and k more"
 
@@ -41,15 +41,20 @@ def table(caption: str, header: Sequence[str], rows: Iterable[Sequence[object]])
 
 
 def _units(name: str) -> str:
-    return BY_NAME[name].units if name in BY_NAME else ""
+    if name in BY_NAME:
+        return BY_NAME[name].units
+    from .linearize import units  # an engine's signals (throttle, pow)
+
+    unit = units(name)
+    return "" if unit == "?" else unit
 
 
 def trim_html(result) -> str:
     """A trim result (analysis.trim.TrimResult): status, then state and inputs with units."""
     status = "converged" if result.converged else "not converged"
     caption = f"Trim ({result.method}): {status}, residual norm {result.residual_norm:.3g}"
-    rows = [("state", n, float(v), _units(n)) for n, v in zip(STATE_NAMES, result.x)]
-    rows += [("input", n, float(v), _units(n)) for n, v in zip(INPUT_NAMES, result.u)]
+    rows = [("state", n, float(v), _units(n)) for n, v in result.state.items()]
+    rows += [("input", n, float(v), _units(n)) for n, v in result.inputs.items()]
     rows += [("warning", "", w, "") for w in result.warnings]
     return table(caption, ("", "name", "value", "units"), rows)
 

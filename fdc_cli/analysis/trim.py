@@ -77,6 +77,7 @@ class TrimResult:
     unknowns: np.ndarray | None = None  # the solved z, for warm starts
     state_names: tuple[str, ...] = STATE_NAMES
     input_names: tuple[str, ...] = INPUT_NAMES
+    aircraft: object = field(default=None, repr=False)  # the model trimmed (linearize's default)
 
     @property
     def residual(self) -> np.ndarray:
@@ -332,6 +333,7 @@ def _finish(aircraft, problem: TrimEquations, z, method, tolerance, evaluations)
         unknowns=np.asarray(z, dtype=float),
         state_names=aircraft.state_names,
         input_names=aircraft.input_names,
+        aircraft=aircraft,
     )
 
 

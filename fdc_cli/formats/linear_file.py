@@ -9,7 +9,8 @@
   "observability_rank", "order", "subset", "trim_file", "residual_norm", "warnings")} with
   matrices as row lists; `fdc linearize --json` prints the same document.
 - MATLAB (.mat, scipy.io.savemat): FDC's names Aac, Bac, Cac, Dac, the trim as xinco (12×1),
-  uaero0 (4×1), uprop0 (2×1), and the names as cell arrays states, inputs, outputs.
+  uaero0 (4×1), uprop0 (2×1) (another aircraft's, the F-16's: x0 and u0, in the order of its
+  states and controls), and the names as cell arrays states, inputs, outputs.
 All values SI and rad, deviations from the operating point.
 """
 
@@ -78,6 +79,10 @@ def _write_mat(path: Path, model, extra: dict) -> None:
         mdict["xinco"] = np.array([[point[n]] for n in STATE_NAMES])
         mdict["uaero0"] = np.array([[point[n]] for n in INPUT_NAMES[:4]])
         mdict["uprop0"] = np.array([[point[n]] for n in INPUT_NAMES[4:]])
+    elif all(n in point for n in model.states):  # another aircraft (the F-16): its own names
+        mdict["x0"] = np.array([[point[n]] for n in model.states])
+        controls = [n for n in model.controls if n in point]
+        mdict["u0"] = np.array([[point[n]] for n in controls])
     with open(path, "wb") as handle:
         savemat(handle, mdict, oned_as="column")
 

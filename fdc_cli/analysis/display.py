@@ -11,7 +11,9 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from ..model.signals import BY_NAME
+from ..model.signals import BY_NAME, JET_ENGINE_INPUTS, JET_ENGINE_STATES
+
+_UNITS = {s.name: s.units for s in (*BY_NAME.values(), *JET_ENGINE_INPUTS, *JET_ENGINE_STATES)}
 
 MAX_NAMES = 12  # names listed in one cell before "… and k more"
 
@@ -41,12 +43,7 @@ def table(caption: str, header: Sequence[str], rows: Iterable[Sequence[object]])
 
 
 def _units(name: str) -> str:
-    if name in BY_NAME:
-        return BY_NAME[name].units
-    from .linearize import units  # an engine's signals (throttle, pow)
-
-    unit = units(name)
-    return "" if unit == "?" else unit
+    return _UNITS.get(name, "")
 
 
 def trim_html(result) -> str:

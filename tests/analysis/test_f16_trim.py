@@ -84,11 +84,12 @@ def test_level_flight_across_the_speed_range_matches_table_3_6_2(f16):
 
 @pytest.mark.parametrize("altitude_ft", [0.0, 10000.0, 20000.0, 30000.0])
 def test_level_flight_converges_over_the_envelope(f16, altitude_ft):
-    """300 to 900 ft/s (and down to the elevator or throttle limit at altitude): residual at
-    most 1e-10, the engine's power level at the equilibrium of the throttle (pow the
-    commanded power of the gearing, powdot exactly 0)."""
+    """From the lowest speed that trims (130 ft/s at sea level, 150 at 10 000 ft, 200 at
+    20 000 ft, 300 at 30 000 ft; below, a limit: the next test) to 900 ft/s: residual at most
+    1e-10, the engine's power level at the equilibrium of the throttle (pow the commanded
+    power of the gearing, powdot exactly 0)."""
     low = {0.0: 130, 10000.0: 150, 20000.0: 200, 30000.0: 300}[altitude_ft]
-    for speed in range(low, 901, 50):
+    for speed in (*range(low, 900, 50), 900):
         result = trim(f16, TrimCondition(speed=speed * FT, altitude=altitude_ft * FT))
         assert result.converged and result.residual_norm <= 1e-10
         throttle = result.inputs["throttle"]

@@ -80,12 +80,21 @@ class Progress:
     help="run even when the run's estimated memory or length exceeds the limits",
 )
 @click.option(
+    "--compress",
+    type=click.Choice(("gzip", "lzf")),
+    is_flag=False,
+    flag_value="gzip",
+    default=None,
+    help="compress the results file: gzip (smallest; the default of a bare --compress) or "
+    "lzf (faster); docs/hdf5-results.md gives sizes",
+)
+@click.option(
     "--json",
     "as_json",
     is_flag=True,
     help="print the run's summary (or the --dry-run plan) as JSON",
 )
-def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, as_json):
+def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, compress, as_json):
     """Simulate a scenario file (YAML or TOML) and write one HDF5 results file.
 
     A run estimated to need more than half the machine's memory (or more than 1e10
@@ -106,37 +115,50 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, as_json):
         if as_json:
             from .conventions import echo_json
 
-            echo_json({"ok": True, "exit_status": 0, "file": str(loaded.path), **vars(size)})
+            echo_json({"ok": True, "exit_status": 0, "file": str(loaded.path), **vars(size),
+                       "file_bytes": size.file_bytes})  # fmt: skip
         else:
             click.echo(plan(loaded, size))
         return
     out = Path(output) if output else Path.cwd() / (Path(scenario_file).stem + ".h5")
     check_outputs({"-o": out}, run_inputs(loaded))
+    warn_size(size, compress)
     progress = Progress(not (quiet or as_json), loaded.scenario.time.duration)
-    try:
-        results = simulate(
-            loaded.scenario,
-            loaded.resources,
-            scenario_text=loaded.text,
-            scenario_file=str(loaded.path),
-            progress=progress,
-            allow_large=True,  # checked above
-        )
-    except UnknownSignals as exc:  # a check of a signal the run does not record
-        progress.close()
-        raise loaded.problems(exc.problems) from None
-    except SimulationInterrupted as stop:
-        progress.close()
-        write_interrupted(stop.results, out)
-    progress.close()
-    outcomes = []
-    if loaded.scenario.checks:
-        from ..simulation.checks import evaluate_checks, format_outcomes, outcomes_json
+    from ..formats.results_file import ResultsFile
 
-        outcomes = evaluate_checks(loaded.scenario.checks, results)
-        results.metadata["checks"] = outcomes_json(outcomes)
-        results.metadata["checks_passed"] = all(o.passed for o in outcomes)
-    write_complete(results, out)
+    with ResultsFile(out, size.file_bytes, compress) as sink:
+        try:
+            results = simulate(
+                loaded.scenario,
+                loaded.resources,
+                scenario_text=loaded.text,
+                scenario_file=str(loaded.path),
+                progress=progress,
+                allow_large=True,  # checked above
+                sink=sink,
+            )
+        except UnknownSignals as exc:  # a check of a signal the run does not record
+            progress.close()
+            raise loaded.problems(exc.problems) from None
+        except SimulationInterrupted as stop:
+            progress.close()
+            write_interrupted(stop.results, out, sink)
+        progress.close()
+        outcomes = []
+        if loaded.scenario.checks:
+            from ..simulation.checks import evaluate_checks, outcomes_json
+
+            outcomes = evaluate_checks(loaded.scenario.checks, results)
+            results.metadata["checks"] = outcomes_json(outcomes)
+            results.metadata["checks_passed"] = all(o.passed for o in outcomes)
+        write_complete(results, out, sink)
+    _report(results, out, outcomes, quiet, as_json)
+
+
+def _report(results, out: Path, outcomes, quiet: bool, as_json: bool) -> None:
+    """The summary, the warnings and the checks of a finished run; the error it ends with."""
+    from ..simulation.checks import format_outcomes
+
     failed = [o for o in outcomes if not o.passed]
     failure = _failure(results, out, outcomes)
     if as_json:
@@ -148,6 +170,27 @@ def sim(scenario_file, output, overrides, quiet, dry_run, allow_large, as_json):
         click.echo(format_outcomes(outcomes))
     if failure is not None:
         raise failure
+
+
+#: a results file larger than this [bytes] is announced before the run
+LARGE_FILE = 2 * 2**30
+
+
+def warn_size(size, compression: str | None) -> None:
+    """One line on stderr when the run's results file will exceed LARGE_FILE."""
+    from ..simulation.budget import format_bytes
+
+    if size.file_bytes <= LARGE_FILE:
+        return
+    what = f"{size.members:,} members × " if size.members > 1 else ""
+    hint = "" if compression else ", or use --compress"
+    click.echo(
+        f"fdc: warning: the results file will hold about {format_bytes(size.file_bytes)} "
+        f"({what}{size.samples:,} samples × {size.columns} signals"
+        f"{', before compression' if compression else ''}); record fewer groups (record) or "
+        f"lengthen time.output_interval{hint}",
+        err=True,
+    )
 
 
 def _failure(results, out: Path, outcomes) -> FdcError | None:
@@ -177,17 +220,18 @@ def run_inputs(loaded) -> list[Path]:
     return files
 
 
-def write_interrupted(results, out: Path) -> NoReturn:
-    """Write the partial results of an interrupted run (beside `out` when `out` holds complete
-    results: never replace a good result by a worse one) and exit 130 or 143."""
-    from ..formats.hdf5_results import holds_complete_results, write_results
+def write_interrupted(results, out: Path, sink) -> NoReturn:
+    """Finish the results file `sink` (formats/results_file.ResultsFile) with the partial
+    results of an interrupted run (beside `out` when `out` holds complete results: never
+    replace a good result by a worse one) and exit 130 or 143."""
+    from ..formats.hdf5_results import holds_complete_results
     from ..formats.interrupts import interrupt_name, interrupt_status
 
     target = out.with_name(f"{out.stem}.partial{out.suffix}")
     kept = f"; the complete results in {out} are kept" if holds_complete_results(out) else ""
     target = target if kept else out
     with contextlib.suppress(KeyboardInterrupt):  # another signal while writing: written anyway
-        write_results(results, target)
+        sink.finish(results, target)
     click.echo(
         f"fdc: {interrupt_name()}; partial results written to {target} (marked incomplete){kept}",
         err=True,
@@ -195,14 +239,13 @@ def write_interrupted(results, out: Path) -> NoReturn:
     raise SystemExit(int(interrupt_status()))
 
 
-def write_complete(results, out: Path) -> None:
-    """Write the results of a finished run; a signal during the write is acted on after it
-    (exit 130 or 143, the file complete)."""
-    from ..formats.hdf5_results import write_results
+def write_complete(results, out: Path, sink) -> None:
+    """Finish the results file `sink` with the results of a finished run; a signal during
+    the write is acted on after it (exit 130 or 143, the file complete)."""
     from ..formats.interrupts import interrupt_name, interrupt_status
 
     try:
-        write_results(results, out)
+        sink.finish(results, out)
     except KeyboardInterrupt as exc:
         click.echo(
             f"fdc: {interrupt_name(exc)} while writing the results; they were written, "
@@ -220,7 +263,8 @@ def plan(loaded, size) -> str:
     who = f"{size.members:,} members × " if size.members > 1 else ""
     return (
         f"{loaded.path}: valid; {who}{size.steps:,} steps of {t.step:g} s, {size.samples:,} "
-        f"samples of {size.columns} signals, about {format_bytes(size.bytes)} of memory"
+        f"samples of {size.columns} signals, about {format_bytes(size.bytes)} of memory and "
+        f"a results file of about {format_bytes(size.file_bytes)}"
     )
 
 

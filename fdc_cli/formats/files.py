@@ -32,7 +32,8 @@ class OutputError(UsageError):
     """An output file could not be written (nothing was written)."""
 
 
-def _failed(path: Path, exc: OSError) -> OutputError:
+def write_failure(path: Path, exc: OSError) -> OutputError:
+    """The OutputError of a write of `path` that failed with `exc`."""
     reason = exc.strerror or str(exc)
     return OutputError(f"{path}: cannot be written: {reason} (nothing written)")
 
@@ -45,24 +46,52 @@ def replaced_atomically(path: str | Path) -> Iterator[Path]:
     OutputError)."""
     path = Path(path)
     with deferred_signals():
+        tmp = temporary_beside(path)
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+            yield tmp
         except OSError as exc:
-            raise _failed(path, exc) from None
-        os.close(fd)
-        try:
-            yield Path(tmp)
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, path)
-        except OSError as exc:
-            Path(tmp).unlink(missing_ok=True)
-            raise _failed(path, exc) from None
+            tmp.unlink(missing_ok=True)
+            raise write_failure(path, exc) from None
         except BaseException:
-            Path(tmp).unlink(missing_ok=True)
+            tmp.unlink(missing_ok=True)
             raise
+        put_in_place(tmp, path)
+
+
+def temporary_beside(path: Path) -> Path:
+    """A new empty temporary file in the folder of `path` (created if need be), hidden
+    (.NAME.XXXX.tmp); OutputError when it cannot be made."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise write_failure(path, exc) from None
+    os.close(fd)
+    return Path(tmp)
+
+
+def put_in_place(tmp: Path, path: Path) -> None:
+    """Give the written temporary file `tmp` the permissions of a new file (0666 less the
+    umask) and rename it onto `path` (same folder: atomic); on failure it is removed and
+    OutputError raised."""
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        raise write_failure(path, exc) from None
+
+
+def check_free_space(path: Path, size: int) -> None:
+    """OutputError when the disk of `path` has not room for `size` bytes (and a margin)."""
+    free = shutil.disk_usage(path.parent).free
+    if free < size * 1.05 + 2**20:
+        raise OutputError(
+            f"{path}: cannot be written: about {size / 2**20:,.0f} MiB needed, "
+            f"{free / 2**20:,.0f} MiB free on its disk (nothing written)"
+        )
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:
@@ -85,11 +114,6 @@ def new_hdf5_file(path: str | Path, size: int, **options) -> Iterator:
                 yield f
             tmp.write_bytes(image.getbuffer())
             return
-        free = shutil.disk_usage(tmp.parent).free
-        if free < size * 1.05 + 2**20:
-            raise OutputError(
-                f"{path}: cannot be written: about {size / 2**20:,.0f} MiB needed, "
-                f"{free / 2**20:,.0f} MiB free on its disk (nothing written)"
-            )
+        check_free_space(path, size)
         with h5py.File(tmp, "w", **options) as f:
             yield f

@@ -14,7 +14,9 @@ Layout (documented for plain h5py users in docs/hdf5-results.md):
                            /trim and its subgroups (/trim/state, /trim/inputs, ...)
 
 Files are written to a temporary file in the target folder and renamed into place at the end
-(formats/files.py: never half-written; a write that fails is one message, exit status 2).
+(formats/files.py: never half-written; a write that fails is one message, exit status 2);
+`fdc sim` writes the samples while the run goes (formats/results_file.py: chunked datasets
+resizable along time).
 """
 
 from __future__ import annotations
@@ -27,24 +29,16 @@ import h5py
 import numpy as np
 
 from ..errors import InputFileError, Problem
-from ..simulation.results import Results, to_plain
-from .files import new_hdf5_file
-
-FORMAT = "fdc-results/1"
-_ROOT_ATTRIBUTES = ("format", "groups", "json_attributes")
-_AXES = ("time", "member")  # the dimension scales, at the root and in every group of signals
+from ..simulation.results import Results
+from .results_file import AXES as _AXES
+from .results_file import FORMAT, ResultsFile
+from .results_file import ROOT_ATTRIBUTES as _ROOT_ATTRIBUTES
 
 
 def write_results(results: Results, path: str | Path, compression: str | None = None) -> None:
     """Write `results` to `path` atomically; compression None (fastest), 'gzip' or 'lzf'."""
-    reserved = [key for key in results.metadata if key in _ROOT_ATTRIBUTES]
-    if reserved:
-        raise ValueError(f"metadata keys {reserved} are reserved by the file format")
-    clashes = [f"{g}/{n}" for g, signals in results.groups.items() for n in signals if n in _AXES]
-    if clashes:
-        raise ValueError(f"signals {clashes}: 'time' and 'member' are the axes of every group")
-    with new_hdf5_file(path, _data_size(results), track_order=True) as f:
-        _write(f, results, compression)
+    with ResultsFile(path, _data_size(results), compression) as file:
+        file.finish(results)
 
 
 def _data_size(results: Results) -> int:
@@ -52,109 +46,6 @@ def _data_size(results: Results) -> int:
     signals = sum(np.asarray(v).nbytes for group in results.groups.values() for v in group.values())
     axes = np.asarray(results.time).nbytes + 8 * (results.members or 0)
     return signals + axes * (1 + len(results.groups))
-
-
-def _write(f: h5py.File, results: Results, compression: str | None) -> None:
-    f.attrs["format"] = FORMAT
-    f.attrs["groups"] = np.array(list(results.groups), dtype=h5py.string_dtype())
-    as_json = _write_attributes(f.attrs, results.metadata)
-    f.attrs["json_attributes"] = np.array(as_json, dtype=h5py.string_dtype())
-
-    _write_axes(f, results)
-    for group_name, signals in results.groups.items():
-        group = _require_group(f, group_name)
-        time, member = _write_axes(group, results) if signals else (None, None)
-        units = results.units.get(group_name, {})
-        descriptions = results.descriptions.get(group_name, {})
-        for name, values in signals.items():
-            dataset = group.create_dataset(name, data=values, compression=compression)
-            dataset.attrs["units"] = units.get(name, "")
-            dataset.attrs["description"] = descriptions.get(name, "")
-            dataset.attrs["long_name"] = descriptions.get(name, "") or name
-            if member is None:
-                dataset.dims[0].attach_scale(time)
-            else:
-                dataset.dims[0].attach_scale(member)
-                dataset.dims[1].attach_scale(time)
-
-    if "autopilot" in f and "autopilot_mode_changes" in results.metadata:
-        # the mode-change log next to the autopilot's signals (also in the root metadata)
-        f["autopilot"].attrs["mode_changes"] = results.metadata["autopilot_mode_changes"]
-
-    trim = f.create_group("trim", track_order=True)
-    trim.attrs["json"] = json.dumps(to_plain(results.trim))
-    for key, value in results.trim.items():
-        if key == "json":
-            continue
-        if isinstance(value, dict):
-            _write_attributes(_require_group(trim, str(key)).attrs, value)
-        else:
-            _write_attributes(trim.attrs, {key: value})
-
-
-def _write_axes(group: h5py.Group, results: Results) -> tuple[h5py.Dataset, h5py.Dataset | None]:
-    """The `time` (and, for an ensemble, `member`) dimension scales of one group: every group
-    holding signals has its own, so netCDF readers (xarray) find the coordinates in it."""
-    time = group.create_dataset("time", data=results.time)
-    _describe_axis(time, "s", "simulation time")
-    time.make_scale("time")
-    if results.members is None:
-        return time, None
-    member = group.create_dataset("member", data=np.arange(results.members, dtype=np.int64))
-    _describe_axis(member, "1", "ensemble member index")
-    member.make_scale("member")
-    return time, member
-
-
-def _describe_axis(dataset: h5py.Dataset, units: str, meaning: str) -> None:
-    dataset.attrs["units"] = units
-    dataset.attrs["description"] = meaning
-    dataset.attrs["long_name"] = meaning
-
-
-def _require_group(parent: h5py.Group, path: str) -> h5py.Group:
-    group = parent
-    for part in path.split("/"):
-        group = group[part] if part in group else group.create_group(part, track_order=True)
-    return group
-
-
-def _write_attributes(attrs, values: dict) -> list[str]:
-    """Store each value natively where HDF5 can, else as JSON text; return the JSON keys."""
-    as_json = []
-    for key, value in values.items():
-        stored = _native(to_plain(value))
-        if stored is None:
-            attrs[str(key)] = json.dumps(to_plain(value))
-            as_json.append(str(key))
-        else:
-            attrs[str(key)] = stored
-    return as_json
-
-
-def _native(value: Any):
-    """An HDF5 attribute value for scalars and flat lists, or None (store as JSON)."""
-    if isinstance(value, bool):
-        return np.bool_(value)
-    if isinstance(value, int):
-        return np.int64(value) if -(2**63) <= value < 2**63 else None
-    if isinstance(value, float):
-        return np.float64(value)
-    if isinstance(value, str):
-        return value
-    if isinstance(value, list) and value:
-        if all(isinstance(v, str) for v in value):
-            return np.array(value, dtype=h5py.string_dtype())
-        if all(isinstance(v, bool) for v in value):
-            return np.array(value, dtype=np.bool_)
-        if all(isinstance(v, int) and not isinstance(v, bool) for v in value):
-            try:
-                return np.array(value, dtype=np.int64)
-            except OverflowError:
-                return None
-        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
-            return np.array(value, dtype=np.float64)
-    return None
 
 
 def holds_complete_results(path: str | Path) -> bool:

@@ -46,15 +46,10 @@ def member_outcomes(run: PreparedRun, interrupted: bool) -> tuple[list[str], lis
 
 
 def _recorded_span(run: PreparedRun) -> tuple[np.ndarray, np.ndarray]:
-    """The records and sample times kept: a single run ends at its last recorded sample."""
-    records = run.records
-    time = np.arange(run.n_records) * run.every * run.h
-    if len(run.members) == 1:
-        stopped = run.status[0, kernel.ST_REASON] != 0
-        last_step = run.status[0, kernel.ST_STEP] if stopped else run.steps_done
-        last = int(min(last_step, run.n_steps) // run.every)
-        records, time = records[:, : last + 1], time[: last + 1]
-    return records, time
+    """The records and sample times kept: the samples computed, up to the last sample of the
+    member that went furthest (a run stopped or interrupted ends there)."""
+    kept = run.samples_done()
+    return run.records[:, :kept], run.sample_times(0, kept)
 
 
 def assemble_results(run: PreparedRun, info: RunInfo) -> Results:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..errors import UsageError
 from .layout import group_columns
+from .recording import recorded_groups
 from .scenario import RECORD_GROUPS, Scenario
 
 #: more member-steps than this (days of computing) need confirming
@@ -40,6 +41,11 @@ class RunSize:
     def member_steps(self) -> int:
         return self.members * self.steps
 
+    @property
+    def file_bytes(self) -> int:
+        """The recorded samples' bytes in an uncompressed results file."""
+        return self.members * self.samples * self.columns * FLOAT
+
 
 def estimate(scenario: Scenario) -> RunSize:
     """The size of a run of `scenario` (control-law signals and navigation not counted)."""
@@ -47,7 +53,8 @@ def estimate(scenario: Scenario) -> RunSize:
     members = scenario.ensemble.members if scenario.ensemble else 1
     steps = t.steps
     samples = steps // t.record_every + 1
-    columns = sum(len(group_columns(g)) for g in RECORD_GROUPS if g in scenario.record)
+    record = recorded_groups(scenario)
+    columns = sum(len(group_columns(g)) for g in RECORD_GROUPS if g in record)
     noise = 0
     if scenario.turbulence is not None:
         sample = scenario.turbulence.noise_sample_time or t.step

@@ -19,6 +19,7 @@ from . import compilation, integrators
 from .assembly import RunInfo, assemble_results
 from .budget import check_size
 from .preparation import Member
+from .recording import RecordLayout, RecordSink
 from .resources import Resources
 from .results import Results
 from .run import PreparedRun
@@ -60,6 +61,7 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     allow_large: bool = False,
     signals: Mapping[tuple, str] | None = None,
+    sink: RecordSink | None = None,
 ):
     """Run a scenario and return its Results (see fdc_cli.simulation.results).
 
@@ -71,12 +73,17 @@ def simulate(
     signals: more signal names the caller will look up in the results (checks, metrics),
     by where they were given (e.g. ("metric", "theta_max", "signal")); these and those of
     the scenario's checks raise UnknownSignals before the integration when the run will not
-    record one.
+    record one. sink: receives the samples as they are computed (recording.RecordSink: a
+    results file that grows with the run, formats/results_file.py).
     """
     check_size(scenario, allow_large, scenario_file)
     started = wallclock.perf_counter()
-    run = PreparedRun(scenario, resources)
+    run = PreparedRun(scenario, resources, (signals or {}).values())
     check_signals(run, {**checked_signals(scenario), **(signals or {})})
+    if sink is not None:
+        columns = tuple((c.group, c.signal) for c in run.columns)
+        sink.begin(RecordLayout(columns, None if len(run.members) == 1 else len(run.members),
+                                run.n_records))  # fmt: skip
     interrupted = False
     # Ctrl-C while compiling: nothing computed, nothing to keep
     compile_time = compilation.prepare(run, scenario.integrator.method in ADAPTIVE)
@@ -85,7 +92,7 @@ def simulate(
         if scenario.integrator.method in ADAPTIVE:
             integrators.integrate_adaptive(run, progress)
         else:
-            integrators.integrate_fixed(run, progress)
+            integrators.integrate_fixed(run, progress, sink)
     except KeyboardInterrupt:
         interrupted = True
     finished = wallclock.perf_counter()
@@ -98,7 +105,7 @@ def simulate(
         compile_time,
     )
     results = assemble_results(run, info)
-    if scenario.navaids.root and "navigation" in scenario.record and "states" in results.groups:
+    if "navigation" in run.record and "states" in results.groups:
         record_navigation(results, run.members, scenario)
     if interrupted:
         raise SimulationInterrupted(results)
@@ -123,7 +130,7 @@ def check_signals(run: PreparedRun, signals: Mapping[tuple, str]) -> None:
     skeleton = Results(time=np.zeros(1), members=None, groups={}, units={}, descriptions={})
     for column in run.columns:
         skeleton.add_group(column.group, {column.signal.name: np.zeros(shape)}, [column.signal])
-    if run.scenario.navaids.root and "navigation" in run.scenario.record:
+    if "navigation" in run.record:
         for aid, kind in run.scenario.navaids.types().items():
             info = SIGNALS_OF[kind]
             skeleton.add_group(f"navigation/{aid}", {s.name: np.zeros(shape) for s in info}, info)

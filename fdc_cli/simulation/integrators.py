@@ -14,6 +14,7 @@ from collections.abc import Callable
 import numpy as np
 
 from . import kernel
+from .recording import RecordSink
 from .run import PreparedRun
 from .stops import FIRST_CODE
 
@@ -38,17 +39,33 @@ def all_stopped(run: PreparedRun) -> bool:
     return bool(np.all(run.status[:, kernel.ST_REASON] != 0))
 
 
-def integrate_fixed(run: PreparedRun, progress: Callable[[float], None] | None = None) -> None:
+def integrate_fixed(
+    run: PreparedRun,
+    progress: Callable[[float], None] | None = None,
+    sink: RecordSink | None = None,
+) -> None:
     """The whole run with the scenario's fixed-step method; `progress(fraction)` between
-    chunks. Stops early once every member has stopped."""
+    chunks, and the samples each chunk finished to `sink`. Stops early once every member
+    has stopped."""
     start(run)
     chunk = max(1, min(run.n_steps, CHUNK_MEMBER_STEPS // max(1, len(run.members))))
+    written = 0
     while run.steps_done < run.n_steps:
         advance(run, run.steps_done + chunk)
+        if sink is not None:
+            written = _hand_over(run, sink, written)
         if progress is not None:
             progress(run.steps_done / run.n_steps)
         if all_stopped(run):
             break
+
+
+def _hand_over(run: PreparedRun, sink: RecordSink, written: int) -> int:
+    """Give `sink` the samples finished since the first `written`; the samples now written."""
+    done = run.samples_done()
+    if done > written:
+        sink.append(run.sample_times(written, done), run.records[:, written:done])
+    return max(done, written)
 
 
 def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | None = None) -> None:

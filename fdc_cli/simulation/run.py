@@ -11,6 +11,7 @@ linearisation, adaptive integrators).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -21,6 +22,7 @@ from ..model.signals import Signal
 from . import kernel
 from .layout import N_SIGNALS, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
+from .recording import recorded_groups
 from .resources import Resources
 from .scenario import ADAPTIVE, RECORD_GROUPS, Scenario
 from .stops import FIRST_CODE, StopCondition, stop_conditions, stop_table
@@ -40,7 +42,9 @@ class Column:
 class PreparedRun:
     """The arrays, layouts and configuration of one run of a scenario (all members)."""
 
-    def __init__(self, scenario: Scenario, resources: Resources):
+    def __init__(self, scenario: Scenario, resources: Resources, signals: Iterable[str] = ()):
+        """signals: more signal names the caller will look up (campaign metrics: a large
+        ensemble without `record` records their groups, recording.recorded_groups)."""
         self.scenario, self.aircraft = scenario, resources.aircraft
         check_aircraft(self.aircraft)
         self.members: list[Member] = prepare_members(scenario, resources)
@@ -51,6 +55,7 @@ class PreparedRun:
         self.turbulent = scenario.turbulence is not None
         self.has_autopilot = scenario.autopilot is not None
         self.has_control = scenario.control is not None
+        self.record = recorded_groups(scenario, signals)
         self.columns = self._columns()
         self.rec_cols = np.array([c.index for c in self.columns], dtype=np.int64)
         self.noise_every, self.noise_intensity = self._noise_sampling()
@@ -78,12 +83,7 @@ class PreparedRun:
         return list(dict.fromkeys(c.group for c in self.columns))
 
     def _columns(self) -> list[Column]:
-        excluded = {"outputs"} if self.linear else set()  # undefined for the linear model
-        if not self.turbulent:
-            excluded.add("turbulence")
-        if not self.has_autopilot:
-            excluded.add("autopilot")
-        groups = [g for g in RECORD_GROUPS if g in self.scenario.record and g not in excluded]
+        groups = [g for g in RECORD_GROUPS if g in self.record]
         # the aircraft's own descriptions of its states and inputs (its data file's)
         own = {s.name: s for s in (*self.aircraft.states, *self.aircraft.inputs)}
         columns = [
@@ -91,7 +91,7 @@ class PreparedRun:
             for g in groups
             for s, c in group_columns(g)
         ]
-        if self.has_control and "control" in self.scenario.record:
+        if "control" in self.record:
             columns += [
                 Column("control", signal, N_SIGNALS + k)
                 for k, signal in enumerate(self._control_signals())
@@ -246,6 +246,18 @@ class PreparedRun:
                 cache[key] = block
             lin[i] = cache[key]
         return lin
+
+    def sample_times(self, start: int = 0, stop: int | None = None) -> np.ndarray:
+        """The times [s] of recorded samples start..stop-1 (default: all of a complete run)."""
+        stop = self.n_records if stop is None else stop
+        return np.arange(self.n_records)[start:stop] * self.every * self.h
+
+    def samples_done(self) -> int:
+        """The recorded samples computed so far: up to the last of the member that went
+        furthest (members that stopped earlier hold NaN after their stop)."""
+        stopped = self.status[:, kernel.ST_REASON] != 0
+        last_step = np.where(stopped, self.status[:, kernel.ST_STEP], self.steps_done)
+        return int(min(int(last_step.max()), self.n_steps) // self.every) + 1
 
     # --- evaluation --------------------------------------------------------------------------
 

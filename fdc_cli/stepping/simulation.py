@@ -284,7 +284,7 @@ class Simulation:
         wall = wallclock.perf_counter() - self._started
         results = assemble_results(view, RunInfo(loaded.text, loaded.file, wall, wall))
         scenario = run.scenario
-        if scenario.navaids.root and "navigation" in scenario.record and "states" in results.groups:
+        if "navigation" in run.record and "states" in results.groups:
             record_navigation(results, run.members, scenario)
         if not finished:
             results.metadata["complete"] = False

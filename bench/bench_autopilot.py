@@ -16,7 +16,7 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from bench_sim import fdc_run, jsbsim_steps_per_second  # noqa: E402
+from bench_sim import fdc_run, met, ratio_text  # noqa: E402
 
 APPROACH = HERE.parent / "scenarios" / "apilot3-ils-approach.yaml"
 
@@ -27,8 +27,7 @@ def approach(overrides: list[str], repeat: int):
 
 
 def main() -> None:
-    reference = jsbsim_steps_per_second()
-    integration, whole, results = approach([], repeat=3)
+    integration, whole, results, jsbsim = approach([], repeat=5)
     flown = float(results.time[np.isfinite(results["H"])][-1])
     steps = round(flown / 0.01)
     rate = steps / integration
@@ -37,20 +36,16 @@ def main() -> None:
         f"groups @ 10 Hz: {rate:12,.0f} steps/s (whole run incl. trim {steps / whole:,.0f} "
         "steps/s)"
     )
-    if reference:
-        line += f"   ratio {rate / reference:.2f}× JSBSim (target ≥ 0.5×)"
-    else:
-        line += "   (JSBSim not installed: no ratio)"
-    print(line)
+    print(line + ratio_text(rate, jsbsim, 1.5))
 
     members = 100
     start = time.perf_counter()
-    integration, whole, results = approach([f"ensemble={{members: {members}}}"], repeat=1)
+    integration, whole, results, _ = approach([f"ensemble={{members: {members}}}"], repeat=1)
     complete = results.metadata["complete"]
     print(
         f"autopilot: ensemble of {members} APILOT3-like approaches (own turbulence and noise "
         f"seeds): {whole:.1f} s wall time, integration {integration:.1f} s "
-        f"(target ≤ 30 s; complete: {complete}; with the first load "
+        f"(target ≤ 30 s: {met(whole <= 30)}; complete: {complete}; with the first load "
         f"{time.perf_counter() - start:.1f} s)"
     )
 

@@ -60,7 +60,8 @@ def main() -> None:
     print(f"batch of {count} bundled scenarios: serial (-j 1) {serial:.2f} s, "
           f"parallel (-j {cores}) {parallel:.2f} s: {ratio:.2f} x serial, speed-up "
           f"{serial / parallel:.2f} (target <= 0.6 x on 2 cores: "
-          f"{'met' if ratio <= 0.6 else 'NOT met'})")  # fmt: skip
+          f"{'met' if ratio <= 0.6 else 'NOT met'}; <= 0.65 x: "
+          f"{'met' if ratio <= 0.65 else 'NOT met'})")  # fmt: skip
     print(
         f"campaign OLOOP2 x 200 seeds (one 200-member ensemble): {mc:.2f} s "
         f"(target <= 20 s: {'met' if mc <= 20 else 'NOT met'})"

@@ -6,7 +6,6 @@ disabled, at its default 120 Hz step, in this same process.
 
 from __future__ import annotations
 
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -38,114 +37,152 @@ def jsbsim_c172p(dt: float | None = None):
     return fdm
 
 
-def jsbsim_steps_per_second(steps: int = 72_000) -> float | None:
-    """Steps per second of JSBSim's c172p in a Python loop of fdm.run() (None if missing)."""
-    fdm = jsbsim_c172p()
-    if fdm is None:
-        return None
-    best = 0.0
-    for _ in range(3):
-        start = time.perf_counter()
-        for _ in range(steps // 3):
-            fdm.run()
-        best = max(best, (steps // 3) / (time.perf_counter() - start))
-    return best
+_FDM: list = []  # the c172p, built once
+
+
+def jsbsim_burst(steps: int = 24_000) -> float | None:
+    """Steps per second of one burst of JSBSim's c172p in a Python loop of fdm.run() (None
+    without JSBSim)."""
+    if not _FDM:
+        fdm = jsbsim_c172p()
+        if fdm is None:
+            return None
+        _FDM.append(fdm)
+    fdm = _FDM[0]
+    start = time.perf_counter()
+    for _ in range(steps):
+        fdm.run()
+    return steps / (time.perf_counter() - start)
+
+
+def jsbsim_steps_per_second(rounds: int = 3) -> float | None:
+    """The best of `rounds` bursts of JSBSim (None without JSBSim)."""
+    rates = [jsbsim_burst() for _ in range(rounds)]
+    return None if rates[0] is None else max(rates)
 
 
 def fdc_run(overrides: list[str], repeat: int, scenario: Path = OLOOP1):
-    """Best integration time, whole simulate() time and the results over `repeat` runs."""
+    """(best integration time, best whole simulate() time, results, best JSBSim steps/s)
+    over `repeat` alternations of a JSBSim burst and an fdc run: a machine busy for a
+    moment slows one of each, and the best of each is taken (JSBSim None when missing)."""
     from fdc_cli.formats.scenario_file import read_scenario
     from fdc_cli.simulation.engine import simulate
 
     loaded = read_scenario(scenario, overrides)
     simulate(loaded.scenario, loaded.resources)  # load the compiled kernels
-    integration, whole = [], []
+    integration, whole, reference = [], [], []
     for _ in range(repeat):
+        reference.append(jsbsim_burst())
         start = time.perf_counter()
         results = simulate(loaded.scenario, loaded.resources)
         whole.append(time.perf_counter() - start)
         integration.append(results.metadata["integration_time"])
-    return min(integration), min(whole), results
+    jsbsim = None if reference[0] is None else max(reference)
+    return min(integration), min(whole), results, jsbsim
 
 
-def end_to_end_seconds(repeat: int = 3) -> float:
+def ratio_text(rate: float, jsbsim: float | None, target: float, aim: float | None = None) -> str:
+    """'ratio 6.1× JSBSim (target ≥ 5×: met)', or a note without JSBSim."""
+    if jsbsim is None:
+        return "   (JSBSim not installed: no ratio)"
+    ratio = rate / jsbsim
+    goal = f"target ≥ {target:g}×" + (f", aim {aim:g}×" if aim else "")
+    return f"   ratio {ratio:.1f}× JSBSim {jsbsim:,.0f} steps/s ({goal}: {met(ratio >= target)})"
+
+
+def met(ok: bool) -> str:
+    return "met" if ok else "NOT met"
+
+
+def end_to_end_seconds(command: list[str], repeat: int = 5) -> float:
+    """Best wall time of an `fdc` command (process start to exit) over `repeat` runs."""
     fdc = Path(sys.executable).parent / "fdc"
+    prefix = [str(fdc)] if fdc.exists() else [sys.executable, "-m", "fdc_cli"]
     times = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(repeat):
             start = time.perf_counter()
-            subprocess.run([str(fdc), "sim", str(OLOOP1), "-o", f"{folder}/r.h5", "-q"], check=True)
+            subprocess.run([*prefix, *command], check=True, capture_output=True, cwd=folder)
             times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    return min(times)
 
 
 def main() -> None:
-    reference = jsbsim_steps_per_second()
-    if reference is None:
-        print(
-            "sim: JSBSim not installed (pip install jsbsim, or `make bench` installs it); no ratios"
-        )
-    else:
-        print(f"sim: JSBSim c172p, Python loop of run()  {reference:12,.0f} steps/s")
+    if jsbsim_burst(100) is None:
+        print("sim: JSBSim not installed (pip install jsbsim; `make bench` installs it): no ratios")
 
     steps = 60_000
-    integration, whole, _ = fdc_run(["time.duration=600"], repeat=3)
+    integration, whole, _, jsbsim = fdc_run(["time.duration=600"], repeat=5)
     single = steps / integration
-    line = (
+    print(
         f"sim: single run 600 s @ 100 Hz RK4, all outputs @ 10 Hz: {single:12,.0f} steps/s "
-        f"(whole run incl. trim {steps / whole:,.0f} steps/s)"
+        f"(whole run incl. trim {steps / whole:,.0f} steps/s)" + ratio_text(single, jsbsim, 5)
     )
-    if reference:
-        line += f"   ratio {single / reference:.1f}× (target ≥ 1×, aim 2×)"
-    print(line)
 
     members = 1000
-    integration, whole, _ = fdc_run(
-        ["time.duration=60", f"ensemble.members={members}", "record=[states]"], repeat=2
-    )
+    ensemble = ["time.duration=60", f"ensemble.members={members}", "record=[states]"]
+    integration, whole, _, jsbsim = fdc_run(ensemble, repeat=3)
     rate = members * 6000 / integration
-    line = (
-        f"sim: ensemble {members} × 60 s @ 100 Hz RK4, states @ 10 Hz: {rate:12,.0f} member-steps/s"
+    print(
+        f"sim: ensemble {members} × 60 s @ 100 Hz RK4, states @ 10 Hz: {rate:12,.0f} "
+        "member-steps/s" + ratio_text(rate, jsbsim, 15, aim=20)
     )
-    if reference:
-        line += f"   ratio {rate / reference:.1f}× (target ≥ 10×)"
-    print(line)
-    integration, whole, _ = fdc_run(
-        [
-            "time.duration=60",
-            f"ensemble.members={members}",
-            "record=[states]",
-            "integrator.method=ab2",
-        ],
-        repeat=2,
-    )
+    integration, whole, _, jsbsim = fdc_run([*ensemble, "integrator.method=ab2"], repeat=3)
     rate = members * 6000 / integration
-    line = (
+    print(
         f"sim: the same with AB2 (one model evaluation per step, as JSBSim's default "
-        f"integrators): {rate:12,.0f} member-steps/s"
+        f"integrators): {rate:12,.0f} member-steps/s" + ratio_text(rate, jsbsim, 15)
     )
-    if reference:
-        line += f"   ratio {rate / reference:.1f}×"
-    print(line)
-    integration, whole, _ = fdc_run(["time.duration=60", f"ensemble.members={members}"], repeat=1)
+    everything = [*ensemble[:2], "record=[states, inputs, wind, derivatives, outputs]"]
+    integration, whole, _, _ = fdc_run(everything, repeat=1)
     print(
         f"sim: the same, recording every signal group: {members * 6000 / integration:12,.0f} "
         "member-steps/s"
     )
 
-    calm, _, _ = fdc_run(["time.duration=600"], repeat=5)
-    turbulent, _, _ = fdc_run(
+    calm, _, _, _ = fdc_run(["time.duration=600"], repeat=5)
+    turbulent, _, _, _ = fdc_run(
         ["time.duration=600", "turbulence={model: dryden, sigma: 1.0, scale_length: 150.0}"],
         repeat=5,
     )
+    added = 100 * (turbulent / calm - 1)
     print(
-        f"sim: Dryden turbulence adds {100 * (turbulent / calm - 1):.0f} % to a 600 s run's "
-        "integration time (target ≤ 30 %)"
+        f"sim: Dryden turbulence adds {added:.0f} % to a 600 s run's integration time "
+        f"(target ≤ 30 %: {met(added <= 30)})"
     )
-
+    compile_times()
+    sim = end_to_end_seconds(["sim", str(OLOOP1), "-o", "r.h5", "-q"])
     print(
-        f"sim: `fdc sim oloop1` end to end (process start to file written): "
-        f"{end_to_end_seconds():.2f} s (target ≤ 2 s)"
+        f"sim: `fdc sim oloop1` end to end, warm (process start to file written): {sim:.2f} s "
+        f"(target ≤ 0.7 s, aim 0.5 s: {met(sim <= 0.7)})"
+    )
+    trim = end_to_end_seconds(["trim", "--speed", "45", "--altitude", "609.6"])
+    print(f"trim: `fdc trim` end to end: {trim:.2f} s (target ≤ 0.5 s: {met(trim <= 0.5)})")
+
+
+def compile_times() -> None:
+    """The last compile of each kind of run on this machine, as `fdc` remembered it
+    (simulation/compilation.py), against the first-use targets."""
+    import json
+
+    from fdc_cli.model._jit import cache_base
+    from fdc_cli.simulation.compilation import TIMES_FILE
+
+    base = cache_base()
+    path = None if base is None else base / TIMES_FILE
+    try:
+        times = json.loads(path.read_text()) if path else {}
+    except (OSError, ValueError):
+        times = {}
+    plain, autopilot = times.get("plain"), times.get("autopilot")
+    text = ", ".join(f"{kind} {seconds:.0f} s" for kind, seconds in sorted(times.items()))
+    verdict = ""
+    if plain is not None and autopilot is not None:
+        verdict = f": {met(plain <= 10 and autopilot <= 15)}"
+    print(
+        f"sim: last compile of each kind of run here: {text or 'none remembered'} (targets: "
+        f"none after `make install`; without warm-up plain ≤ 10 s, then the autopilot ≤ 15 s"
+        f"{verdict})"
     )
 
 

@@ -20,6 +20,7 @@ import json
 from collections.abc import Iterator
 from contextlib import contextmanager, suppress
 from pathlib import Path
+from time import perf_counter
 from typing import Any
 
 import h5py
@@ -63,6 +64,7 @@ class ResultsFile:
         self._axes: list[h5py.Dataset] = []  # the time scales, root's and groups'
         self._streamed: dict[tuple[str, str], h5py.Dataset] = {}
         self._rows = 0  # samples written
+        self.write_time = 0.0  # [s] spent writing (the samples as they come, then the rest)
 
     def __enter__(self) -> ResultsFile:
         with deferred_signals():
@@ -113,6 +115,7 @@ class ResultsFile:
 
     def append(self, time: np.ndarray, records: np.ndarray) -> None:
         """Write the next samples: time (n,) [s], records (N, n, columns) in layout order."""
+        started = perf_counter()
         with deferred_signals(), self._failing_as_output_error():
             start, stop = self._rows, self._rows + len(time)
             for axis in self._axes:
@@ -126,6 +129,7 @@ class ResultsFile:
                     dataset.resize((self._members, stop))
                     dataset[:, start:stop] = records[:, :, k]
             self._rows = stop
+            self.write_time += perf_counter() - started
 
     # --- the end -----------------------------------------------------------------------------
 
@@ -135,6 +139,7 @@ class ResultsFile:
         path it was opened for, in the same folder)."""
         _check_names(results)
         target = self.path if path is None else Path(path)
+        started = perf_counter()
         with deferred_signals():
             with self._failing_as_output_error(target):
                 self._complete(results)
@@ -147,6 +152,7 @@ class ResultsFile:
             else:
                 tmp, self._tmp = self._tmp, None
                 put_in_place(tmp, target)
+            self.write_time += perf_counter() - started
 
     def _complete(self, results: Results) -> None:
         f = self.file

@@ -100,7 +100,7 @@ def simulate(
         scenario_text,
         scenario_file,
         finished - started,
-        finished - integration_started,
+        finished - integration_started - run.sink_time,  # the file's writes are not integration
         interrupted,
         compile_time,
     )

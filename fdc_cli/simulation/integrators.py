@@ -9,6 +9,7 @@ methods member by member (reference accuracy).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
 import numpy as np
@@ -61,10 +62,15 @@ def integrate_fixed(
 
 
 def _hand_over(run: PreparedRun, sink: RecordSink, written: int) -> int:
-    """Give `sink` the samples finished since the first `written`; the samples now written."""
+    """Give `sink` the samples finished since the first `written`; the samples now written.
+    The time it takes is added to run.sink_time (not integration)."""
     done = run.samples_done()
     if done > written:
-        sink.append(run.sample_times(written, done), run.records[:, written:done])
+        started = time.perf_counter()
+        try:
+            sink.append(run.sample_times(written, done), run.records[:, written:done])
+        finally:
+            run.sink_time += time.perf_counter() - started
     return max(done, written)
 
 

@@ -74,6 +74,7 @@ class PreparedRun:
         self.history = np.zeros((n, 3, ny))
         self.records = np.full((n, self.n_records, len(self.rec_cols)), np.nan)
         self.steps_done = 0
+        self.sink_time = 0.0  # [s] spent handing samples to a sink during the integration
 
     # --- layout ------------------------------------------------------------------------------
 

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pytest
 
 from ..conftest import ROOT
@@ -102,7 +103,8 @@ def _temporary_files(folder: Path) -> list[str]:
 
 
 def test_sigterm_writes_partial_results_marked_incomplete_and_exits_143(tmp_path):
-    (tmp_path / "long.yaml").write_text(LONG)
+    """The file of an interrupted ensemble holds the samples computed, to the time reached."""
+    (tmp_path / "long.yaml").write_text(LONG + "ensemble: {members: 2}\n")
     fdc = Fdc("sim", "long.yaml", "-o", "long.h5", cwd=tmp_path)
     fdc.wait_for("%")  # the progress bar: integrating
     assert fdc.stop(signal.SIGTERM) == 143
@@ -110,6 +112,9 @@ def test_sigterm_writes_partial_results_marked_incomplete_and_exits_143(tmp_path
     with h5py.File(tmp_path / "long.h5") as f:
         assert not f.attrs["complete"] and f.attrs["stop_reason"] == "interrupted"
         assert 0 < f["time"][-1] < 100000
+        assert f["states/time"][-1] == f["time"][-1] == f.attrs["simulated_time"]
+        assert f["states/V"].shape == (2, len(f["time"]))
+        assert np.isfinite(f["states/V"][()]).all()  # no room kept for samples never computed
     assert _temporary_files(tmp_path) == []
 
 
@@ -133,15 +138,15 @@ def test_ctrl_c_keeps_a_complete_file_and_writes_the_partial_one_beside_it(tmp_p
 
 
 def test_a_signal_during_the_final_write_is_not_lost(fdc, tmp_path, monkeypatch, python_sigint):
-    from fdc_cli.formats import hdf5_results
+    from fdc_cli.formats.results_file import ResultsFile
 
-    write = hdf5_results._write
+    complete = ResultsFile._complete
 
-    def interrupted_write(f, results, compression):
+    def interrupted_write(self, results):
         os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C in the middle of the write
-        write(f, results, compression)
+        complete(self, results)
 
-    monkeypatch.setattr(hdf5_results, "_write", interrupted_write)
+    monkeypatch.setattr(ResultsFile, "_complete", interrupted_write)
     (tmp_path / "short.yaml").write_text(SHORT)
     result = fdc("sim", tmp_path / "short.yaml", "-o", tmp_path / "short.h5", "-q")
     assert result.code == 130

@@ -3,6 +3,8 @@ once; an interrupted run's file ends at its last sample; a run that fails leaves
 
 from __future__ import annotations
 
+import itertools
+
 import h5py
 import numpy as np
 import pytest
@@ -51,7 +53,7 @@ def _first(results: Results, n: int) -> Results:
 def _grow(path, results: Results, splits: list[int], finished: Results | None = None):
     with ResultsFile(path) as sink:
         sink.begin(_layout(results))
-        for start, stop in zip(splits, splits[1:]):
+        for start, stop in itertools.pairwise(splits):
             sink.append(results.time[start:stop], _records(results, start, stop))
         sink.finish(finished or results)
 
@@ -64,8 +66,8 @@ def _objects(path) -> dict[str, dict]:
         found["/"] = dict(f.attrs)
 
         def visit(name, item):
-            attrs = {k: v for k, v in item.attrs.items() if k not in ("DIMENSION_LIST",
-                                                                        "REFERENCE_LIST")}  # fmt: skip
+            references = ("DIMENSION_LIST", "REFERENCE_LIST")
+            attrs = {k: v for k, v in item.attrs.items() if k not in references}
             if isinstance(item, h5py.Dataset):
                 attrs["values"] = item[()]
                 attrs["scales"] = [[s.name for s in d.values()] for d in item.dims]
@@ -123,7 +125,7 @@ def test_a_run_that_ends_otherwise_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(RuntimeError), ResultsFile(tmp_path / "r.h5") as sink:
         sink.begin(_layout(results))
         sink.append(results.time[:5], _records(results, 0, 5))
-        assert [p.name for p in tmp_path.iterdir()][0].startswith(".r.h5.")  # growing
+        assert [p.name[:6] for p in tmp_path.iterdir()] == [".r.h5."]  # growing
         assert not (tmp_path / "r.h5").exists()
         raise RuntimeError("the run failed")
     assert list(tmp_path.iterdir()) == []

@@ -39,6 +39,22 @@ inputs:
   deltae:
     - {type: block, start: 0, duration: 2, amplitude_deg: 3}
 ```
+
+## What is recorded, and the size of results files
+
+`record` lists the signal groups a run writes. Without it a run records every group it has
+(turbulence, autopilot, control and navigation only when the scenario has them), except an
+ensemble of 10 members or more, which records what was asked of it: the states and the
+inputs, the groups of what the scenario adds (turbulence, the autopilot, control laws,
+navigation aids) and the groups of the signals its checks (and a campaign's metrics) name.
+Wind, derivatives and outputs — 87 of the 105 signals of a calm run — are then left out
+unless `record` names them, e.g. `record: [states, inputs, outputs]`.
+
+A results file holds 8 bytes per signal and sample (members × samples × signals); `fdc sim
+--dry-run` prints the estimate and `fdc sim` warns before writing more than 2 GiB. A
+50-member 600 s ensemble at 10 Hz is 47 MB with the default recording (252 MB with every
+group), 20 MB with `fdc sim --compress`. The file grows as the run goes: an interrupted run's
+file holds the samples computed (docs/hdf5-results.md).
 """
 
 

@@ -48,6 +48,35 @@ def test_oloop1_file_layout(fdc, tmp_path):
     assert deltae[25] == pytest.approx(trim_de)
 
 
+def test_compressed_results_hold_the_same_values(fdc, tmp_path):
+    path = ROOT / "scenarios" / "rudder-doublet.yaml"
+    files = {"plain": [], "gzip": ["--compress"], "lzf": ["--compress", "lzf"]}
+    for name, option in files.items():
+        result = fdc("sim", path, "--set", "time.duration=20", "-q", "-o", tmp_path / name, *option)
+        assert result.code == 0, result.err
+    plain = read_results(tmp_path / "plain")
+    for name in ("gzip", "lzf"):
+        with h5py.File(tmp_path / name) as f:
+            assert f["outputs/Ax"].compression == name and f["outputs/Ax"].shuffle
+        packed = read_results(tmp_path / name)
+        for signal in plain.signal_names():
+            np.testing.assert_array_equal(packed[signal], plain[signal], err_msg=signal)
+        assert (tmp_path / name).stat().st_size < 0.8 * (tmp_path / "plain").stat().st_size
+    assert fdc("sim", path, "--compress", "zip").code == 2
+
+
+def test_a_run_whose_file_exceeds_2_gib_is_announced(capsys):
+    from fdc_cli.cli.sim import warn_size
+    from fdc_cli.simulation.budget import RunSize
+
+    warn_size(RunSize(members=1, steps=10**6, samples=10**6 + 1, columns=105, bytes=0), None)
+    assert capsys.readouterr().err == ""  # 0.84 GB
+    warn_size(RunSize(members=100, steps=30000, samples=30001, columns=105, bytes=0), None)
+    text = capsys.readouterr().err
+    assert text.count("\n") == 1 and text.startswith("fdc: warning: the results file will hold")
+    assert "100 members × 30,001 samples × 105 signals" in text and "--compress" in text
+
+
 def test_default_output_name_in_current_folder(fdc, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     path = ROOT / "scenarios" / "rudder-doublet.yaml"
@@ -72,6 +101,7 @@ def test_envelope_exit_writes_incomplete_file_and_exits_4(fdc, tmp_path):
     assert "INCOMPLETE" in result.out
     r = read_results(out)
     assert not r.metadata["complete"] and r.time[-1] < 90
+    assert r.time[-1] == r.metadata["simulated_time"]  # the file ends at the stop
 
 
 def write(tmp_path, text, name="bad.yaml"):

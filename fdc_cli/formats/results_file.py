@@ -194,9 +194,13 @@ class ResultsFile:
     # --- datasets ----------------------------------------------------------------------------
 
     def _chunks(self, members: int | None) -> tuple[int, ...]:
-        """About CHUNK_BYTES of samples (all members of a chunk of time, up to 256)."""
+        """At most about CHUNK_BYTES of samples (all members of a span of time, up to 256),
+        the spans dividing a complete run's samples evenly: a file holds whole chunks, and
+        the last one is then almost full."""
         across = 1 if members is None else max(1, min(members, 256))
-        rows = min(self._samples, max(16, CHUNK_BYTES // (8 * across)))
+        most = max(16, CHUNK_BYTES // (8 * across))
+        spans = -(-self._samples // most)
+        rows = -(-self._samples // spans)
         return (rows,) if members is None else (across, rows)
 
     def _filters(self) -> dict[str, Any]:

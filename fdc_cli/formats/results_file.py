@@ -44,7 +44,7 @@ AXES = ("time", "member")  # the dimension scales, at the root and in every grou
 #: compression filters of `compression` (None: fastest, the largest file)
 COMPRESSIONS = ("gzip", "lzf")
 #: bytes of one chunk of a signal (members × samples)
-CHUNK_BYTES = 256 * 2**10
+CHUNK_BYTES = 64 * 2**10
 
 
 class ResultsFile:

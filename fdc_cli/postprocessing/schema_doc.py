@@ -52,8 +52,8 @@ unless `record` names them, e.g. `record: [states, inputs, outputs]`.
 
 A results file holds 8 bytes per signal and sample (members × samples × signals); `fdc sim
 --dry-run` prints the estimate and `fdc sim` warns before writing more than 2 GiB. A
-50-member 600 s ensemble at 10 Hz is 47 MB with the default recording (252 MB with every
-group), 20 MB with `fdc sim --compress`. The file grows as the run goes: an interrupted run's
+50-member 600 s ensemble at 10 Hz is 44 MB with the default recording (254 MB with every
+group), 21 MB with `fdc sim --compress`. The file grows as the run goes: an interrupted run's
 file holds the samples computed (docs/hdf5-results.md).
 """
 

@@ -52,7 +52,8 @@ class ResultsFile:
 
     def __init__(self, path: str | Path, size: int = 0, compression: str | None = None):
         """size: about the bytes of its data (small files are built in memory, large ones
-        on disk after a check of the free space); compression: None, 'gzip' or 'lzf'."""
+        on disk, uncompressed ones after a check of the free space: OutputError before any
+        work when they would not fit); compression: None, 'gzip' or 'lzf'."""
         if compression not in (None, *COMPRESSIONS):
             raise ValueError(f"compression {compression!r}: allowed None, gzip, lzf")
         self.path, self.size, self.compression = Path(path), size, compression
@@ -72,7 +73,8 @@ class ResultsFile:
                 self._image = io.BytesIO()
                 self.file = h5py.File(self._image, "w", track_order=True)
                 return self
-            check_free_space(self.path, self.size)
+            if self.compression is None:  # a compressed file's size is not known
+                check_free_space(self.path, self.size)
             self._tmp = temporary_beside(self.path)
             try:
                 self.file = h5py.File(self._tmp, "w", track_order=True)

@@ -7,11 +7,16 @@ from __future__ import annotations
 import json
 import time
 import warnings
+from collections import namedtuple
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
+from fdc_cli.formats import files
+
 ROOT = Path(__file__).resolve().parents[2]
+DiskUsage = namedtuple("DiskUsage", "total used free")
 CORPUS = ROOT / "tests" / "fuzz" / "corpus"
 
 
@@ -197,16 +202,36 @@ def test_a_table_file_that_is_not_a_table_is_not_echoed(fdc, tmp_path):
 
 
 def test_a_confirmed_run_that_does_not_fit_is_a_message_not_a_traceback(fdc, monkeypatch, tmp_path):
+    from fdc_cli.formats import results_file
     from fdc_cli.simulation import engine
 
     def no_memory(*args, **kwargs):
         raise MemoryError("Unable to allocate 7.64 TiB")  # as numpy's _ArrayMemoryError
 
     monkeypatch.setattr(engine, "PreparedRun", no_memory)
+    monkeypatch.setattr(results_file, "check_free_space", lambda path, size: None)
     result = fdc("sim", CORPUS / "scenario-long-run.yaml", "--allow-large", "-o", tmp_path / "x.h5")
-    assert_clean_failure(result)
+    warning, error = result.err.split("\n", 1)  # the 78 GiB file is announced first
+    assert warning.startswith("fdc: warning: the results file will hold about 78.2 GiB")
+    assert_clean_failure(replace(result, err=error))
     assert "out of memory" in result.err and "--dry-run" in result.err
     assert not (tmp_path / "x.h5").exists()
+
+
+def test_a_run_whose_file_would_not_fit_on_the_disk_is_refused_before_it_starts(
+    fdc, monkeypatch, tmp_path
+):
+    from fdc_cli.simulation import engine
+
+    def never(*args, **kwargs):
+        raise AssertionError("the run started")
+
+    monkeypatch.setattr(engine, "PreparedRun", never)
+    monkeypatch.setattr(files.shutil, "disk_usage", lambda path: DiskUsage(2**40, 2**40, 2**30))
+    result = fdc("sim", CORPUS / "scenario-long-run.yaml", "--allow-large", "-o", tmp_path / "x.h5")
+    assert result.code == 2 and "Traceback" not in result.err
+    assert "x.h5: cannot be written: about 80,109 MiB needed, 1,024 MiB free" in result.err
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_an_impossible_trim_request_names_its_options(fdc):

@@ -35,10 +35,12 @@ class Label:
     fontsize: float = FONT_SIZE
 
 
-def text_size_pt(text: str, fontsize: float, dpi: float = 100.0) -> tuple[float, float]:
+def text_size_pt(
+    text: str, fontsize: float, dpi: float = 100.0, weight: str = "normal"
+) -> tuple[float, float]:
     """(width, height) [pt] of a line of text as the Agg renderer draws it."""
     renderer = RendererAgg(10, 10, dpi)
-    prop = FontProperties(size=fontsize)
+    prop = FontProperties(size=fontsize, weight=weight)
     width, height, _ = renderer.get_text_width_height_descent(text, prop, ismath=False)
     return width * 72.0 / dpi, height * 72.0 / dpi
 
@@ -49,6 +51,32 @@ def fitted(text: str, fontsize: float, width_pt: float, dpi: float = 100.0) -> s
     while len(cut) > 1 and text_size_pt(cut, fontsize, dpi)[0] > width_pt:
         cut = cut[:-2].rstrip() + "…"
     return cut
+
+
+def wrapped(
+    text: str,
+    fontsize: float,
+    width_pt: float,
+    weight: str = "normal",
+    separators: tuple[str, ...] = (" · ", " "),
+) -> str:
+    """text broken into lines at most width_pt [pt] wide: at its first separator (" · ", as
+    in a title naming the file, the trim and the seed), a line still too wide at the next
+    (a space), as far as the separators allow."""
+
+    def fits(line: str) -> bool:
+        return text_size_pt(line, fontsize, weight=weight)[0] <= width_pt
+
+    if fits(text) or not separators:
+        return text
+    separator, finer = separators[0], separators[1:]
+    lines: list[str] = []
+    for part in text.split(separator):
+        if lines and fits(f"{lines[-1]}{separator}{part}"):
+            lines[-1] = f"{lines[-1]}{separator}{part}"
+        else:
+            lines.append(part)
+    return "\n".join(wrapped(line, fontsize, width_pt, weight, finer) for line in lines)
 
 
 def _overlaps(a: tuple[float, float], b: tuple[float, float]) -> bool:

@@ -38,6 +38,7 @@ from .labels import (
     root_figure,
     strip_height_in,
     strip_rows,
+    wrapped,
 )
 from .mode_bands import draw_timeline, timeline_rows
 from .panels import TIMELINE, Panel, axes_plan
@@ -404,7 +405,9 @@ def figure_grid(
     for spec, sub in zip(specs, subfigures):
         draw_time_history(sub, runs, spec.signals, title=spec.title, strict=False, finish=False,
                           **options)  # fmt: skip
-    fig.suptitle(title or describe(runs), fontsize=12, fontweight="bold")
+    heading = wrapped(title or describe(runs), 12, 72.0 * fig.get_figwidth() - 20.0,
+                      weight="bold")  # fmt: skip
+    fig.suptitle(heading, fontsize=12, fontweight="bold")
     finish_figure(fig)
     return fig
 

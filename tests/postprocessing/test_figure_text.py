@@ -67,6 +67,25 @@ def test_text_sizes_grow_with_the_text_and_the_font():
     assert w2 > 3 * w1 and w3 == pytest.approx(2 * w1, rel=0.15) and h3 > 1.8 * h1
 
 
+def test_a_long_title_is_broken_at_its_separators_into_lines_that_fit():
+    title = "apilot3-ils-approach.yaml (apilot3-ils-approach.h5) · trim 45 m/s, 300 m · seed 0"
+    text = labels.wrapped(title, 12, 250.0, weight="bold")
+    lines = text.split("\n")
+    assert lines[0] == "apilot3-ils-approach.yaml"  # a part too wide is broken at a space
+    words = [w for w in " ".join(lines).split() if w != "·"]
+    assert words == [w for w in title.split() if w != "·"]  # nothing lost
+    assert all(labels.text_size_pt(line, 12, weight="bold")[0] <= 250.0 for line in lines)
+    assert labels.wrapped("short · title", 12, 250.0) == "short · title"
+
+
+def test_the_grid_title_stays_inside_a_narrow_figure():
+    long = "a-rather-long-scenario-name.yaml (a-rather-long-results-name.h5) · trim 45 m/s · seed 0"
+    fig = plots.figure_grid(autopilot_results(), "autopilot", columns=1, width=6.0, title=long)
+    (box,) = rendered_boxes(fig, [fig._suptitle])
+    width_px = fig.get_figwidth() * fig.dpi
+    assert box.x0 >= 0.0 and box.x1 <= width_px
+
+
 def test_mode_codes_are_named_by_the_mode_table():
     codes = np.array([2.0, 2.0, 4.0, 4.0, 4.0, 5.0, np.nan])
     phases = np.array([0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0])

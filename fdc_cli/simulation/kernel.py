@@ -360,13 +360,15 @@ def run_chunk(k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, 
                            stops, status, history, rec_cols, records)  # fmt: skip
 
 
-@inline_kernel
+@kernel
 def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
                    status, history, rec_cols, records):  # fmt: skip
     """Advance running member i from step k0 to step k1 (run_chunk's arguments).
 
-    Inlined into run_chunk's parallel loop and the stepping kernel: called as a function from
-    the parallel loop, the whole ensemble ran about 15 % slower (1000 members, RK4)."""
+    A function of its own, shared by run_chunk and the stepping kernel, so that the loop body
+    compiles once per kind of run. Inlined into run_chunk's parallel loop, 1000-member RK4
+    ensembles ran about 10 % faster, but every kind of stepped run then compiled the body
+    once more (minutes)."""
     ny = Y.shape[1]
     method, every, noise_every = config.method, config.record_every, config.noise_every
     member = member_arrays(ensemble, i)

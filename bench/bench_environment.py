@@ -48,7 +48,7 @@ def main() -> None:
     for method in ("rk4", "ab2"):
         overrides = [*OVERRIDES, f"integrator.method={method}"]
         rate = environment_rate(overrides)
-        integration, _, _ = fdc_run(overrides, repeat=2)
+        integration, _, _, _ = fdc_run(overrides, repeat=2)
         sim_rate = MEMBERS * round(DURATION * 100) / integration
         if method == "rk4":
             line = (f"gym: vector env {MEMBERS} members, numpy policy {RATE_HZ:g} Hz over "

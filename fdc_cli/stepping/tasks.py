@@ -160,7 +160,7 @@ class Altitude(Task):
 
 
 #: the ILS parameters of a member, in the order of ILS.geometry's columns
-ILS_GEOMETRY = ("X", "Y", "H", "cos", "sin", "x_loc", "x_gs", "y_gs", "gamma")
+ILS_GEOMETRY = ("X", "Y", "H", "cos", "sin", "x_loc", "x_gs", "y_gs", "gamma", "S_loc", "S_gs")
 
 
 class ILS(Task):
@@ -209,20 +209,24 @@ class ILS(Task):
         }
 
     def reward(self, values: dict[str, np.ndarray]) -> np.ndarray:
-        g = self.geometry
-        loc_full = 150.0 / (1.4 * g[:, 5])  # [rad]: 150 µA over S_loc = 1.4·x_loc µA/rad
-        gs_full = 150.0 * np.abs(g[:, 8]) / 625.0  # [rad]: 150 µA over S_gs = 625/|γ|
+        from ..navigation.layout import FULL_SCALE_UA
+
+        g = self.geometry  # full scale [rad]: the indicator's full scale over the sensitivity
+        loc_full, gs_full = FULL_SCALE_UA / g[:, 9], FULL_SCALE_UA / g[:, 10]
         return -((values["loc_error"] / loc_full) ** 2 + (values["gs_error"] / gs_full) ** 2)
 
 
 def ils_geometry(members, navaid: str) -> np.ndarray:
     """(members, len(ILS_GEOMETRY)): the threshold (X, Y, H), runway heading cos and sin,
-    antenna distances and glide path angle of the ILS `navaid` for every member [m, rad]."""
+    antenna distances, glide path angle and sensitivities of the ILS `navaid` for every member
+    [m, rad, µA/rad]."""
     from ..navigation.layout import (
         ILS_COS,
         ILS_GAMMA,
         ILS_H,
+        ILS_SGS,
         ILS_SIN,
+        ILS_SLOC,
         ILS_X,
         ILS_XGS,
         ILS_XLOC,
@@ -231,7 +235,8 @@ def ils_geometry(members, navaid: str) -> np.ndarray:
     )
     from ..navigation.signals import encode_navaids
 
-    columns = [ILS_X, ILS_Y, ILS_H, ILS_COS, ILS_SIN, ILS_XLOC, ILS_XGS, ILS_YGS, ILS_GAMMA]
+    columns = [ILS_X, ILS_Y, ILS_H, ILS_COS, ILS_SIN, ILS_XLOC, ILS_XGS, ILS_YGS, ILS_GAMMA,
+               ILS_SLOC, ILS_SGS]  # fmt: skip
     rows = [encode_navaids(m.scenario.navaids, m.x0).row(navaid)[columns] for m in members]
     return np.array(rows, dtype=float)
 

@@ -6,9 +6,10 @@ with x the aircraft's states (the Beaver's 12; the F-16's 13, its engine's power
 last), u its controls (the Beaver's 6; the F-16's deltae, deltaa, deltar, deltaf, throttle)
 followed by the 6 body-axis wind inputs [uw, vw, ww, uwdot, vwdot, wwdot], and y any named
 signals (states, state derivatives such as "Vdot", or model outputs such as "Hdot", "pb2V",
-"Ay"; default FDC's 16 outputs). An aircraft whose model computes no additional outputs
-(`Aircraft.has_outputs`: the jet-power-lag F-16 so far) gives its states and derivatives;
-its default outputs are its states and Hdot.
+"Ay"; default FDC's 16 outputs). Any aircraft gives the outputs its model defines
+(`Aircraft.output_names`: the F-16's lack the piston engine's dpt and P); the default outputs
+of one without FDC's piston-engine outputs (`Aircraft.has_outputs`: the F-16) are its states
+and Hdot.
 
 Scheme: central differences with Richardson extrapolation. For each variable v_j the step is
 h_j = step·max(1, |v_j|) (step = 1e-4: 1e-4 rad for angles, 4.5 mm/s at 45 m/s, 0.18 rpm at
@@ -73,7 +74,7 @@ def units(name: str) -> str:
 
 def default_outputs(aircraft) -> tuple[str, ...]:
     """The default outputs of an aircraft's linear model: FDC's 16 (DEFAULT_OUTPUTS) for one
-    whose model computes the additional outputs, else its states and Hdot."""
+    with FDC's piston-engine outputs, else its states and Hdot."""
     if aircraft.has_outputs:
         return DEFAULT_OUTPUTS
     return (*aircraft.state_names, "Hdot")
@@ -84,7 +85,7 @@ def signal_index(aircraft) -> dict[str, int]:
     [states, derivatives, outputs] (Hdot is both a derivative and an output; the
     derivative, identical without wind, is taken)."""
     names = aircraft.state_names
-    outputs = OUTPUT_NAMES if aircraft.has_outputs else ()
+    outputs = aircraft.output_names
     index: dict[str, int] = {}
     for k, name in enumerate((*names, *(f"{n}dot" for n in names), *outputs)):
         index.setdefault(name, k)
@@ -275,11 +276,8 @@ def linearize(
     index = signal_index(aircraft)
     unknown = [n for n in outputs if n not in index]
     if unknown:
-        extra = (
-            ""
-            if aircraft.has_outputs
-            else (f"; {aircraft.name}'s model gives its states and their derivatives only")
-        )
+        lacking = [n for n in unknown if n in OUTPUT_NAMES]
+        extra = f"; {aircraft.name}'s model does not define {', '.join(lacking)}" if lacking else ""
         raise UsageError(
             f"unknown output signal(s): {', '.join(unknown)} (see `fdc signals`){extra}"
         )
@@ -300,11 +298,8 @@ def linearize(
         rows.append(v0 - np.diag(f * h))
     V = np.vstack(rows)
     X, U, W = V[:, :n_x], V[:, n_x : n_x + n_u], V[:, n_x + n_u :]
-    if aircraft.has_outputs:
-        xdot, Y = aircraft.evaluate(X, U, W)
-    else:
-        xdot = aircraft.derivatives(X, U, W)
-        Y = np.zeros((V.shape[0], 0))
+    xdot, Y = aircraft.evaluate(X, U, W)
+    Y = Y[:, [OUTPUT_NAMES.index(n) for n in aircraft.output_names]]  # the model's own
     S = np.hstack([X, xdot, Y])  # states, derivatives, outputs
     pick = [index[n] for n in outputs]
     F = np.hstack([xdot, S[:, pick]])  # the derivative then the outputs

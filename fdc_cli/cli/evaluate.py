@@ -64,28 +64,31 @@ def evaluate(aircraft, point_file, assignments, as_json):
 
     from ..formats.aircraft_file import load_aircraft
     from ..formats.fdc_files import read_fdc_trim
-    from ..model.signals import (
-        BY_NAME,
-        DERIVATIVE_NAMES,
-        INPUT_NAMES,
-        OUTPUTS,
-        STATE_NAMES,
-        WIND_NAMES,
-    )
+    from ..model.signals import OUTPUT_NAMES, OUTPUTS, WIND, derivative_signal
 
-    model = load_aircraft(aircraft, tools=True)
-    x = np.zeros(12)
-    u = np.zeros(6)
-    w = np.zeros(6)
+    model = load_aircraft(aircraft)
+    states, inputs = model.state_names, model.input_names
+    x = np.zeros(len(states))
+    u = np.zeros(len(inputs))
+    w = np.zeros(len(WIND))
     if point_file:
         trim = read_fdc_trim(point_file)
+        if len(trim.x) != len(x) or len(trim.u) != len(u):
+            raise UsageError(
+                f"{point_file}: an FDC point of the Beaver's 12 states and 6 inputs; "
+                f"{model.name} has {len(x)} and {len(u)} (give them with --set)"
+            )
         x[:], u[:] = trim.x, trim.u
     else:
-        x[STATE_NAMES.index("V")] = model.nominal.airspeed
+        x[0] = model.nominal.airspeed
         u[:] = model.nominal.input_vector()
-    allowed = {n: BY_NAME[n].units for n in (*STATE_NAMES, *INPUT_NAMES, *WIND_NAMES)}
+        x[12:] = model.steady_engine_states(u[None, :])[0]
+    signals = (*model.states, *model.inputs, *WIND)
+    by_name = {s.name: s for s in (*signals, *map(derivative_signal, model.states), *OUTPUTS)}
+    allowed = {s.name: s.units for s in signals}
+    wind = tuple(s.name for s in WIND)
     for name, value in parse_assignments(assignments, allowed).items():
-        for names, vector in ((STATE_NAMES, x), (INPUT_NAMES, u), (WIND_NAMES, w)):
+        for names, vector in ((states, x), (inputs, u), (wind, w)):
             if name in names:
                 vector[names.index(name)] = value
     if x[0] <= 0:
@@ -94,18 +97,18 @@ def evaluate(aircraft, point_file, assignments, as_json):
     xdot, y = model.evaluate(x, u, w)
     result = {
         "aircraft": model.name,
-        "state": dict(zip(STATE_NAMES, x.tolist())),
-        "inputs": dict(zip(INPUT_NAMES, u.tolist())),
-        "wind": dict(zip(WIND_NAMES, w.tolist())),
-        "derivatives": dict(zip(DERIVATIVE_NAMES, xdot[0].tolist())),
-        "outputs": {s.name: float(y[0, k]) for k, s in enumerate(OUTPUTS)},
+        "state": dict(zip(states, x.tolist())),
+        "inputs": dict(zip(inputs, u.tolist())),
+        "wind": dict(zip(wind, w.tolist())),
+        "derivatives": dict(zip((f"{s}dot" for s in states), xdot[0].tolist())),
+        "outputs": {n: float(y[0, OUTPUT_NAMES.index(n)]) for n in model.output_names},
     }
     if as_json:
         from .conventions import echo_json
 
         echo_json(result)
         return
-    click.echo(_report(result, BY_NAME, point_file))
+    click.echo(_report(result, by_name, point_file))
 
 
 def _report(result, by_name, point_file) -> str:

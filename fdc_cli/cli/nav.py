@@ -120,12 +120,12 @@ def _initial_state(document, data, np):
         aircraft = data.get("aircraft", "beaver") if isinstance(data, dict) else "beaver"
         if not isinstance(aircraft, str):
             raise InputFileError([document.problem(("aircraft",), "expected a file or name")])
-        model = load_aircraft(resolve_relative(aircraft, document.path.parent), tools=True)
-        x0[:] = trim(model, section.trim.condition()).x
+        model = load_aircraft(resolve_relative(aircraft, document.path.parent))
+        x0[:] = trim(model, section.trim.condition()).x[: len(x0)]  # the rigid body's
     elif section.trim_file is not None:
         from ..formats.trim_file import read_trim
 
-        x0[:] = read_trim(document.path.parent / section.trim_file).x
+        x0[:] = read_trim(document.path.parent / section.trim_file).x[: len(x0)]
     else:
         for name, value in (section.state or {}).items():
             x0[STATE_NAMES.index(name)] = value

@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import UsageError
-from ..model.signals import BY_NAME, INPUT_NAMES
 from ..simulation.pilot_inputs import N_COLUMNS, encode_pieces
 from . import layout as lay
 from .blocks import FUNCTIONS
@@ -28,6 +27,7 @@ from .signals import (
     AIRCRAFT_SIGNALS,
     BUS_REFERENCES,
     bus_layout,
+    input_place,
     navigation_signals,
     split_sign,
 )
@@ -84,7 +84,7 @@ class EncodedControl:
         """(name, units) of the recorded signals, in the order of kernels.control_signals."""
         rows = [(n, self.units.get(n, "1")) for n in (*self.references, *self.names)]
         for name in self.outputs:
-            unit = BY_NAME[name].units
+            unit = AIRCRAFT_SIGNALS[name][0].units
             rows += [(f"{name}_command", unit), (f"{name}_applied", unit)]
         rows += [(n, self.units.get(n, "1")) for n in (*self.state_names, *self.disc_names)]
         return rows
@@ -221,7 +221,7 @@ class _Builder:
         for input_name, source in self.section.outputs.items():
             base, sign = split_sign(source)
             row = np.zeros(lay.ACTUATOR.size)
-            row[lay.A_INPUT], row[lay.A_BUS], row[lay.A_FACTOR] = INPUT_NAMES.index(input_name), \
+            row[lay.A_INPUT], row[lay.A_BUS], row[lay.A_FACTOR] = input_place(input_name), \
                 self.bus[base], sign  # fmt: skip
             row[lay.A_LOW], row[lay.A_HIGH], row[lay.A_RATE] = -math.inf, math.inf, math.inf
             spec = self.section.actuators.get(input_name)
@@ -310,9 +310,9 @@ def _units(section, navigation: Mapping[str, str]) -> dict[str, str]:
     units: dict[str, str] = {}
     for name, reference in section.references.items():
         trim = reference.trim_signal
-        default = BY_NAME[trim].units if trim in BY_NAME else "1"
+        default = AIRCRAFT_SIGNALS[trim][0].units if trim in AIRCRAFT_SIGNALS else "1"
         units[name] = reference.units or ("rad" if reference.initial_deg is not None else default)
-    driven = {split_sign(s)[0]: BY_NAME[i].units for i, s in section.outputs.items()}
+    driven = {split_sign(s)[0]: AIRCRAFT_SIGNALS[i][0].units for i, s in section.outputs.items()}
 
     def of(name: str, seen: frozenset = frozenset()) -> str:
         if name in units:
@@ -346,8 +346,8 @@ def _units(section, navigation: Mapping[str, str]) -> dict[str, str]:
         if block.type == "pid":
             units[f"{name}.derivative_filter"] = of(split_sign(block.input)[0])
     for name in section.actuators:
-        units[f"actuator_{name}.position"] = BY_NAME[name].units
-        units[f"actuator_{name}.rate"] = f"{BY_NAME[name].units}/s"
+        units[f"actuator_{name}.position"] = AIRCRAFT_SIGNALS[name][0].units
+        units[f"actuator_{name}.rate"] = f"{AIRCRAFT_SIGNALS[name][0].units}/s"
     return units
 
 

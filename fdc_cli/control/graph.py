@@ -16,10 +16,11 @@ import re
 import numpy as np
 
 from ..fields import FieldProblems
-from ..model.signals import INPUT_NAMES
+from ..model.signals import ANY_INPUT_NAMES
 from .signals import (
     AIRCRAFT_SIGNALS,
     NAVIGATION_NAMES,
+    aircraft_signal_names,
     is_navigation,
     navigation_signals,
     split_sign,
@@ -166,6 +167,33 @@ def check_control(section) -> None:
         raise FieldProblems(problems)
 
 
+def aircraft_problems(section, aircraft) -> list[tuple[tuple, str]]:
+    """The aircraft signals the section reads or drives that `aircraft` (a model.Aircraft)
+    lacks (the Beaver's n on the F-16, the F-16's throttle on the Beaver), located in the
+    section."""
+    has = aircraft_signal_names(aircraft)
+
+    def lacks(name) -> bool:
+        return name in AIRCRAFT_SIGNALS and name not in has
+
+    what = f"{aircraft.name} has no signal"
+    problems = []
+    for name, reference in section.references.items():
+        if lacks(reference.trim_signal):
+            problems.append((("references", name, "initial"), f"{what} {reference.trim_signal}"))
+    for name, block in section.blocks.items():
+        for loc, signal in wired(block):
+            base, _ = split_sign(signal)
+            if lacks(base):
+                problems.append((("blocks", name, *loc), f"{what} {base}"))
+    inputs = ", ".join(aircraft.input_names)
+    for input_name in section.outputs:
+        if input_name not in aircraft.input_names:
+            message = f"{aircraft.name} has no input {input_name} (its inputs: {inputs})"
+            problems.append((("outputs", input_name), message))
+    return problems
+
+
 def reads_navigation(section) -> bool:
     """Whether a block reads a navigation signal."""
     blocks = section.blocks.values()
@@ -197,8 +225,10 @@ def _output_problems(section, known) -> list[tuple[tuple, str]]:
     problems = []
     sources = set(section.references) | set(section.blocks)
     for input_name, source in section.outputs.items():
-        if input_name not in INPUT_NAMES:
-            problems.append((("outputs", input_name), _unknown(input_name, INPUT_NAMES, "input")))
+        if input_name not in ANY_INPUT_NAMES:
+            problems.append(
+                (("outputs", input_name), _unknown(input_name, ANY_INPUT_NAMES, "input"))
+            )
         base, _ = split_sign(source)
         if base not in sources:
             what = "an aircraft signal" if base in known else _unknown(base, sources, "block")
@@ -236,7 +266,7 @@ def _unknown(name: str, choices, what: str = "signal") -> str:
     close = difflib.get_close_matches(name, list(choices), n=3, cutoff=0.6)
     hint = f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
     if what == "input":
-        hint += f"; the aircraft's inputs: {', '.join(INPUT_NAMES)}"
+        hint += f"; the aircraft inputs: {', '.join(ANY_INPUT_NAMES)}"
     elif not close and what == "signal":
         hint = " (see `fdc signals` for the aircraft's signal names)"
     elif not close and what.endswith("signal"):

@@ -72,12 +72,15 @@ from .layout import (
 )  # fmt: skip
 from .signals import (
     BUS_DERIVATIVES,
+    BUS_ENGINE_DERIVATIVES,
+    BUS_ENGINE_STATES,
     BUS_INPUTS,
     BUS_OUTPUTS,
     BUS_REFERENCES,
     BUS_STATES,
     BUS_T,
     BUS_WIND,
+    N_ENGINE_STATES,
 )
 
 __all__ = ["PAD", "ControlArrays", "gaussian"]
@@ -167,6 +170,9 @@ def control_early(t, y, w, offset, c, i, bus, u):
     bus[BUS_T] = t
     for j in range(12):
         bus[BUS_STATES + j] = y[j]
+    engine = offset + c.n_states  # an engine's own states follow the control laws'
+    for j in range(N_ENGINE_STATES):
+        bus[BUS_ENGINE_STATES + j] = y[engine + j] if engine + j < y.shape[0] else np.nan
     for j in range(6):
         bus[BUS_WIND + j] = w[j]
     if c.nav_prm.shape[1] > 0:
@@ -199,6 +205,9 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
         bus[BUS_INPUTS + j] = u[j]
     for j in range(12):
         bus[BUS_DERIVATIVES + j] = ydot[j]
+    engine = offset + c.n_states
+    for j in range(N_ENGINE_STATES):
+        bus[BUS_ENGINE_DERIVATIVES + j] = ydot[engine + j] if engine + j < y.shape[0] else np.nan
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
     if c.period == 0.0:

@@ -456,33 +456,14 @@ def _is_bundled_name(text: str) -> bool:
     return not Path(text).suffix and "/" not in text and "\\" not in text
 
 
-def not_simulated(name: str, engine: str = "jet-power-lag") -> str:
-    """Why an aircraft with another engine than piston-dpt is not simulated yet."""
-    return (
-        f"{name}: the simulation (fdc sim, the evaluation of outputs) does not take "
-        f"{engine} aircraft yet: its compiled loop carries the Beaver's twelve states and six "
-        "inputs, not the engine's own state and throttle; trim and linearise it with "
-        "`fdc trim`, `fdc linearize` (or fdc_cli.trim, fdc_cli.linearize), evaluate its state "
-        "derivative with load_aircraft(...).derivatives(x, u)"
-    )
-
-
 def read_aircraft_file(name_or_path: str | Path) -> tuple[AircraftFile, Document]:
     document = read_document(resolve_aircraft_path(name_or_path))
     return validate_document(document), document
 
 
-def load_aircraft(name_or_path: str | Path = "beaver", *, tools: bool = False) -> Aircraft:
-    """Load an aircraft data file (or a bundled aircraft by name) into a model.
-
-    tools: the aircraft is for fdc's simulation, evaluation or navigation tools, whose
-    compiled loop and outputs take piston-dpt aircraft only so far: InputFileError for
-    another (the F-16). Trim and linearisation take every aircraft (load without tools)."""
+def load_aircraft(name_or_path: str | Path = "beaver") -> Aircraft:
+    """Load an aircraft data file (or a bundled aircraft by name) into a model."""
     spec, document = read_aircraft_file(name_or_path)
-    if tools and spec.propulsion.engine.type != "piston-dpt":
-        raise InputFileError(
-            [document.problem(("propulsion", "engine", "type"), not_simulated(spec.name))]
-        )
     return spec.to_model(
         file=str(document.path), file_sha256=hashlib.sha256(document.text.encode()).hexdigest()
     )

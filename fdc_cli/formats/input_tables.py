@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputFileError, Problem
-from ..simulation.pilot_inputs import CHANNELS, InputsSection
+from ..simulation.pilot_inputs import ALL_CHANNELS, InputsSection
 
 SUFFIXES = (".csv", ".txt")
 MAX_BYTES = 64 * 2**20  # 64 MiB: millions of rows
@@ -38,7 +38,7 @@ def read_input_tables(
     tables: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     problems: list[Problem] = []
     seen: set[str] = set()
-    for channel in CHANNELS:
+    for channel in ALL_CHANNELS:
         for index, piece in enumerate(getattr(section, channel)):
             name = getattr(piece, "file", None)
             if name is None or name in seen:

@@ -11,7 +11,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..model.signals import INPUT_NAMES, STATE_NAMES
 from ..simulation.resources import InitialPoint, Resources
 from ..simulation.scenario import Scenario
 from .aircraft_file import load_aircraft, resolve_relative
@@ -28,7 +27,7 @@ def resolve_resources(
     """
     base_dir = Path(base_dir)
     if aircraft is None:
-        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir), tools=True)
+        aircraft = load_aircraft(resolve_relative(scenario.aircraft, base_dir))
     trim_points = {}
     trim_file = scenario.initial.trim_file
     if trim_file is not None:
@@ -41,8 +40,8 @@ def read_initial_point(path: str | Path) -> InitialPoint:
     """A trim file (fdc's or FDC's) as the engine's initial point."""
     point = read_trim(path)
     info = {
-        "state": dict(zip(STATE_NAMES, point.x)),
-        "inputs": dict(zip(INPUT_NAMES, point.u)),
+        "state": dict(zip(point.state_names, point.x)),
+        "inputs": dict(zip(point.input_names, point.u)),
         "condition": point.condition or {},
         "file": point.path,
     }

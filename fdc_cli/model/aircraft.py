@@ -188,7 +188,9 @@ class Aircraft:
 
     @property
     def has_outputs(self) -> bool:
-        """Whether the model computes the additional outputs (`outputs`, `evaluate`)."""
+        """Whether the model computes FDC's additional outputs, the piston engine's too (the
+        trim's power check, the linear models' default outputs); every model computes
+        `output_names`."""
         return self.propulsion.type == "piston-dpt"
 
     def gravity(self, H: float) -> float:
@@ -221,6 +223,8 @@ class Aircraft:
         w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
         sizes = len(self.states), len(self.inputs)
         if self.propulsion.type != "piston-dpt":
+            if x.shape == (jet.N_STATES,) and u.shape == (jet.N_INPUTS,) and w.shape == (6,):
+                return jet.derivatives_one(x, u, w, *self.arrays)
             X, U, W = _ensemble(x, u, w, sizes)
             Xdot = jet.derivatives_many(X, U, W, *self.arrays)
             return Xdot[0] if max(x.ndim, u.ndim, w.ndim) == 1 else Xdot
@@ -232,28 +236,33 @@ class Aircraft:
         return eom.derivatives_many(X, U, W, *self.arrays)
 
     def evaluate(self, x, u, wind=None) -> tuple[np.ndarray, np.ndarray]:
-        """State derivative and the additional outputs as arrays (N, 12), (N, n_outputs)."""
-        if self.propulsion.type != "piston-dpt":
-            raise ValueError(
-                f"the additional outputs of an aircraft with the {self.propulsion.type} "
-                "propulsion model are not available yet (its state derivative is: derivatives)"
-            )
+        """State derivative and the additional outputs as arrays (N, n_x), (N, N_OUTPUTS)
+        (signals.OUTPUTS; those an aircraft's model does not define, `output_names`, NaN)."""
         x = np.asarray(x, dtype=np.float64)
         u = np.asarray(u, dtype=np.float64)
         w = _ZERO_WIND if wind is None else np.asarray(wind, dtype=np.float64)
-        X, U, W = _ensemble(x, u, w, (12, 6))
+        X, U, W = _ensemble(x, u, w, (len(self.states), len(self.inputs)))
+        if self.propulsion.type != "piston-dpt":
+            return jet.outputs_many(X, U, W, *self.arrays)
         return eom.outputs_many(X, U, W, *self.arrays)
 
+    @property
+    def output_names(self) -> tuple[str, ...]:
+        """The additional outputs this aircraft's model defines (signals.OUTPUTS order)."""
+        return OUTPUT_NAMES if self.propulsion.type == "piston-dpt" else jet.JET_OUTPUT_NAMES
+
     def outputs(self, x, u, wind=None) -> dict[str, np.ndarray | float]:
-        """Every additional output of spec 03 §3.3 by name (value, or (N,) for an ensemble).
+        """Every additional output of spec 03 §3.3 the model defines (`output_names`) by name
+        (value, or (N,) for an ensemble).
 
         SI units, rad; see fdc_cli.model.signals.OUTPUTS for each signal's unit.
         """
         single = np.ndim(x) == 1 and np.ndim(u) == 1 and (wind is None or np.ndim(wind) == 1)
         _, Y = self.evaluate(x, u, wind)
+        column = {name: k for k, name in enumerate(OUTPUT_NAMES)}
         if single:
-            return {name: float(Y[0, k]) for k, name in enumerate(OUTPUT_NAMES)}
-        return {name: Y[:, k] for k, name in enumerate(OUTPUT_NAMES)}
+            return {name: float(Y[0, column[name]]) for name in self.output_names}
+        return {name: Y[:, column[name]] for name in self.output_names}
 
     # --- description ------------------------------------------------------------------------
 

@@ -181,7 +181,29 @@ def evaluate(x, u, w, prm, table, xdot, out):
 
     if out.shape[0] == 0:
         return
+    write_outputs(
+        out, V, m, cbar, (sa, ca, sb, cb, cth, sph), (Vdot, alphadot, betadot, xedot, yedot, Hdot),
+        (pb2V, qc_V, rb2V, dpt, P), C, (Xa, Ya, Za, La, Ma, Na), (Xp, Yp, Zp, Lp, Mp, Np),
+        (Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz), (rho, ps, T, mu, g),
+    )  # fmt: skip
 
+
+@inline_kernel
+def write_outputs(out, V, m, cbar, angles, rates, rates_and_engine, C, aerodynamic,
+                  propulsive, gravity_wind_totals, atmosphere_values):  # fmt: skip
+    """Fill out (N_OUTPUTS, signals.OUTPUTS) from what the state equations computed: the
+    sines and cosines (sa, ca, sb, cb, cth, sph), the rates (Vdot, alphadot, betadot, xedot,
+    yedot, Hdot), (pb2V, qc_V, rb2V, dpt, P), the coefficients C (12: the aerodynamic, then
+    the propulsive ones), the aerodynamic and propulsive forces [N] and moments [N m],
+    (Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz) [N] and (rho, ps, T, mu, g). (Grouped in tuples:
+    numba inlines no call of more than 30 arguments.)"""
+    sa, ca, sb, cb, cth, sph = angles
+    Vdot, alphadot, betadot, xedot, yedot, Hdot = rates
+    pb2V, qc_V, rb2V, dpt, P = rates_and_engine
+    Xa, Ya, Za, La, Ma, Na = aerodynamic
+    Xp, Yp, Zp, Lp, Mp, Np = propulsive
+    Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz = gravity_wind_totals
+    rho, ps, T, mu, g = atmosphere_values
     a, M, qdyn, qc, Ve, Vc, Tt, Re, Rc = air_data(V, rho, ps, T, mu, cbar)
 
     mg0 = m * G0

@@ -60,10 +60,14 @@ WIND = (
 
 _DERIVATIVE_UNITS = {"m/s": "m/s^2", "rad": "rad/s", "rad/s": "rad/s^2", "m": "m/s"}
 
-DERIVATIVES = tuple(
-    Signal(f"{s.name}dot", _DERIVATIVE_UNITS[s.units], f"time derivative of {s.name}")
-    for s in STATES
-)
+
+def derivative_signal(signal: Signal) -> Signal:
+    """The signal of a state's time derivative: `<name>dot`, its units per second."""
+    units = _DERIVATIVE_UNITS.get(signal.units, f"{signal.units}/s")
+    return Signal(f"{signal.name}dot", units, f"time derivative of {signal.name}")
+
+
+DERIVATIVES = tuple(derivative_signal(s) for s in STATES)
 
 OUTPUTS = (
     Signal("u", "m/s", "airspeed component along the X body axis"),
@@ -145,6 +149,10 @@ OUTPUTS = (
 )
 
 STATE_NAMES = tuple(s.name for s in STATES)
+#: every state and input name of an aircraft of any propulsion model (what a scenario may
+#: give before its aircraft is known; the aircraft's own are checked when it is)
+ANY_STATE_NAMES = (*STATE_NAMES, *(s.name for s in JET_ENGINE_STATES))
+ANY_INPUT_NAMES = (*(s.name for s in INPUTS), *(s.name for s in JET_ENGINE_INPUTS))
 INPUT_NAMES = tuple(s.name for s in INPUTS)
 WIND_NAMES = tuple(s.name for s in WIND)
 DERIVATIVE_NAMES = tuple(s.name for s in DERIVATIVES)

@@ -23,6 +23,7 @@ from ._jit import kernel
 from .atmosphere import atmosphere, stevens_lewis_atmosphere
 from .constants import AIRDATA_GAMMA_R
 from .equations_of_motion import (
+    N_OUTPUTS,
     P_AREA,
     P_CBAR,
     P_GM2,
@@ -30,8 +31,10 @@ from .equations_of_motion import (
     P_SPAN,
     rigid_body,
     term_coefficients,
+    write_outputs,
 )
 from .jet_engine import J_MOMENTUM, N_JET, THRUST_TABLES, commanded_power, power_rate, thrust
+from .signals import OUTPUT_NAMES
 from .tables import table_count
 
 #: the atmosphere models an aircraft may choose, by code
@@ -43,26 +46,31 @@ P_XCG_REF = P_XCG + 1  # the moment reference point of the coefficients, likewis
 P_TERMS = P_XCG_REF + 1  # term values follow
 N_STATES, N_INPUTS = 13, 5
 N_THRUST_TABLES = len(THRUST_TABLES)
+#: the outputs (signals.OUTPUTS) this model defines: all but the piston engine's
+JET_OUTPUT_NAMES = tuple(n for n in OUTPUT_NAMES if n not in ("dpt", "P"))
 
 
 @kernel
-def evaluate(x, u, w, prm, terms, xdot):
-    """Fill xdot (13,) with the state derivative (rigid body, then the power level)."""
+def evaluate(x, u, w, prm, terms, xdot, engine_at, out):
+    """Fill xdot with the state derivative: the rigid body's twelve, then the power level's
+    at index engine_at (x[engine_at] is `pow`: 12 in the aircraft's own state vector, after
+    the loop's other states in the simulation); fill out (N_OUTPUTS, signals.OUTPUTS) unless
+    it is empty (JET_OUTPUT_NAMES are defined, the piston engine's dpt and P are NaN)."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
-    psi, theta, phi, H, power = x[6], x[7], x[8], x[11], x[12]
+    psi, theta, phi, H, power = x[6], x[7], x[8], x[11], x[engine_at]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
     e = prm[P_JET:P_ATMOSPHERE]
 
     if prm[P_ATMOSPHERE] == 1.0:
-        g, T, _, rho, _, a = stevens_lewis_atmosphere(H)
+        g, T, ps, rho, mu, a = stevens_lewis_atmosphere(H)
     else:
-        g, T, _, rho, _ = atmosphere(H)
+        g, T, ps, rho, mu = atmosphere(H)
         a = np.sqrt(AIRDATA_GAMMA_R * T)
     qdyn = 0.5 * rho * V * V
     tables_at = P_TERMS + terms.shape[0]
     first_thrust = table_count(prm, tables_at) - N_THRUST_TABLES
     thrust_force = thrust(power, H, V / a, prm, tables_at, first_thrust)
-    xdot[12] = power_rate(power, commanded_power(u[4], e))
+    xdot[engine_at] = power_rate(power, commanded_power(u[4], e))
 
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     C, CYbetadot = term_coefficients(
@@ -72,14 +80,38 @@ def evaluate(x, u, w, prm, terms, xdot):
     Xa, Ya, Za = qS * C[0], qS * C[1], qS * C[2]
     arm = (prm[P_XCG_REF] - prm[P_XCG]) * cbar  # [m]
     he = e[J_MOMENTUM]
-    L = qS * b * C[3]
-    Mm = qS * cbar * C[4] + Za * arm - r * he
-    N = qS * b * C[5] - Ya * arm + q * he
+    La = qS * b * C[3]
+    Ma = qS * cbar * C[4] + Za * arm  # about the centre of gravity
+    Na = qS * b * C[5] - Ya * arm
+    Mp, Np = -r * he, q * he  # the engine's gyroscopic moment
 
-    rigid_body(
+    (sa, ca, sb, cb, cth, sph, Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz,
+     Vdot, alphadot, betadot, xedot, yedot, Hdot) = rigid_body(
         prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S,
-        Xa + thrust_force, Ya, Za, L, Mm, N, CYbetadot, xdot,
+        Xa + thrust_force, Ya, Za, La, Ma + Mp, Na + Np, CYbetadot, xdot,
     )  # fmt: skip
+
+    if out.shape[0] == 0:
+        return
+    # the outputs' moment coefficients about the centre of gravity; the thrust and the
+    # gyroscopic moment as the propulsive force and moments
+    C[4], C[5] = Ma / (qS * cbar), Na / (qS * b)
+    C[6], C[7], C[8], C[9] = thrust_force / qS, 0.0, 0.0, 0.0
+    C[10], C[11] = Mp / (qS * cbar), Np / (qS * b)
+    write_outputs(
+        out, V, m, cbar, (sa, ca, sb, cb, cth, sph), (Vdot, alphadot, betadot, xedot, yedot, Hdot),
+        (pb2V, qc_V, rb2V, np.nan, np.nan), C, (Xa, Ya, Za, La, Ma, Na),
+        (thrust_force, 0.0, 0.0, 0.0, Mp, Np), (Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz),
+        (rho, ps, T, mu, g),
+    )  # fmt: skip
+
+
+@kernel
+def derivatives_one(x, u, w, prm, terms):
+    """State derivative (13,) of one state."""
+    xdot = np.empty(N_STATES)
+    evaluate(x, u, w, prm, terms, xdot, N_STATES - 1, np.empty(0))
+    return xdot
 
 
 @kernel
@@ -87,6 +119,18 @@ def derivatives_many(X, U, W, prm, terms):
     """State derivatives (N, 13) of an ensemble; X (N, 13), U (N, 5), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
+    no_outputs = np.empty(0)
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i])
+        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, no_outputs)
     return Xdot
+
+
+@kernel
+def outputs_many(X, U, W, prm, terms):
+    """State derivatives (N, 13) and the outputs (N, N_OUTPUTS) of an ensemble."""
+    n = X.shape[0]
+    Xdot = np.empty((n, N_STATES))
+    Y = np.empty((n, N_OUTPUTS))
+    for i in range(n):
+        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, Y[i])
+    return Xdot, Y

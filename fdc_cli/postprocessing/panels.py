@@ -17,7 +17,7 @@ CONTROLLER_GROUPS = ("autopilot", "control")
 #: the colour of each control surface, on every figure
 SURFACE_COLORS = {"e": "C0", "a": "C1", "r": "C2", "f": "C3"}
 SURFACE_INPUTS = {f"delta{s}": s for s in SURFACE_COLORS}
-INPUTS = (*SURFACE_INPUTS, "n", "pz")  # what a control law commands
+INPUTS = (*SURFACE_INPUTS, "n", "pz", "throttle")  # what a control law commands
 #: line style of each role: the actual deflection solid, what was asked for dashed, the
 #: actuator's input (delayed and limited command) dotted
 STYLES = {"actual": "-", "command": "--", "actuator input": ":"}

@@ -33,7 +33,8 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
     "longitudinal": (
         FigureSpec(
             "longitudinal motion",
-            ("V", "alpha", "q", "theta", "H", "outputs/gamma", "deltae", "pz"),
+            # the engine input: the Beaver's pz, the F-16's throttle (a missing one is left out)
+            ("V", "alpha", "q", "theta", "H", "outputs/gamma", "deltae", "pz", "throttle"),
         ),
     ),
     "lateral": (
@@ -100,7 +101,7 @@ PRESETS: dict[str, tuple[FigureSpec, ...]] = {
 
 PRESET_SUMMARIES = {
     "fdc": "FDC's four figures (the default)",
-    "longitudinal": "V α q θ H γ δe pz",
+    "longitudinal": "V α q θ H γ δe pz (or throttle)",
     "lateral": "β p r φ ψ Ay δa δr",
     "controls": "every input",
     "airdata": "V Vc Ve M qdyn ρ α β",

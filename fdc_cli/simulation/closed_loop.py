@@ -89,9 +89,9 @@ def closed_loop_modes(model: LinearModel) -> list:
     from dataclasses import replace
 
     from ..analysis.modes import modes as named_modes
-    from ..model.signals import STATE_NAMES
+    from ..model.signals import ANY_STATE_NAMES
 
-    aircraft = set(STATE_NAMES)
+    aircraft = set(ANY_STATE_NAMES)
     result = []
     for mode in named_modes(model.A, model.states):
         # the mode's own participation factors (a match by eigenvalue would confuse the

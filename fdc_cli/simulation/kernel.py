@@ -48,16 +48,20 @@ from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate
 from ..model.signals import INPUT_NAMES, WIND_NAMES
+from ..model.thrust_equations import evaluate as evaluate_jet
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import all_navaid_signals
 from .layout import (
     FIRST_GUST,
     GROUND,
     N_AIRCRAFT,
+    N_ENGINE_STATES,
     N_SIGNALS,
     SIG_AUTOPILOT,
     SIG_DERIVATIVES,
     SIG_EARTH_WIND,
+    SIG_ENGINE_DERIVATIVES,
+    SIG_ENGINE_STATES,
     SIG_INPUTS,
     SIG_OUTPUTS,
     SIG_STATES,
@@ -70,7 +74,9 @@ from .wind import E_WIND, EARTH_SIZE, body_wind, earth_wind, gust_rates
 
 EULER, RK4, AB2, AB3 = range(4)
 METHODS = {"euler": EULER, "rk4": RK4, "ab2": AB2, "ab3": AB3}
-MODEL_NONLINEAR, MODEL_LINEAR = 0, 1
+#: the aircraft model: the Beaver's equations (piston engine), the linear model about the
+#: trim, the thrust equations of a jet engine with its own states (thrust_equations.py)
+MODEL_NONLINEAR, MODEL_LINEAR, MODEL_JET = 0, 1, 2
 STOP_BELOW, STOP_ABOVE, STOP_ABS_ABOVE = 0, 1, 2
 NOT_FINITE = 1  # reason code of a non-finite state; stop table rows have codes from 2
 
@@ -89,7 +95,7 @@ _, LIN_A, LIN_B, LIN_W = LINEAR_ROW.offsets()
 class LoopConfig(NamedTuple):
     """The run's switches and state offsets (fixed for the whole run)."""
 
-    model: int  # MODEL_NONLINEAR or MODEL_LINEAR
+    model: int  # MODEL_NONLINEAR, MODEL_LINEAR or MODEL_JET
     method: int  # EULER, RK4, AB2, AB3
     record_every: int  # steps between recorded samples
     wind: int  # 1: deterministic wind components
@@ -102,13 +108,15 @@ class LoopConfig(NamedTuple):
     control_offset: int = 0  # state index of the first control-law state
     control_bus: int = 0  # length of the controller's signal bus (control/signals.py)
     control_signals: int = 0  # recorded control signals, after the SIGNALS vector
+    engine_offset: int = 0  # state index of the first of an engine's own states
+    engine_states: int = 0  # the number of those (MODEL_JET: the power level)
 
 
 class EnsembleArrays(NamedTuple):
     """Per-member arrays stacked along a first axis N (the input tables are shared)."""
 
-    x0: np.ndarray  # (N, 12) trim state
-    u0: np.ndarray  # (N, 6) trim inputs
+    x0: np.ndarray  # (N, n_x) trim state (the aircraft's states)
+    u0: np.ndarray  # (N, 6) trim inputs (the aircraft's, then zero)
     pieces: np.ndarray  # (N, n_pieces, width) pilot-input pieces (pilot_inputs)
     table_time: np.ndarray  # pilot-input table times, all tables end to end
     table_value: np.ndarray  # pilot-input table values
@@ -237,6 +245,9 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
             model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
         evaluate(y, u, w, model.parameters, model.terms, ydot, model_out)
+    elif config.model == MODEL_JET:
+        evaluate_jet(y, u, w, model.parameters, model.terms, ydot, config.engine_offset,
+                     model_out)  # fmt: skip
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
@@ -285,6 +296,11 @@ def signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig
     for j in range(N_AIRCRAFT):
         sig[SIG_STATES + j] = y[j]
         sig[SIG_DERIVATIVES + j] = ydot[j]
+    for j in range(N_ENGINE_STATES):
+        engine = config.engine_offset + j
+        own = j < config.engine_states
+        sig[SIG_ENGINE_STATES + j] = y[engine] if own else np.nan
+        sig[SIG_ENGINE_DERIVATIVES + j] = ydot[engine] if own else np.nan
     for j in range(N_INPUTS):
         sig[SIG_INPUTS + j] = work.u[j]
     for j in range(N_WIND):

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import UsageError
-from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..model.signals import STATE_NAMES
 from ..seeds import member_seeds
 from .disturbances import encode_turbulence, encode_wind
 from .overrides import set_path
@@ -84,23 +84,50 @@ def initial_condition(scenario: Scenario, resources: Resources) -> tuple:
         from ..analysis.trim import equilibrium_residual, not_equilibrium
 
         point = resources.trim_point(initial.trim_file)
+        aircraft = resources.aircraft
+        names = (tuple(point.info.get("state", ())), tuple(point.info.get("inputs", ())))
+        if names != (aircraft.state_names, aircraft.input_names):
+            raise UsageError(
+                f"initial.trim_file {initial.trim_file}: its states and inputs "
+                f"({', '.join(names[0])}; {', '.join(names[1])}) are not those of "
+                f"{aircraft.name} ({', '.join(aircraft.state_names)}; "
+                f"{', '.join(aircraft.input_names)})"
+            )
         warnings = list(point.warnings)
         residual = equilibrium_residual(resources.aircraft, point.x, point.u)
         warning = not_equilibrium(residual, "the run starts from a non-steady point")
         if warning:
             warnings.append(f"initial.trim_file {initial.trim_file}: {warning}")
         return point.x.copy(), point.u.copy(), point.info, warnings
-    nominal = resources.aircraft.nominal  # what the state and inputs leave out
-    x = np.zeros(len(STATE_NAMES))
-    x[0] = nominal.airspeed
-    u = nominal.input_vector()
-    for name, value in (initial.state or {}).items():
-        x[STATE_NAMES.index(name)] = value
+    return explicit_condition(initial, resources.aircraft)
+
+
+def explicit_condition(initial, aircraft) -> tuple:
+    """(x0, u0, info, warnings) of an explicit initial state: the names given, the aircraft's
+    nominal airspeed and inputs for what they leave out, 0 for the other states, an engine's
+    own states in equilibrium with the inputs."""
+    states, inputs = aircraft.state_names, aircraft.input_names
+    for given, names, what in (
+        (initial.state, states, "state"),
+        (initial.inputs, inputs, "inputs"),
+    ):
+        unknown = sorted(set(given or {}) - set(names))
+        if unknown:
+            raise UsageError(
+                f"initial.{what}: {aircraft.name} has no {what} {', '.join(unknown)} "
+                f"(its {what}: {', '.join(names)})"
+            )
+    x = np.zeros(len(states))
+    x[0] = aircraft.nominal.airspeed
+    u = aircraft.nominal.input_vector()
     for name, value in (initial.inputs or {}).items():
-        u[INPUT_NAMES.index(name)] = value
+        u[inputs.index(name)] = value
+    x[12:] = aircraft.steady_engine_states(u[None, :])[0]
+    for name, value in (initial.state or {}).items():
+        x[states.index(name)] = value
     info = {
-        "state": dict(zip(STATE_NAMES, x.tolist())),
-        "inputs": dict(zip(INPUT_NAMES, u.tolist())),
+        "state": dict(zip(states, x.tolist())),
+        "inputs": dict(zip(inputs, u.tolist())),
         "condition": {"kind": "explicit state"},
     }
     return x, u, info, []
@@ -130,7 +157,12 @@ def prepare_members(scenario: Scenario, resources: Resources) -> list[Member]:
         x0, u0, trim_info, warnings = trims[key]
         inputs_key = member_scenario.inputs.model_dump_json()
         if inputs_key not in encoded:
-            encoded[inputs_key] = encode_inputs(member_scenario.inputs, resources.input_tables)
+            encoded[inputs_key] = encode_inputs(
+                member_scenario.inputs,
+                resources.input_tables,
+                resources.aircraft.input_names,
+                resources.aircraft.name,
+            )
         inputs = encoded[inputs_key]
         wind, gusts = encode_wind(member_scenario.wind)
         rows = encode_turbulence(member_scenario.turbulence, float(x0[11]))
@@ -183,13 +215,15 @@ def _check_shared_structure(members: list[Member]) -> None:
 def initial_signals(aircraft, x0: np.ndarray, u0: np.ndarray) -> dict[str, float]:
     """Every aircraft signal's value at (x0, u0) in still air: states, inputs, derivatives,
     outputs, time and wind (zero)."""
-    from ..model.signals import DERIVATIVE_NAMES, WIND_NAMES
+    from ..model.signals import WIND_NAMES
 
     values = {"t": 0.0, **dict.fromkeys(WIND_NAMES, 0.0)}
     values.update(aircraft.outputs(x0, u0))
-    values.update(zip(DERIVATIVE_NAMES, np.asarray(aircraft.derivatives(x0, u0), float)))
-    values.update(zip(INPUT_NAMES, u0))
-    values.update(zip(STATE_NAMES, x0))
+    states = aircraft.state_names
+    rates = np.asarray(aircraft.derivatives(x0, u0), float)
+    values.update(zip((f"{s}dot" for s in states), rates))
+    values.update(zip(aircraft.input_names, u0))
+    values.update(zip(states, x0))
     return {name: float(v) for name, v in values.items()}
 
 
@@ -198,11 +232,16 @@ def prepare_control(member: Member, aircraft, cache: dict | None = None) -> None
     same section and initial condition share one encoding (`cache`); the seed enters only
     through the noise blocks, so it is part of the key only for sections that have one."""
     from ..control.encode import encode_control
-    from ..control.graph import reads_navigation
+    from ..control.graph import aircraft_problems, reads_navigation
     from ..navigation.signals import encode_navaids
 
     scenario = member.scenario
     section = scenario.control
+    problems = aircraft_problems(section, aircraft)
+    if problems:
+        raise UsageError(
+            "; ".join(f"control.{'.'.join(map(str, loc))}: {m}" for loc, m in problems)
+        )
     aids = scenario.navaids.types()
     if reads_navigation(section) and member.navaids is None:  # placed as for the autopilot
         member.navaids = encode_navaids(scenario.navaids, member.x0)

@@ -17,6 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ..errors import UsageError
 from ..layout import Layout
 from ..model.signals import Signal
 from . import kernel
@@ -47,6 +48,9 @@ class PreparedRun:
         ensemble without `record` records their groups, recording.recorded_groups)."""
         self.scenario, self.aircraft = scenario, resources.aircraft
         check_aircraft(self.aircraft)
+        self.jet = self.aircraft.propulsion.type != "piston-dpt"
+        if self.jet:
+            _check_jet_scenario(scenario, self.aircraft)
         self.members: list[Member] = prepare_members(scenario, resources)
         t = scenario.time
         self.h, self.n_steps, self.every = t.step, t.steps, t.record_every
@@ -90,7 +94,7 @@ class PreparedRun:
         columns = [
             Column(g, own.get(s.name, s) if g in ("states", "inputs") else s, c)
             for g in groups
-            for s, c in group_columns(g)
+            for s, c in group_columns(g, self.aircraft)
         ]
         if "control" in self.record:
             columns += [
@@ -112,7 +116,12 @@ class PreparedRun:
         filters = int(first.turbulence[:, 0].sum())
         autopilot = 0 if first.autopilot is None else len(first.autopilot.y0)
         control = 0 if first.control is None else len(first.control.y0)
-        return state_layout(first.gusts, filters, autopilot, control)
+        return state_layout(first.gusts, filters, autopilot, control, self._engine_states)
+
+    @property
+    def _engine_states(self) -> int:
+        """The number of the engine's own states (after the rigid body's twelve)."""
+        return len(self.aircraft.states) - kernel.N_AIRCRAFT
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -120,12 +129,14 @@ class PreparedRun:
         first = self.members[0]
         autopilot = () if first.autopilot is None else tuple(first.autopilot.state_names)
         control = () if first.control is None else first.control.state_names
-        return state_names(self.layout, autopilot, control)
+        engine = self.aircraft.state_names[kernel.N_AIRCRAFT :]
+        return state_names(self.layout, autopilot, control, engine)
 
     def _config(self) -> kernel.LoopConfig:
         method = self.scenario.integrator.method
+        model = kernel.MODEL_JET if self.jet else kernel.MODEL_NONLINEAR
         return kernel.LoopConfig(
-            model=kernel.MODEL_LINEAR if self.linear else kernel.MODEL_NONLINEAR,
+            model=kernel.MODEL_LINEAR if self.linear else model,
             method=kernel.EULER if method in ADAPTIVE else kernel.METHODS[method],
             record_every=self.every,
             wind=int(self.ensemble.wind.size > 0),
@@ -138,6 +149,8 @@ class PreparedRun:
             control_offset=self.layout.offset("control"),
             control_bus=self.members[0].control.bus_size if self.has_control else 0,
             control_signals=len(self._control_signals()) if self.has_control else 0,
+            engine_offset=self.layout.offset("engine"),
+            engine_states=self._engine_states,
         )
 
     # --- arrays ------------------------------------------------------------------------------
@@ -150,21 +163,24 @@ class PreparedRun:
             if self.linear
             else np.zeros((n, kernel.N_AIRCRAFT, kernel.LINEAR_ROW.size))
         )
+        u0 = np.zeros((n, kernel.N_INPUTS))  # the aircraft's inputs from the first place
+        u0[:, : len(members[0].u0)] = [m.u0 for m in members]
         return kernel.EnsembleArrays(
             x0=np.array([m.x0 for m in members]),
-            u0=np.array([m.u0 for m in members]),
+            u0=u0,
             pieces=np.ascontiguousarray(np.array([m.pieces for m in members])),
             table_time=members[0].table_time,
             table_value=members[0].table_value,
             wind=wind,
             turbulence=np.array([m.turbulence for m in members]),
             linear=linear,
-            command=np.zeros((n, len(members[0].u0))),
+            command=np.zeros((n, kernel.N_INPUTS)),
         )
 
     def _initial_state(self) -> np.ndarray:
-        """(N, ny): the trim state, zero distances, the turbulence filters (stationary or
-        zero), the autopilot's initial states."""
+        """(N, ny): the trim state (the rigid body's), zero distances, the turbulence
+        filters (stationary or zero), the autopilot's and control laws' initial states, the
+        engine's own states of the trim."""
         stationary = self.turbulent and self.scenario.turbulence.stationary_start
         rows = []
         for m, filters in zip(self.members, self.ensemble.turbulence):
@@ -176,7 +192,8 @@ class PreparedRun:
             distances = np.zeros(self.layout["ground"].size + self.layout["gusts"].size)
             autopilot = np.zeros(0) if m.autopilot is None else m.autopilot.y0
             control = np.zeros(0) if m.control is None else m.control.y0
-            rows.append(np.concatenate([m.x0, distances, f, autopilot, control]))
+            rigid, engine = m.x0[: kernel.N_AIRCRAFT], m.x0[kernel.N_AIRCRAFT :]
+            rows.append(np.concatenate([rigid, distances, f, autopilot, control, engine]))
         state = np.array(rows)
         assert state.shape[1] == self.layout.size
         return state
@@ -306,3 +323,18 @@ class PreparedRun:
             return "a state became infinite or NaN", True
         stop = self.stops[code - FIRST_CODE]
         return stop.message, stop.guard
+
+
+def _check_jet_scenario(scenario: Scenario, aircraft) -> None:
+    """UsageError for what the simulation of an aircraft with a jet engine does not take:
+    the Beaver autopilot, the linear model."""
+    refused = [
+        (scenario.autopilot is not None, "autopilot", "the autopilot is the Beaver's (its "
+         "gains, limits and actuators were made for it)"),
+        (scenario.model == "linear", "model", "the linear model runs carry the Beaver's twelve "
+         "states; linearise the aircraft with `fdc linearize`"),
+    ]  # fmt: skip
+    problems = [f"{field}: {why}" for given, field, why in refused if given]
+    if problems:
+        engine = aircraft.propulsion.type
+        raise UsageError(f"{aircraft.name} ({engine}): " + "; ".join(problems))

@@ -19,7 +19,7 @@ from ..control.graph import navigation_problems
 from ..control.schema import ControlSection
 from ..fields import FieldProblems, NonNegative, Number, Positive, Strict, one_of
 from ..model.constants import TROPOPAUSE
-from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..model.signals import ANY_INPUT_NAMES, ANY_STATE_NAMES
 from ..navigation.navaids import NavaidsSection
 from .checks import Check
 from .disturbances import TurbulenceSection, WindSection
@@ -56,8 +56,8 @@ class InitialSection(Strict):
         if self.inputs is not None and kind != "state":
             raise ValueError("inputs go with an explicit state")
         for names, given, what in (
-            (STATE_NAMES, self.state, "state"),
-            (INPUT_NAMES, self.inputs, "inputs"),
+            (ANY_STATE_NAMES, self.state, "state"),
+            (ANY_INPUT_NAMES, self.inputs, "inputs"),
         ):
             unknown = sorted(set(given or {}) - set(names))
             if unknown:

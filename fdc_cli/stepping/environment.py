@@ -23,7 +23,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from ..errors import UsageError
-from ..model.signals import INPUT_NAMES, STATE_NAMES
+from ..model.signals import STATE_NAMES
 from ..simulation import kernel
 from ..simulation.layout import RECORDED
 from .names import Signals
@@ -34,7 +34,7 @@ ENV_ID = "fdc/Flight-v0"
 
 #: default action bounds: the largest increment on the trim input [rad; n rpm; pz inHg]
 ACTION_BOUNDS = {"deltae": 0.175, "deltaa": 0.175, "deltar": 0.175, "deltaf": 0.175,
-                 "n": 300.0, "pz": 5.0}  # fmt: skip
+                 "n": 300.0, "pz": 5.0, "throttle": 0.2}  # fmt: skip
 
 #: the observation space's bounds: the largest float32 (the signals have no common range)
 UNBOUNDED = float(np.finfo(np.float32).max)
@@ -116,9 +116,11 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
 
     def _actions(self, names, bounds) -> tuple[list[str], np.ndarray]:
         names = list(self.task.actions if names is None else names)
-        bounds = {**ACTION_BOUNDS, **(bounds or {})}
-        problems = [f"actions: {n!r} is not an input ({', '.join(INPUT_NAMES)})"
-                    for n in [*names, *bounds] if n not in INPUT_NAMES]  # fmt: skip
+        inputs = self.simulation.input_names
+        defaults = {n: b for n, b in ACTION_BOUNDS.items() if n in inputs}
+        bounds = {**defaults, **(bounds or {})}
+        problems = [f"actions: {n!r} is not an input ({', '.join(inputs)})"
+                    for n in [*names, *bounds] if n not in inputs]  # fmt: skip
         if not names or len(set(names)) != len(names):
             problems.append("actions: one or more input names, each once")
         problems += [f"action_bounds: {n}: a positive number, not {b!r}" for n, b in bounds.items()
@@ -138,7 +140,8 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
         read = {*self._signal_names, *self.task.reads}
         states = {name: j for j, name in enumerate(STATE_NAMES)}
         self._state_columns = states if read <= states.keys() else None
-        self._action_columns = [INPUT_NAMES.index(n) for n in self.action_names]
+        inputs = self.simulation.input_names
+        self._action_columns = [inputs.index(n) for n in self.action_names]
 
     def _units(self) -> list[str]:
         units = signal_units()

@@ -12,8 +12,6 @@ from ..model.signals import INPUT_NAMES
 from ..simulation.layout import N_SIGNALS, RECORDED, group_columns
 from ..simulation.run import PreparedRun
 
-INPUT_INDEX = {name: j for j, name in enumerate(INPUT_NAMES)}
-
 
 def signal_columns(run: PreparedRun) -> dict[str, int]:
     """Signal name -> column of the kernel's signal vector: every signal of the groups the
@@ -24,7 +22,7 @@ def signal_columns(run: PreparedRun) -> dict[str, int]:
         groups.remove("outputs")  # undefined for the linear model
     columns: dict[str, int] = {}
     for group in groups:
-        for signal, column in group_columns(group):
+        for signal, column in group_columns(group, run.aircraft):
             columns.setdefault(signal.name, column)
             columns[f"{group}/{signal.name}"] = column
     if run.has_control:
@@ -66,10 +64,13 @@ class Signals(Mapping):
         return f"<Signals at t = {self.t:g} s: {len(self)} names, {self._values.shape[0]} members>"
 
 
-def apply_commands(command: np.ndarray, commands: Mapping | None) -> bool:
+def apply_commands(
+    command: np.ndarray, commands: Mapping | None, inputs: tuple[str, ...] = INPUT_NAMES
+) -> bool:
     """Write commands {input name: value or (members,) values [SI, rad]} into the command
-    array (members, 6); returns whether any were given. UsageError for an unknown name or a
-    value that is not finite or not one per member."""
+    array (members, 6: the aircraft's `inputs` from the first place); returns whether any
+    were given. UsageError for an unknown name or a value that is not finite or not one per
+    member."""
     if not commands:
         return False
     if not isinstance(commands, Mapping):
@@ -79,10 +80,10 @@ def apply_commands(command: np.ndarray, commands: Mapping | None) -> bool:
         )
     members = command.shape[0]
     for name, value in commands.items():
-        j = INPUT_INDEX.get(name)
-        if j is None:
-            known = ", ".join(INPUT_NAMES)
+        if name not in inputs:
+            known = ", ".join(inputs)
             raise UsageError(f"command {name!r}: not an input; the inputs are {known}")
+        j = inputs.index(name)
         if type(value) is float:  # the common cases first: a number, an array per member
             finite = math.isfinite(value)
         elif type(value) is np.ndarray and value.shape == (members,) and value.dtype == float:

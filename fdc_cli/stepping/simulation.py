@@ -10,7 +10,6 @@ from collections.abc import Callable, Mapping
 import numpy as np
 
 from ..errors import UsageError
-from ..model.signals import INPUT_NAMES
 from ..simulation import compilation, integrators, kernel, step_kernel
 from ..simulation.assembly import RunInfo, assemble_results, stop_message
 from ..simulation.budget import check_size
@@ -138,7 +137,12 @@ class Simulation:
     def commands(self) -> dict[str, np.ndarray]:
         """The external commands added to the trim and pilot inputs, by input name [SI, rad]."""
         command = self._run.ensemble.command
-        return {name: command[:, j].copy() for j, name in enumerate(INPUT_NAMES)}
+        return {name: command[:, j].copy() for j, name in enumerate(self.input_names)}
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """The aircraft's inputs, the names commands take (the Beaver's deltae … pz)."""
+        return self._run.aircraft.input_names
 
     @property
     def stopped(self) -> np.ndarray:
@@ -156,7 +160,9 @@ class Simulation:
         """Set external commands {input name: value or (members,) values [SI, rad]}, added to
         the trim and pilot inputs (as the outputs of a control: section) and held until
         changed; recorded in the inputs."""
-        changed = apply_commands(self._run.ensemble.command, {**(commands or {}), **by_name})
+        changed = apply_commands(
+            self._run.ensemble.command, {**(commands or {}), **by_name}, self.input_names
+        )
         if changed:
             self._commands_changed()
 
@@ -245,10 +251,10 @@ class Simulation:
             return
         every = self._controller_steps(rate_hz)
         k, h, status, command = run.steps_done, run.h, run.status, run.ensemble.command
-        step, signals = self._step, step_kernel.SIGNALS
+        step, signals, inputs = self._step, step_kernel.SIGNALS, self.input_names
         while True:
             if k % every == 0 and k != self._controlled_at:
-                if apply_commands(command, controller(k * h, self.signals)):
+                if apply_commands(command, controller(k * h, self.signals), inputs):
                     self._commands_changed()
                 self._controlled_at = k
             if k >= k_end or status[:, kernel.ST_REASON].all():  # (all stopped)

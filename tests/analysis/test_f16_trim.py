@@ -283,3 +283,19 @@ def test_a_trim_file_mixing_two_engines_is_refused(tmp_path):
     path.write_text(json.dumps({"state": state, "inputs": inputs}))
     with pytest.raises(InputFileError, match="those of one engine"):
         read_trim(path)
+
+
+def test_the_linear_model_outputs_the_f16s_own_outputs(f16):
+    """Outputs the model defines, by hand at a wings-level trim: dqdyn/dV = rho V,
+    dgamma/dtheta = 1, dgamma/dalpha = -1 (gamma = theta - alpha there); the piston engine's
+    dpt is refused with the reason."""
+    point = trim(f16, TrimCondition(speed=502 * FT))
+    lin = linearize(f16, point.x, point.u, outputs=("qdyn", "gamma", "Az"))
+    row = {name: k for k, name in enumerate(lin.outputs)}
+    col = {name: k for k, name in enumerate(lin.states)}
+    rho = f16.outputs(point.x, point.u)["rho"]
+    assert lin.C[row["qdyn"], col["V"]] == pytest.approx(rho * point.x[0], rel=1e-7)
+    assert lin.C[row["gamma"], col["theta"]] == pytest.approx(1.0, rel=1e-7)
+    assert lin.C[row["gamma"], col["alpha"]] == pytest.approx(-1.0, rel=1e-7)
+    with pytest.raises(UsageError, match="does not define dpt"):
+        linearize(f16, point.x, point.u, outputs=("dpt",))

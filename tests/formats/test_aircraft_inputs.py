@@ -94,11 +94,11 @@ def test_the_simulation_refuses_an_aircraft_with_other_states(beaver):
     from fdc_cli.simulation.run import PreparedRun
     from fdc_cli.simulation.scenario import Scenario
 
-    class WithLag:  # an aircraft whose propulsion model had a state of its own
+    class WithLags:  # an aircraft whose propulsion model had two states of its own
         name = "lagged"
-        state_names = (*beaver.state_names, "P_lag")
+        state_names = (*beaver.state_names, "P_lag", "T_lag")
         input_names = beaver.input_names
 
     scenario = Scenario.model_validate({"time": {"duration": 1}})
-    with pytest.raises(UsageError, match="lagged: the simulation flies aircraft with the states"):
-        PreparedRun(scenario, resolve_resources(scenario, aircraft=WithLag()))
+    with pytest.raises(UsageError, match="lagged: the simulation flies aircraft whose states"):
+        PreparedRun(scenario, resolve_resources(scenario, aircraft=WithLags()))

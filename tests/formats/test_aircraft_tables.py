@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from fdc_cli.errors import InputFileError
 from fdc_cli.formats.aircraft_file import load_aircraft
 
 from .test_aircraft_file import problems
@@ -95,21 +94,26 @@ def test_piston_aircraft_refuse_what_their_equations_lack(tmp_path, old, new, fi
     assert problem.field == field and "not yet for piston-dpt" in problem.message
 
 
-def test_the_simulation_refuses_a_jet_aircraft_for_now():
-    """The simulation's compiled loop takes piston-dpt aircraft so far: one message at the
-    engine's type, saying what does take it (trim and linearisation), not a wrong answer."""
-    import fdc_cli
+def test_fdc_eval_takes_the_f16_with_its_own_signals():
+    """`fdc eval -a f16` at a trim: the F-16's states (pow too), inputs (throttle) and the
+    outputs its model defines, the derivative that of the model (the trim's: zero)."""
+    import json
 
-    with pytest.raises(InputFileError) as info:
-        load_aircraft("f16", tools=True)
-    (problem,) = info.value.problems
-    assert problem.field == "propulsion.engine.type"
-    assert "fdc sim" in problem.message and "does not take jet-power-lag" in problem.message
-    assert "fdc trim" in problem.message and "fdc linearize" in problem.message
-    scenario = {"aircraft": "f16", "time": {"duration": 1.0}}
-    with pytest.raises(InputFileError, match="does not take jet-power-lag aircraft yet"):
-        fdc_cli.simulate(scenario)
-    assert fdc_cli.trim("f16", speed=150.0).converged
+    from click.testing import CliRunner
+
+    import fdc_cli
+    from fdc_cli.cli.main import cli
+
+    point = fdc_cli.trim("f16", speed=150.0)
+    sets = [f"--set={n}={v!r}" for n, v in (*point.state.items(), *point.inputs.items())]
+    result = CliRunner().invoke(cli, ["eval", "-a", "f16", "--json", *sets])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert list(data["inputs"]) == ["deltae", "deltaa", "deltar", "deltaf", "throttle"]
+    assert data["state"]["pow"] == pytest.approx(point.state["pow"], rel=1e-12)
+    assert max(abs(v) for k, v in data["derivatives"].items() if k not in
+               ("xedot", "yedot")) < 1e-9  # fmt: skip
+    assert "dpt" not in data["outputs"] and data["outputs"]["Xp"] > 0
 
 
 @pytest.mark.parametrize("suffix", ["yaml", "toml"])

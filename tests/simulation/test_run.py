@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from fdc_cli.formats.aircraft_file import load_aircraft
 from fdc_cli.formats.resources import resolve_resources
 from fdc_cli.model.signals import INPUTS, OUTPUTS, STATE_NAMES, STATES
 from fdc_cli.simulation import integrators, kernel
@@ -41,7 +42,12 @@ def gusty():
 
 def test_the_signal_vector_holds_every_recorded_signal_once():
     columns = [c for group in RECORDED for _, c in group_columns(group)]
-    assert sorted(columns) == list(range(SIGNALS.size))
+    places = [SIGNALS.slice(b) for b in ("engine_states", "engine_derivatives")]
+    engine = [k for block in places for k in range(block.start, block.stop)]
+    # the Beaver has no engine state: every other column once, those of an engine's own
+    assert sorted(columns) == [k for k in range(SIGNALS.size) if k not in engine]
+    f16 = [c for group in RECORDED for _, c in group_columns(group, load_aircraft("f16"))]
+    assert sorted(set(f16)) == sorted(f16) and set(engine) <= set(f16)
     assert [s.name for s, _ in group_columns("states")] == [s.name for s in STATES]
     assert [s.name for s, _ in group_columns("inputs")] == [s.name for s in INPUTS]
     assert [s.name for s, _ in group_columns("outputs")] == [s.name for s in OUTPUTS]

@@ -30,6 +30,7 @@ from .encoding import (
 )
 from .kernel import inputs_at, piece_value, pilot_inputs
 from .schema import (
+    ALL_CHANNELS,
     CHANNEL_UNITS,
     CHANNELS,
     PIECE_KINDS,
@@ -43,6 +44,7 @@ from .schema import (
 from .twin import evaluate_inputs
 
 __all__ = [
+    "ALL_CHANNELS",
     "CHANNELS",
     "CHANNEL_UNITS",
     "COL_AMPLITUDE",

@@ -39,6 +39,7 @@ from ...errors import UsageError
 from ...layout import Layout
 from ...units import DEG
 from .schema import (
+    ALL_CHANNELS,
     CHANNELS,
     KIND_OF,
     MODEL_OF,
@@ -165,15 +166,27 @@ class EncodedInputs:
 Tables = Mapping[str, tuple[np.ndarray, np.ndarray]]
 
 
-def encode_inputs(section: InputsSection, tables: Tables | None = None) -> EncodedInputs:
+def encode_inputs(
+    section: InputsSection,
+    tables: Tables | None = None,
+    inputs: tuple[str, ...] = CHANNELS,
+    aircraft: str = "the Beaver",
+) -> EncodedInputs:
     """Compile the inputs into piece rows and flat table arrays.
 
     `tables` maps the `file` of each table piece, exactly as written in the scenario, to its
     (time [s], value) arrays as read from the file (fdc_cli.formats.input_tables); values in
     degrees (`file_value_deg`) are converted here. A file missing from `tables` is a
-    UsageError.
+    UsageError. `inputs`: the aircraft's input vector (a row's channel is the place of its
+    input there; default the Beaver's); pieces on a channel it lacks are a UsageError.
     """
-    channels = [(channel, getattr(section, channel)) for channel in CHANNELS]
+    lacking = [c for c in ALL_CHANNELS if c not in inputs and getattr(section, c)]
+    if lacking:
+        raise UsageError(
+            "; ".join(f"inputs.{c}: {aircraft} has no input {c}" for c in lacking)
+            + f" (its inputs: {', '.join(inputs)})"
+        )
+    channels = [(channel, getattr(section, channel)) for channel in inputs]
     return encode_pieces(channels, tables, "inputs")
 
 

@@ -1,9 +1,11 @@
 """The `inputs:` section of a scenario: the pilot-input pieces of each control channel.
 
-Each control channel (deltae, deltaa, deltar, deltaf [rad]; n [rpm]; pz [inHg]) has a list of
-signal pieces whose values are ADDED to the trim value. Amplitudes are SI (rad for the
-control surfaces, rpm for n, inHg for pz) or, on the control-surface channels only, degrees
-in the `_deg` fields.
+Each control channel (deltae, deltaa, deltar, deltaf [rad]; the piston engine's n [rpm] and
+pz [inHg]; a jet engine's throttle [0..1]) has a list of signal pieces whose values are
+ADDED to the trim value. Amplitudes are SI (rad for the control surfaces, rpm for n, inHg for
+pz, the fraction of full throttle) or, on the control-surface channels only, degrees in the
+`_deg` fields. An aircraft flies the channels of its own inputs (the Beaver's six, the
+F-16's surfaces and throttle).
 """
 
 from __future__ import annotations
@@ -15,8 +17,11 @@ from pydantic import AfterValidator, BaseModel, BeforeValidator, Field, model_va
 from ...fields import NonNegative, Number, Positive, Strict
 from ...units import DEG
 
+#: the Beaver's input vector (the surfaces, then the piston engine's inputs)
 CHANNELS = ("deltae", "deltaa", "deltar", "deltaf", "n", "pz")
 SURFACE_CHANNELS = CHANNELS[:4]
+#: every channel of the section: the Beaver's and the jet engine's throttle
+ALL_CHANNELS = (*CHANNELS, "throttle")
 CHANNEL_UNITS = {
     "deltae": "rad",
     "deltaa": "rad",
@@ -24,9 +29,10 @@ CHANNEL_UNITS = {
     "deltaf": "rad",
     "n": "rpm",
     "pz": "inHg",
+    "throttle": "1",
 }
 
-_SI_HINT = "rad for deltae/deltaa/deltar/deltaf, rpm for n, inHg for pz"
+_SI_HINT = "rad for deltae/deltaa/deltar/deltaf, rpm for n, inHg for pz, 0..1 for throttle"
 
 
 def _one_of(piece: BaseModel, si: str, deg: str) -> None:
@@ -299,11 +305,12 @@ def validate_channel_inputs(channel: str, pieces) -> list[tuple[int, str, str]]:
 
     Degree fields are allowed on the control-surface channels only.
     """
-    if channel not in CHANNELS:
-        raise ValueError(f"unknown channel {channel!r} (allowed: {', '.join(CHANNELS)})")
+    if channel not in ALL_CHANNELS:
+        raise ValueError(f"unknown channel {channel!r} (allowed: {', '.join(ALL_CHANNELS)})")
     if channel in SURFACE_CHANNELS:
         return []
     unit = CHANNEL_UNITS[channel]
+    unit = "fractions of full throttle" if unit == "1" else unit
     problems = []
     for index, piece in enumerate(pieces):
         for field, si in _DEGREE_FIELDS.items():
@@ -337,6 +344,7 @@ def _no_degrees(channel: str) -> AfterValidator:
 
 _EnginePieces_n = list[Annotated[InputPiece, _no_degrees("n")]]
 _EnginePieces_pz = list[Annotated[InputPiece, _no_degrees("pz")]]
+_EnginePieces_throttle = list[Annotated[InputPiece, _no_degrees("throttle")]]
 
 
 class InputsSection(Strict):
@@ -357,4 +365,8 @@ class InputsSection(Strict):
     n: _EnginePieces_n = Field(default_factory=list, description="engine speed pieces [rpm]")
     pz: _EnginePieces_pz = Field(
         default_factory=list, description="manifold pressure pieces [inHg]"
+    )
+    throttle: _EnginePieces_throttle = Field(
+        default_factory=list,
+        description="throttle pieces [fraction of full throttle] (jet-power-lag aircraft)",
     )

@@ -246,8 +246,10 @@ def test_validate_channel_inputs_function():
     [(index, field, message)] = validate_channel_inputs("pz", section.deltae)
     assert (index, field) == (0, "amplitude_deg")
     assert "give amplitude in inHg" in message
+    [(_, _, message)] = validate_channel_inputs("throttle", section.deltae)
+    assert "give amplitude in fractions of full throttle" in message
     with pytest.raises(ValueError, match="unknown channel"):
-        validate_channel_inputs("throttle", [])
+        validate_channel_inputs("thrust", [])
 
 
 def test_amplitude_and_amplitude_deg_exclusive():
@@ -277,7 +279,7 @@ def test_unknown_type_lists_the_allowed_types():
         ({"deltae": [{"type": "step", "amplitude": "1"}]}, "valid number"),
         ({"deltae": [{"type": "step", "amplitude": float("nan")}]}, "finite number"),
         ({"deltae": [{"type": "step", "amplitude": 1, "lenght": 2}]}, "Extra inputs"),
-        ({"throttle": []}, "Extra inputs"),
+        ({"thrust": []}, "Extra inputs"),
         ({"deltae": [{"type": "table", "time": [0, 1], "value": [1]}]}, "time has 2 entries"),
         ({"deltae": [{"type": "table", "time": [], "value": []}]}, "at least one point"),
         (

@@ -84,3 +84,20 @@ def test_a_check_of_a_signal_the_run_will_not_record_is_refused_before_the_run()
     }
     with pytest.raises(UnknownSignals, match=r"checks\[0\]\.signal: no signal 'thetaa_deg'"):
         simulate(scenario)
+
+
+def test_a_mapping_with_bad_fields_gives_one_message_per_problem():
+    """A mapping is validated as a file is: an InputFileError (exit status 2 in the CLI's
+    terms) naming each field, with a suggestion for a misspelt one, not pydantic's error."""
+    from fdc_cli import Simulation
+
+    bad = {"time": {"duration": -1}, "inputs": {"deltae": [{"type": "stpe"}]}, "stopp": {}}
+    for run in (simulate, Simulation):
+        with pytest.raises(InputFileError) as info:
+            run(bad)
+        fields = {p.field: p.message for p in info.value.problems}
+        assert set(fields) == {"time.duration", "inputs.deltae[0]", "stopp"}, fields
+        assert "greater than 0" in fields["time.duration"]
+        assert "unknown input type 'stpe'" in fields["inputs.deltae[0]"]
+        assert "stop" in fields["stopp"]  # the did-you-mean
+        assert all(p.file == "<scenario mapping>" for p in info.value.problems)

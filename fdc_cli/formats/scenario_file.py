@@ -110,6 +110,19 @@ def read_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
     return ScenarioFile(scenario, document.path, text, resources, document)
 
 
+def validate_mapping(data: dict, name: str = "<scenario mapping>") -> Scenario:
+    """A Scenario from a mapping of scenario fields (fdc_cli.simulate, Simulation); an
+    InputFileError with one message per problem (named `name`, with the field path), as a
+    file's, instead of pydantic's ValidationError."""
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        document = Document(Path(name), data, {}, "")
+        raise InputFileError(
+            problems_from_pydantic(document, exc, frozenset(PIECE_TYPES + CHECK_TYPES))
+        ) from None
+
+
 def _check_trim(scenario: Scenario, resources: Resources, document: Document) -> None:
     """The inline trim's condition must be one the aircraft can be asked for (its altitude
     in the atmosphere model, its flaps, rpm and pz within limits): a problem at its field."""

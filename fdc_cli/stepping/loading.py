@@ -46,10 +46,11 @@ def load(
         base = Path(base_dir if base_dir is not None else ".")
         if not isinstance(scenario, Scenario):
             from ..formats.controller_file import include_controller
+            from ..formats.scenario_file import validate_mapping
 
             scenario = deepcopy(dict(scenario))
             include_controller(scenario, base)  # a control.file, read
-            scenario = Scenario.model_validate(scenario)
+            scenario = validate_mapping(scenario)
         result = Loaded(scenario, resolve_resources(scenario, base, aircraft=aircraft))
     if members is not None:
         result = replace(result, scenario=with_members(result.scenario, members))

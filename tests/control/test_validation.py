@@ -1,16 +1,15 @@
 """Bad control sections are rejected before anything runs, each with a message naming the
-field: through fdc_cli.simulate (pydantic's ValidationError) and through `fdc sim` (exit
-status 2, file:line: field: message)."""
+field: through fdc_cli.simulate (an InputFileError: one message per problem, with the field
+path) and through `fdc sim` (exit status 2, file:line: field: message)."""
 
 from __future__ import annotations
 
 import re
 
 import pytest
-from pydantic import ValidationError
 
 from fdc_cli import simulate
-from fdc_cli.errors import UsageError
+from fdc_cli.errors import InputFileError, UsageError
 
 from .harness import scenario
 
@@ -169,11 +168,21 @@ CASES = {
 # fmt: on
 
 
+def section_text(error: InputFileError) -> str:
+    """The problems as 'field: message' within the control section, joined by '; ' (the
+    indices written .N, as the messages above write them)."""
+    problems = error.problems
+    fields = [re.sub(r"\[(\d+)\]", r".\1", p.field).removeprefix("control.") for p in problems]
+    return "; ".join(f"{f}: {p.message}" for f, p in zip(fields, problems))
+
+
 @pytest.mark.parametrize(("section", "message"), CASES.values(), ids=CASES.keys())
 def test_bad_control_section_is_rejected_naming_the_field(section, message):
-    with pytest.raises(ValidationError, match=re.escape(message)) as info:
+    with pytest.raises(InputFileError) as info:
         simulate(scenario(section))
-    assert info.value.errors()[0]["loc"][0] == "control"
+    assert message in section_text(info.value)
+    assert all(p.field.startswith("control") for p in info.value.problems)
+    assert all(p.file == "<scenario mapping>" for p in info.value.problems)
 
 
 # fmt: off
@@ -207,7 +216,7 @@ SCENARIO_CASES = {
 @pytest.mark.parametrize(("fields", "message"), SCENARIO_CASES.values(), ids=SCENARIO_CASES.keys())
 def test_bad_control_in_its_scenario_is_rejected(fields, message):
     data = scenario(fields.pop("control"), **fields)
-    with pytest.raises((ValidationError, UsageError), match=re.escape(message)):
+    with pytest.raises(UsageError, match=re.escape(message)):
         simulate(data)
 
 
@@ -219,9 +228,10 @@ def test_several_problems_are_all_reported():
         },
         outputs={"deltax": "err"},
     )
-    with pytest.raises(ValidationError) as info:
+    with pytest.raises(InputFileError) as info:
         simulate(scenario(section))
-    text = str(info.value)
+    assert len(info.value.problems) == 3
+    text = section_text(info.value)
     for message in (
         "blocks.err.inputs.1: unknown signal 'thta'",
         "blocks.tf.den: unstable",

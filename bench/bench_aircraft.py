@@ -10,11 +10,10 @@
 
 from __future__ import annotations
 
-import contextlib
-import time
 from pathlib import Path
 
 import numpy as np
+from bench_sim import jsbsim_aircraft, steps_per_second
 
 from bench import median_time
 
@@ -43,32 +42,6 @@ def derivative_costs(name: str, speed: float, altitude: float) -> tuple[float, f
     return single, ensemble
 
 
-def jsbsim_f16():
-    """JSBSim's f16 at 10 000 ft, 400 kt (its default 120 Hz step), or None without JSBSim."""
-    try:
-        import jsbsim
-    except ImportError:
-        return None
-    fdm = jsbsim.FGFDMExec(None)
-    fdm.set_debug_level(0)
-    fdm.load_model("f16")
-    fdm["ic/h-sl-ft"] = 10000.0
-    fdm["ic/vc-kts"] = 400.0
-    fdm["ic/gamma-deg"] = 0.0
-    fdm.run_ic()
-    fdm["propulsion/set-running"] = -1
-    with contextlib.suppress(Exception):  # an untrimmed f16 costs the same per step
-        fdm.do_trim(1)
-    return fdm
-
-
-def jsbsim_burst(fdm, steps: int = 12_000) -> float:
-    start = time.perf_counter()
-    for _ in range(steps):
-        fdm.run()
-    return steps / (time.perf_counter() - start)
-
-
 def main() -> None:
     beaver = derivative_costs("beaver", 45.0, 609.6)
     f16 = derivative_costs("f16", 153.0, 1524.0)
@@ -83,11 +56,11 @@ def main() -> None:
 
     loaded = read_scenario(DOUBLET, ENSEMBLE)
     simulate(loaded.scenario, loaded.resources)  # load the compiled kernels
-    fdm = jsbsim_f16()
+    fdm = jsbsim_aircraft("f16", 10000.0, 400.0, trim_required=False)
     rates, reference = [], []
     for _ in range(3):
         if fdm is not None:
-            reference.append(jsbsim_burst(fdm))
+            reference.append(steps_per_second(fdm, 12_000))
         results = simulate(loaded.scenario, loaded.resources)
         steps = 1000 * loaded.scenario.time.steps
         rates.append(steps / results.metadata["integration_time"])

@@ -16,28 +16,48 @@ ROOT = Path(__file__).resolve().parent.parent
 OLOOP1 = ROOT / "scenarios" / "oloop1-elevator-block.yaml"
 
 
-def jsbsim_c172p(dt: float | None = None):
-    """JSBSim's c172p trimmed level at 3000 ft, 100 kt (its step: dt [s], default 1/120 s);
-    None without JSBSim."""
+def jsbsim_aircraft(model: str, altitude_ft: float, speed_kt: float, dt: float | None = None,
+                    trim_required: bool = True):  # fmt: skip
+    """JSBSim's bundled `model` trimmed level at altitude_ft, speed_kt calibrated (its step:
+    dt [s], default 1/120 s); None without JSBSim. trim_required False: an aircraft JSBSim
+    does not trim runs untrimmed (a step costs the same)."""
     try:
         import jsbsim
     except ImportError:
         return None
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
-    fdm.load_model("c172p")
+    fdm.load_model(model)
     if dt is not None:
         fdm.set_dt(dt)
-    fdm["ic/h-sl-ft"] = 3000.0
-    fdm["ic/vc-kts"] = 100.0
+    fdm["ic/h-sl-ft"] = altitude_ft
+    fdm["ic/vc-kts"] = speed_kt
     fdm["ic/gamma-deg"] = 0.0
     fdm.run_ic()
     fdm["propulsion/set-running"] = -1
-    fdm.do_trim(1)
+    try:
+        fdm.do_trim(1)
+    except Exception:
+        if trim_required:
+            raise
     return fdm
 
 
+def jsbsim_c172p(dt: float | None = None):
+    """JSBSim's c172p trimmed level at 3000 ft, 100 kt (its step: dt [s], default 1/120 s);
+    None without JSBSim."""
+    return jsbsim_aircraft("c172p", 3000.0, 100.0, dt)
+
+
 _FDM: list = []  # the c172p, built once
+
+
+def steps_per_second(fdm, steps: int) -> float:
+    """Steps per second of `steps` calls of fdm.run() in a Python loop."""
+    start = time.perf_counter()
+    for _ in range(steps):
+        fdm.run()
+    return steps / (time.perf_counter() - start)
 
 
 def jsbsim_burst(steps: int = 24_000) -> float | None:
@@ -48,11 +68,7 @@ def jsbsim_burst(steps: int = 24_000) -> float | None:
         if fdm is None:
             return None
         _FDM.append(fdm)
-    fdm = _FDM[0]
-    start = time.perf_counter()
-    for _ in range(steps):
-        fdm.run()
-    return steps / (time.perf_counter() - start)
+    return steps_per_second(_FDM[0], steps)
 
 
 def jsbsim_steps_per_second(rounds: int = 3) -> float | None:

@@ -198,4 +198,20 @@ def ils(xe, ye, H, prm, noise_loc=0.0, noise_gs=0.0) -> dict[str, np.ndarray]:
     return named(out, ILS_SIGNALS, shape)
 
 
+@kernel
+def _ils_each(xe, ye, H, prm, out):
+    for k in range(xe.shape[0]):
+        ils_signals(xe[k], ye[k], H[k], prm[k], 0.0, 0.0, out[k])
+
+
+def ils_each(xe, ye, H, prm) -> dict[str, np.ndarray]:
+    """ILS signals without noise at (N,) positions, each of its own aid placement: prm (N,
+    N_PARAMS) the aids' parameter vectors (ensemble members placed from their own initial
+    states): name -> (N,) array (units: ILS_UNITS)."""
+    xe, ye, H = (np.ascontiguousarray(v, dtype=np.float64) for v in (xe, ye, H))
+    out = np.empty((xe.size, len(ILS_SIGNALS)))
+    _ils_each(xe, ye, H, np.ascontiguousarray(prm, dtype=np.float64), out)
+    return named(out, ILS_SIGNALS, xe.shape)
+
+
 ILS_UNITS = {s.name: s.units for s in ILS_SIGNALS}

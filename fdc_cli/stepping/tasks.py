@@ -159,10 +159,6 @@ class Altitude(Task):
         )
 
 
-#: the ILS parameters of a member, in the order of ILS.geometry's columns
-ILS_GEOMETRY = ("X", "Y", "H", "cos", "sin", "x_loc", "x_gs", "y_gs", "gamma", "S_loc", "S_gs")
-
-
 class ILS(Task):
     signals: ClassVar[dict[str, tuple[str, str]]] = {
         "loc_error": ("rad", "geometric localiser deviation Γ_loc, positive right of the course"),
@@ -189,56 +185,30 @@ class ILS(Task):
         self.navaid = spec.navaid or ils[0]
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
-        """The ILS of every member: placed from its own initial state, as `fdc sim` does."""
-        self.geometry = ils_geometry(simulation.prepared_members, self.navaid)
+        """The ILS of every member: placed from its own initial state, as `fdc sim` does
+        (its parameter vector, navigation/layout.py)."""
+        from ..navigation.signals import encode_navaids
+
+        members = simulation.prepared_members
+        self.prm = np.array(
+            [encode_navaids(m.scenario.navaids, m.x0).row(self.navaid) for m in members]
+        )
 
     def values(self, signals: Signals) -> dict[str, np.ndarray]:
-        g = self.geometry
-        dx, dy = signals["xe"] - g[:, 0], signals["ye"] - g[:, 1]
-        c, s = g[:, 3], g[:, 4]
-        xf, yf = dx * c + dy * s, -dx * s + dy * c
-        Hf = signals["H"] - g[:, 2]
-        x_loc, x_gs, y_gs, gamma = g[:, 5], g[:, 6], g[:, 7], g[:, 8]
-        R_loc = np.hypot(yf, x_loc - xf)
-        R_gs = np.hypot(x_gs - xf, yf - y_gs)
-        return {
-            "loc_error": np.arcsin(yf / R_loc),
-            "gs_error": gamma + np.arctan(Hf / R_gs),
-            "yf": yf,
-            "d_gs": (R_gs * np.tan(gamma) + Hf) * np.cos(gamma),
-        }
+        """The geometric deviations of navigation/ils.py (without the receiver's errors)."""
+        from ..navigation.ils import ils_each
+
+        ils = ils_each(signals["xe"], signals["ye"], signals["H"], self.prm)
+        names = {"loc_error": "Gamma_loc", "gs_error": "eps_gs", "yf": "yf", "d_gs": "d_gs"}
+        return {name: ils[own] for name, own in names.items()}
 
     def reward(self, values: dict[str, np.ndarray]) -> np.ndarray:
-        from ..navigation.layout import FULL_SCALE_UA
+        from ..navigation.layout import FULL_SCALE_UA, ILS_SGS, ILS_SLOC
 
-        g = self.geometry  # full scale [rad]: the indicator's full scale over the sensitivity
-        loc_full, gs_full = FULL_SCALE_UA / g[:, 9], FULL_SCALE_UA / g[:, 10]
+        # full scale [rad]: the indicator's full scale over the sensitivity
+        loc_full = FULL_SCALE_UA / self.prm[:, ILS_SLOC]
+        gs_full = FULL_SCALE_UA / self.prm[:, ILS_SGS]
         return -((values["loc_error"] / loc_full) ** 2 + (values["gs_error"] / gs_full) ** 2)
-
-
-def ils_geometry(members, navaid: str) -> np.ndarray:
-    """(members, len(ILS_GEOMETRY)): the threshold (X, Y, H), runway heading cos and sin,
-    antenna distances, glide path angle and sensitivities of the ILS `navaid` for every member
-    [m, rad, µA/rad]."""
-    from ..navigation.layout import (
-        ILS_COS,
-        ILS_GAMMA,
-        ILS_H,
-        ILS_SGS,
-        ILS_SIN,
-        ILS_SLOC,
-        ILS_X,
-        ILS_XGS,
-        ILS_XLOC,
-        ILS_Y,
-        ILS_YGS,
-    )
-    from ..navigation.signals import encode_navaids
-
-    columns = [ILS_X, ILS_Y, ILS_H, ILS_COS, ILS_SIN, ILS_XLOC, ILS_XGS, ILS_YGS, ILS_GAMMA,
-               ILS_SLOC, ILS_SGS]  # fmt: skip
-    rows = [encode_navaids(m.scenario.navaids, m.x0).row(navaid)[columns] for m in members]
-    return np.array(rows, dtype=float)
 
 
 TASKS: dict[str, type[Task]] = {"attitude": Attitude, "altitude": Altitude, "ils": ILS}

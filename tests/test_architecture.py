@@ -35,6 +35,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("formats", ("fdc_cli.formats",)),
     ("stepping", ("fdc_cli.stepping",)),
     ("batch, postprocessing", ("fdc_cli.batch", "fdc_cli.postprocessing")),
+    ("service", ("fdc_cli.service",)),
     ("cli", ("fdc_cli.cli",)),
     ("facade", ("fdc_cli", "fdc_cli.__main__")),
 )  # fmt: skip

@@ -23,10 +23,10 @@ def default_jobs() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _preload() -> None:
-    """Import fdc and load its serial compiled kernels once, before the workers are forked
-    (the numba runtime takes most of a worker's start-up); the parallel thread pool is not
-    started, so forking stays safe."""
+def preload() -> None:
+    """Import fdc and load its serial compiled kernels once, before processes are forked (a
+    batch's workers, the commands of `fdc server`): the numba runtime takes most of their
+    start-up. The parallel thread pool is not started, so forking stays safe."""
     import h5py  # noqa: F401
     import numpy as np
     import scipy.integrate
@@ -77,7 +77,7 @@ def _context():
         except Exception:  # pragma: no cover - JIT disabled
             started = False
         if not started:
-            _preload()
+            preload()
             return multiprocessing.get_context("fork")
     return multiprocessing.get_context("spawn")
 

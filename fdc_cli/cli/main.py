@@ -47,6 +47,8 @@ COMMANDS = {
                  "Run campaigns (grids, samples, seeds) of a scenario; plot summaries."),
     "warmup": ("fdc_cli.cli.warmup", "warmup",
                "Compile the simulation kernels ahead of first use (make install runs it)."),
+    "server": ("fdc_cli.cli.server", "server",
+               "A warm server that starts fdc commands in a fraction of a second (opt-in)."),
 }  # fmt: skip
 
 
@@ -143,7 +145,14 @@ def usage_message(exc: click.ClickException) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI and return (via sys.exit) its exit status."""
+    """Run the CLI and return (via sys.exit) its exit status; from the command line (no
+    `argv`), in the warm server of this environment when one runs (fdc_cli/service)."""
+    if argv is None:
+        from ..service.client import run_in_server
+
+        status = run_in_server(sys.argv[1:])
+        if status is not None:
+            sys.exit(status)
     from ..formats.interrupts import handle_sigterm, interrupt_name, interrupt_status
     from .conventions import json_printed
 

@@ -40,14 +40,14 @@ def python_sigint():
 class Fdc:
     """`python -m fdc_cli ...` with stderr on a terminal (so that progress is shown)."""
 
-    def __init__(self, *args, cwd: Path):
+    def __init__(self, *args, cwd: Path, env: dict | None = None):
         try:
             master, slave = pty.openpty()
         except OSError as exc:  # pragma: no cover - a machine without pseudo-terminals
             pytest.skip(f"no pseudo-terminal: {exc}")
         self.process = subprocess.Popen(
             [sys.executable, "-m", "fdc_cli", *map(str, args)],
-            cwd=cwd, env=ENV, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave,
+            cwd=cwd, env=env or ENV, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave,
             restore_signals=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
         )  # fmt: skip
         os.close(slave)

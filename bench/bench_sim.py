@@ -6,6 +6,7 @@ disabled, at its default 120 Hz step, in this same process.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import tempfile
@@ -110,15 +111,22 @@ def met(ok: bool) -> str:
     return "met" if ok else "NOT met"
 
 
-def end_to_end_seconds(command: list[str], repeat: int = 5) -> float:
-    """Best wall time of an `fdc` command (process start to exit) over `repeat` runs."""
+def fdc_command() -> list[str]:
+    """The `fdc` of this Python (its script, else `python -m fdc_cli`)."""
     fdc = Path(sys.executable).parent / "fdc"
-    prefix = [str(fdc)] if fdc.exists() else [sys.executable, "-m", "fdc_cli"]
+    return [str(fdc)] if fdc.exists() else [sys.executable, "-m", "fdc_cli"]
+
+
+def end_to_end_seconds(command: list[str], repeat: int = 5, env: dict | None = None) -> float:
+    """Best wall time of an `fdc` command (process start to exit) over `repeat` runs; in its
+    own process unless `env` lets it use a warm server (bench_startup.py)."""
+    env = env or {**os.environ, "FDC_SERVER": "0"}
     times = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(repeat):
             start = time.perf_counter()
-            subprocess.run([*prefix, *command], check=True, capture_output=True, cwd=folder)
+            subprocess.run([*fdc_command(), *command], check=True, capture_output=True,
+                           cwd=folder, env=env)  # fmt: skip
             times.append(time.perf_counter() - start)
     return min(times)
 
@@ -166,14 +174,7 @@ def main() -> None:
         f"sim: Dryden turbulence adds {added:.0f} % to a 600 s run's integration time "
         f"(target ≤ 30 %: {met(added <= 30)})"
     )
-    compile_times()
-    sim = end_to_end_seconds(["sim", str(OLOOP1), "-o", "r.h5", "-q"])
-    print(
-        f"sim: `fdc sim oloop1` end to end, warm (process start to file written): {sim:.2f} s "
-        f"(target ≤ 0.7 s, aim 0.5 s: {met(sim <= 0.7)})"
-    )
-    trim = end_to_end_seconds(["trim", "--speed", "45", "--altitude", "609.6"])
-    print(f"trim: `fdc trim` end to end: {trim:.2f} s (target ≤ 0.5 s: {met(trim <= 0.5)})")
+    compile_times()  # (the end-to-end start-up figures: bench_startup.py)
 
 
 def compile_times() -> None:

@@ -61,6 +61,10 @@ EXAMPLES: dict[str, list[tuple[str, str]]] = {
                       "OLOOP1 at three speeds into oloop1-speed-grid-results/")],
     "campaign plot": [("fdc campaign plot oloop1-speed-grid-results/summary.h5 q_max_abs_deg_s"
                        " --against param.initial.trim.speed", "a metric against a parameter")],
+    "server start": [("fdc server start --idle-minutes 60",
+                      "a warm server: later commands start in ~0.2 s")],
+    "server status": [("fdc server status --json", "whether it runs: pid, socket, idle timeout")],
+    "server stop": [("fdc server stop", "stop it (FDC_SERVER=0 bypasses it instead)")],
 }  # fmt: skip
 
 

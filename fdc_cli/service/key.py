@@ -8,7 +8,6 @@ import hashlib
 import os
 import stat
 import sys
-import tempfile
 
 PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -53,7 +52,8 @@ def server_key(environ: dict[str, str] | None = None) -> str:
 
 
 def fallback_directory() -> str:
-    return os.path.join(tempfile.gettempdir(), f"fdc-{os.getuid()}")
+    """fdc-<uid> in $TMPDIR, else /tmp (tempfile would cost a command 5 ms to import)."""
+    return os.path.join(os.environ.get("TMPDIR") or "/tmp", f"fdc-{os.getuid()}")
 
 
 def server_directory() -> str:

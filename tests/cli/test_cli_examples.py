@@ -52,6 +52,7 @@ def test_every_example_runs(fdc, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     monkeypatch.setenv("MPLBACKEND", "Agg")
     monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.setenv("FDC_SERVER_DIR", str(tmp_path / "server"))  # `fdc server start`'s own
     paths = command_paths()
     ordered = [p for p in EXAMPLES if p in paths] + [p for p in paths if p not in EXAMPLES]
     ran = 0

@@ -74,7 +74,10 @@ def _serve(paths: dict, idle_minutes: float) -> None:
     preload()
     for module, _, _ in COMMANDS.values():
         __import__(module)
-    Server(run_command, paths, idle_minutes * 60).serve()
+    try:
+        Server(run_command, paths, idle_minutes * 60).serve()
+    except OSError as exc:  # another server took the socket meanwhile
+        raise ServerError(str(exc)) from None
 
 
 def _spawn(paths: dict, idle_minutes: float) -> int:

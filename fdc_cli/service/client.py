@@ -64,9 +64,9 @@ def ask(message: dict) -> dict | None:
         with connect(paths["socket"], START_TIMEOUT) as sock:
             send(sock, message)
             line = read_line(sock, bytearray())
-    except OSError:
+            return json.loads(line) if line else None
+    except (OSError, ValueError):
         return None
-    return json.loads(line) if line else None
 
 
 def wanted(args: list[str]) -> bool:

@@ -25,6 +25,7 @@ import time
 from collections.abc import Callable
 
 from ..batch.lifetime import _parent_death_signal
+from .client import connect
 
 REQUEST_TIMEOUT = 2.0  # [s] for a client to send its request once connected
 MAX_REQUEST = 1 << 22  # bytes: argv and environment
@@ -57,6 +58,27 @@ def peer_uid(conn: socket.socket) -> int:
     return struct.unpack("3i", credentials)[2]
 
 
+def listen(path: str) -> socket.socket:
+    """A socket listening at `path`, unless a server answers there (OSError); a stale
+    socket file is replaced."""
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        listener.bind(path)
+    except OSError:
+        try:
+            connect(path).close()  # removes a stale socket file
+        except OSError:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(path)
+            listener.bind(path)
+        else:
+            listener.close()
+            raise OSError(f"a server listens on {path} already") from None
+    os.chmod(path, 0o600)  # (its folder is closed to others already)
+    listener.listen(16)
+    return listener
+
+
 class Server:
     """Accept commands on `paths["socket"]` until stopped, or idle for `idle_seconds`."""
 
@@ -86,12 +108,7 @@ class Server:
         signal.signal(signal.SIGCHLD, lambda signum, frame: None)
         for signum in STOPS:
             signal.signal(signum, self._stop)
-        self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(self.paths["socket"])
-        self.listener.bind(self.paths["socket"])
-        os.chmod(self.paths["socket"], 0o600)  # (its folder is closed to others already)
-        self.listener.listen(16)
+        self.listener = listen(self.paths["socket"])
         log(f"listening on {self.paths['socket']} (pid {os.getpid()})")
         try:
             while self.jobs or not (self.stopping or self._idle()):

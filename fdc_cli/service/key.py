@@ -83,13 +83,22 @@ def private_directory(path: str, create: bool) -> bool:
 
 
 def server_paths(key: str | None = None, create: bool = False) -> dict[str, str] | None:
-    """The socket, information and log files of the server of `key` (default: this
-    process's), in a private folder; None when there is no such folder."""
+    """The socket and log files of the server of `key` (default: this
+    process's) in the first private folder (created with `create`); without `create` and
+    without such a folder, those a server would have in the first folder still to be made.
+    None: no folder can be used."""
     key = key or server_key()
+    missing = None
     for folder in (server_directory(), fallback_directory()):
         if len(os.path.join(folder, key + ".sock").encode()) > MAX_SOCKET_PATH:
             continue
         if private_directory(folder, create):
-            base = os.path.join(folder, key)
-            return {"socket": base + ".sock", "info": base + ".json", "log": base + ".log"}
-    return None
+            return _files(folder, key)
+        if missing is None and not os.path.lexists(folder):
+            missing = folder
+    return None if create or missing is None else _files(missing, key)
+
+
+def _files(folder: str, key: str) -> dict[str, str]:
+    base = os.path.join(folder, key)
+    return {"socket": base + ".sock", "log": base + ".log"}

@@ -45,9 +45,9 @@ def status(env: dict, cwd: Path) -> dict:
     return json.loads(done.stdout)
 
 
-def start_server(env: dict, cwd: Path, request) -> dict:
+def start_server(env: dict, cwd: Path, request, idle_minutes: float = 10) -> dict:
     """Start a server for `env`; it is stopped (or killed) when the test or module ends."""
-    done = fdc("server", "start", "--idle-minutes", "10", env=env, cwd=cwd)
+    done = fdc("server", "start", "--idle-minutes", idle_minutes, env=env, cwd=cwd)
     assert done.returncode == 0, done.stderr
     info = status(env, cwd)
 
@@ -181,6 +181,7 @@ def test_a_stale_socket_is_removed_and_the_command_runs_locally(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT), "FDC_SERVER_DIR": str(tmp_path / "s")}
     env.pop("FDC_SERVER", None)
     path = Path(status(env, tmp_path)["socket"])
+    assert path.parent == tmp_path / "s"  # (not made yet: named all the same)
     path.parent.mkdir(mode=0o700, exist_ok=True)
     with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as dead:
         dead.bind(str(path))  # a socket file nobody listens on: its server was killed
@@ -199,3 +200,12 @@ def test_stop_ends_the_server(tmp_path, request):
     assert done.returncode == 0 and f"stopped (pid {info['pid']})" in done.stdout
     assert _wait_gone([info["pid"]], 5) == []
     assert not Path(info["socket"]).exists() and not status(env, tmp_path)["running"]
+
+
+def test_an_idle_server_ends_by_itself(tmp_path, request):
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "FDC_SERVER_DIR": str(tmp_path / "s")}
+    env.pop("FDC_SERVER", None)
+    info = start_server(env, tmp_path, request, idle_minutes=0.02)  # 1.2 s
+    assert info["idle_minutes"] == 0.02
+    assert _wait_gone([info["pid"]], 15) == []
+    assert not Path(info["socket"]).exists()

@@ -96,14 +96,23 @@ def kinematics(V, p, q, r, w, sa, ca, sb, cb, sth, cth, sph, cph, sps, cps, xdot
     return _position_rates(us, vs, ws, sth, cth, sph, cph, sps, cps)
 
 
+@kernel
+def work_size(prm, table):
+    """The length of the scratch vector `evaluate` needs: the term model's variables, the
+    values of every table and the coefficients (the caller allocates it once, outside the
+    loops; an allocation per evaluation cost about 10 % of a derivative)."""
+    return TABLE_SLOTS + table_count(prm, P_TERMS + table.shape[0]) + N_COEFFICIENTS + 1
+
+
 @inline_kernel
-def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, terms, n_tab):
-    """The coefficients C of the term model and CY_betadot; C is a view of a fresh work
-    vector. prm: the parameters, with the term values from values_at, then the tables (the
-    first n_tab of them are the terms'); terms: the term table."""
+def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, terms, n_tab,
+                      work):  # fmt: skip
+    """The coefficients C of the term model and CY_betadot; C is a view of `work` (at least
+    work_size long). prm: the parameters, with the term values from values_at, then the
+    tables (the first n_tab of them are the terms'); terms: the term table."""
     tables_at = values_at + terms.shape[0]
-    work = np.empty(TABLE_SLOTS + n_tab + N_COEFFICIENTS + 1)
-    variables, C = work[: TABLE_SLOTS + n_tab], work[TABLE_SLOTS + n_tab :]
+    split = TABLE_SLOTS + n_tab
+    variables, C = work[:split], work[split : split + N_COEFFICIENTS + 1]
     variables[0], variables[1] = alpha, beta
     variables[2], variables[3], variables[4] = pb2V, qc_V, rb2V
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
@@ -145,11 +154,11 @@ def rigid_body(prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S
 
 
 @kernel
-def evaluate(x, u, w, prm, table, xdot, out):
+def evaluate(x, u, w, prm, table, xdot, out, work):
     """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty.
 
     prm: the parameters (P_*: then the term values, then any gridded tables, packed);
-    table: the term table."""
+    table: the term table; work: scratch, at least work_size(prm, table) long."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H = x[6], x[7], x[8], x[11]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
@@ -163,7 +172,7 @@ def evaluate(x, u, w, prm, table, xdot, out):
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     n_tab = table_count(prm, P_TERMS + table.shape[0])
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab
+        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab, work
     )
 
     # Forces [N] and moments [N m], body axes.
@@ -236,7 +245,7 @@ def write_outputs(out, V, m, cbar, angles, rates, rates_and_engine, C, aerodynam
 def derivatives_one(x, u, w, prm, table):
     """State derivative (12,) of one state."""
     xdot = np.empty(12)
-    evaluate(x, u, w, prm, table, xdot, np.empty(0))
+    evaluate(x, u, w, prm, table, xdot, np.empty(0), np.empty(work_size(prm, table)))
     return xdot
 
 
@@ -245,9 +254,9 @@ def derivatives_many(X, U, W, prm, table):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
-    no_outputs = np.empty(0)
+    no_outputs, work = np.empty(0), np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs)
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs, work)
     return Xdot
 
 
@@ -257,6 +266,7 @@ def outputs_many(X, U, W, prm, table):
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     Y = np.empty((n, N_OUTPUTS))
+    work = np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i])
+        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i], work)
     return Xdot, Y

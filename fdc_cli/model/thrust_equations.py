@@ -31,6 +31,7 @@ from .equations_of_motion import (
     P_SPAN,
     rigid_body,
     term_coefficients,
+    work_size,
     write_outputs,
 )
 from .jet_engine import J_MOMENTUM, N_JET, THRUST_TABLES, commanded_power, power_rate, thrust
@@ -51,7 +52,7 @@ JET_OUTPUT_NAMES = tuple(n for n in OUTPUT_NAMES if n not in ("dpt", "P"))
 
 
 @kernel
-def evaluate(x, u, w, prm, terms, xdot, engine_at, out):
+def evaluate(x, u, w, prm, terms, xdot, engine_at, out, work):
     """Fill xdot with the state derivative: the rigid body's twelve, then the power level's
     at index engine_at (x[engine_at] is `pow`: 12 in the aircraft's own state vector, after
     the loop's other states in the simulation); fill out (N_OUTPUTS, signals.OUTPUTS) unless
@@ -74,7 +75,7 @@ def evaluate(x, u, w, prm, terms, xdot, engine_at, out):
 
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, 0.0, prm, P_TERMS, terms, first_thrust
+        alpha, beta, pb2V, qc_V, rb2V, u, 0.0, prm, P_TERMS, terms, first_thrust, work
     )
     qS = qdyn * S
     Xa, Ya, Za = qS * C[0], qS * C[1], qS * C[2]
@@ -110,7 +111,8 @@ def evaluate(x, u, w, prm, terms, xdot, engine_at, out):
 def derivatives_one(x, u, w, prm, terms):
     """State derivative (13,) of one state."""
     xdot = np.empty(N_STATES)
-    evaluate(x, u, w, prm, terms, xdot, N_STATES - 1, np.empty(0))
+    evaluate(x, u, w, prm, terms, xdot, N_STATES - 1, np.empty(0),
+             np.empty(work_size(prm, terms)))  # fmt: skip
     return xdot
 
 
@@ -119,9 +121,9 @@ def derivatives_many(X, U, W, prm, terms):
     """State derivatives (N, 13) of an ensemble; X (N, 13), U (N, 5), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
-    no_outputs = np.empty(0)
+    no_outputs, work = np.empty(0), np.empty(work_size(prm, terms))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, no_outputs)
+        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, no_outputs, work)
     return Xdot
 
 
@@ -131,6 +133,7 @@ def outputs_many(X, U, W, prm, terms):
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
     Y = np.empty((n, N_OUTPUTS))
+    work = np.empty(work_size(prm, terms))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, Y[i])
+        evaluate(X[i], U[i], W[i], prm, terms, Xdot[i], N_STATES - 1, Y[i], work)
     return Xdot, Y

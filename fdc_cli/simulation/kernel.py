@@ -46,7 +46,7 @@ from ..control.kernels import (
 )
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
-from ..model.equations_of_motion import N_OUTPUTS, evaluate
+from ..model.equations_of_motion import N_OUTPUTS, evaluate, work_size
 from ..model.signals import INPUT_NAMES, WIND_NAMES
 from ..model.thrust_equations import evaluate as evaluate_jet
 from ..navigation.layout import N_OUT as N_NAV_OUT
@@ -154,6 +154,7 @@ class Work(NamedTuple):
     autopilot: np.ndarray  # the autopilot's own scratch
     bus: np.ndarray  # the controller's signal bus (control/signals.py)
     model_out: np.ndarray  # the model outputs a controller reads (N_OUTPUTS)
+    model: np.ndarray  # the aircraft model's scratch (equations_of_motion.work_size)
 
 
 @kernel
@@ -174,9 +175,9 @@ def member_arrays(ensemble, i):
 
 
 @kernel
-def new_work(config):
+def new_work(config, model):
     """Scratch arrays of `derivative`; w, earth and gust start at zero. The autopilot's arrays
-    are sized by config."""
+    are sized by config, the aircraft model's by its arrays (ModelArrays)."""
     return Work(
         np.empty(N_INPUTS),
         np.zeros(N_WIND),
@@ -189,6 +190,7 @@ def new_work(config):
         new_autopilot_work(),
         np.zeros(config.control_bus),
         np.zeros(N_OUTPUTS),
+        np.empty(work_size(model.parameters, model.terms)),
     )
 
 
@@ -244,10 +246,10 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
         if control.late != 0 and out.shape[0] == 0:
             model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
-        evaluate(y, u, w, model.parameters, model.terms, ydot, model_out)
+        evaluate(y, u, w, model.parameters, model.terms, ydot, model_out, work.model)
     elif config.model == MODEL_JET:
         evaluate_jet(y, u, w, model.parameters, model.terms, ydot, config.engine_offset,
-                     model_out)  # fmt: skip
+                     model_out, work.model)  # fmt: skip
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
@@ -291,7 +293,7 @@ def signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig
     """Fill sig (layout.SIGNALS, then the control signals) with the recorded signals at t."""
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
-    work = new_work(config)
+    work = new_work(config, model)
     derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out)
     for j in range(N_AIRCRAFT):
         sig[SIG_STATES + j] = y[j]
@@ -390,7 +392,7 @@ def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control,
     member = member_arrays(ensemble, i)
     sig = np.empty(N_SIGNALS + config.control_signals)
     no_out = np.empty(0)
-    work = new_work(config)
+    work = new_work(config, model)
     y = Y[i]
     f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
     tmp = np.empty(ny)
@@ -461,7 +463,7 @@ def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_col
     member."""
     sig = np.empty(N_SIGNALS + config.control_signals)
     f = np.empty(Y.shape[1])
-    work = new_work(config)
+    work = new_work(config, model)
     no_out = np.empty(0)
     for i in range(Y.shape[0]):
         member = member_arrays(ensemble, i)
@@ -482,7 +484,7 @@ def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
     """State derivative of member i (scipy's adaptive integrators, linearisation)."""
     ydot = np.empty(y.shape[0])
     derivative(t, y, ydot, config, model, member, autopilot, control, i, noise,
-               new_work(config), np.empty(0))  # fmt: skip
+               new_work(config, model), np.empty(0))  # fmt: skip
     return ydot
 
 

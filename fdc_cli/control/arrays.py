@@ -10,10 +10,12 @@ from ..navigation.layout import N_PARAMS
 from ..navigation.signals import stack_navaids
 from .encode import EncodedControl
 from .kernels import PAD, ControlArrays
-from .layout import B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, KINDS
+from .layout import B_DISC, B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, D_NEXT_SAMPLE, KINDS
 
 #: the kinds that sample at step boundaries (kernels._boundary_samples)
 SAMPLED = ("sample_hold", "noise", "switch")
+#: the kinds whose discrete states are (value, next sample time [s]) from their B_DISC
+TIMED = ("sample_hold", "noise")
 
 
 def stack_controls(
@@ -61,3 +63,14 @@ def stack_controls(
         n_filters=int(np.sum(blocks[:, B_N_STATES] > 0.0)),
         sampled=int(any(KINDS[int(k)] in SAMPLED for k in blocks[:, B_KIND])),
     )
+
+
+def time_columns(arrays: ControlArrays) -> list[int]:
+    """The columns of the discrete-state vector `disc` that hold times [s]: the next sample
+    of a discrete computer (D_NEXT_SAMPLE) and of each sample-hold and noise block. The other
+    columns hold values (held references and outputs, discrete filter states, latches)."""
+    columns = [D_NEXT_SAMPLE]
+    for row in arrays.blocks[0]:
+        if KINDS[int(row[B_KIND])] in TIMED:
+            columns.append(int(row[B_DISC]) + 1)
+    return columns

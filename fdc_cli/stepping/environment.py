@@ -23,18 +23,19 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from ..errors import UsageError
-from ..model.signals import STATE_NAMES
 from ..simulation import kernel
 from ..simulation.layout import RECORDED
-from .names import Signals
 from .simulation import Simulation
-from .tasks import Task, make_task
+from .tasks import POWER, Task, make_task
 
 ENV_ID = "fdc/Flight-v0"
 
 #: default action bounds: the largest increment on the trim input [rad; n rpm; pz inHg]
 ACTION_BOUNDS = {"deltae": 0.175, "deltaa": 0.175, "deltar": 0.175, "deltaf": 0.175,
                  "n": 300.0, "pz": 5.0, "throttle": 0.2}  # fmt: skip
+#: the engine controls of the aircraft, in the order looked for: the Beaver's engine speed,
+#: a jet's throttle; a task's default actions name the one its aircraft has (tasks.POWER)
+POWER_INPUTS = ("n", "throttle")
 
 #: the observation space's bounds: the largest float32 (the signals have no common range)
 UNBOUNDED = float(np.finfo(np.float32).max)
@@ -60,8 +61,10 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
     members (default: the scenario's ensemble); task: "attitude", "altitude", "ils" or a
     mapping with its settings (stepping/tasks.py); observations: signal names (the
     simulation's signals, bare or group/name, and the task's; default: the task's list);
-    actions: input names (deltae, deltaa, deltar, deltaf, n, pz; default: the task's),
-    each action in [-1, 1] times its bound in action_bounds (SI: rad, rpm, inHg) added to
+    actions: input names (the aircraft's: the Beaver's deltae, deltaa, deltar, deltaf, n,
+    pz, the F-16's deltae, deltaa, deltar, throttle; default: the task's, whose engine
+    control is the aircraft's: n or throttle),
+    each action in [-1, 1] times its bound in action_bounds (SI: rad, rpm, inHg, 1) added to
     the trim input; rate_hz: actions per simulated second (the model rate over a whole
     number). Observations are float32 in SI units and radians.
 
@@ -115,8 +118,11 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
         return names
 
     def _actions(self, names, bounds) -> tuple[list[str], np.ndarray]:
-        names = list(self.task.actions if names is None else names)
         inputs = self.simulation.input_names
+        if names is None:  # the task's, with the aircraft's own engine control
+            power = next((n for n in POWER_INPUTS if n in inputs), POWER_INPUTS[0])
+            names = [power if n == POWER else n for n in self.task.actions]
+        names = list(names)
         defaults = {n: b for n, b in ACTION_BOUNDS.items() if n in inputs}
         bounds = {**defaults, **(bounds or {})}
         problems = [f"actions: {n!r} is not an input ({', '.join(inputs)})"
@@ -131,15 +137,11 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
         return names, np.array([float(bounds[n]) for n in names])
 
     def _layout_observations(self) -> None:
-        """Where each observation comes from: the task's signals, the simulation's; these from
-        the state vector alone (no signal evaluation) when they are all aircraft states."""
+        """Where each observation comes from: the task's signals, the simulation's."""
         names = self.observation_names
         self._task_positions = [(j, n) for j, n in enumerate(names) if n in self.task.signals]
         self._signal_positions = [j for j, n in enumerate(names) if n not in self.task.signals]
         self._signal_names = [names[j] for j in self._signal_positions]
-        read = {*self._signal_names, *self.task.reads}
-        states = {name: j for j, name in enumerate(STATE_NAMES)}
-        self._state_columns = states if read <= states.keys() else None
         inputs = self.simulation.input_names
         self._action_columns = [inputs.index(n) for n in self.action_names]
 
@@ -210,12 +212,8 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
                 self._infos(terminated))  # fmt: skip
 
     def _task_values(self) -> dict[str, np.ndarray]:
-        """The task's signals, from the state vector when it holds every signal read."""
-        sim = self.simulation
-        if self._state_columns is None:
-            self._signals = sim.signals
-        else:
-            self._signals = Signals(sim._run.state, self._state_columns, sim.t)
+        """The task's signals (from the state vector alone when it holds every one read)."""
+        self._signals = self.simulation.signals
         return self.task.values(self._signals)
 
     def _observe(self, values: dict[str, np.ndarray]) -> np.ndarray:

@@ -9,7 +9,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..model.signals import INPUT_NAMES
-from ..simulation.layout import N_SIGNALS, RECORDED, group_columns
+from ..simulation.layout import N_AIRCRAFT, N_SIGNALS, RECORDED, SIG_STATES, group_columns
 from ..simulation.run import PreparedRun
 
 
@@ -34,25 +34,53 @@ def signal_columns(run: PreparedRun) -> dict[str, int]:
 
 class Signals(Mapping):
     """The named signals of every member at one instant: signals[name] is a (members,)
-    array (a copy), in SI units and radians."""
+    array (a copy), in SI units and radians.
 
-    def __init__(self, values: np.ndarray, columns: dict[str, int], t: float):
-        self._values, self._columns, self.t = values, columns, t
+    The aircraft's states are read from the state vector; the first read of any other signal
+    evaluates the whole signal vector (the model's outputs with it), so a controller that
+    reads states only costs no evaluation. Read them before the simulation moves on: a read
+    after a step or a reset is an error (the values would be of another instant)."""
+
+    def __init__(self, owner, columns: dict[str, int], states: dict[str, int]):
+        """owner: the Simulation (its _run and _signal_values()); columns: name -> column of
+        the signal vector; states: name -> column of the state vector, for those signals
+        that are states."""
+        self._owner, self._run = owner, owner._run
+        self._step = owner._run.steps_done
+        self._columns, self._states = columns, states
+        self.t = self._step * owner._run.h
+
+    def _values(self) -> np.ndarray:
+        self._check()
+        return self._owner._signal_values()
+
+    def _check(self) -> None:
+        if self._owner._run is not self._run or self._run.steps_done != self._step:
+            raise UsageError(
+                f"signals of t = {self.t:g} s read after the simulation moved on (to t = "
+                f"{self._owner.t:g} s): read them before stepping again"
+            )
 
     def __getitem__(self, name: str) -> np.ndarray:
+        j = self._states.get(name)
+        if j is not None:
+            self._check()
+            return self._run.state[:, j].copy()
         try:
-            return self._values[:, self._columns[name]].copy()
+            column = self._columns[name]
         except KeyError:
             raise KeyError(f"no signal {name!r}; known: {', '.join(self._columns)}") from None
+        return self._values()[:, column].copy()
 
     def table(self, names: list[str]) -> np.ndarray:
         """(members, len(names)): the signals named, one column each (a copy)."""
-        try:
-            return self._values[:, [self._columns[name] for name in names]]
-        except KeyError as error:
-            raise KeyError(
-                f"no signal {error.args[0]!r}; known: {', '.join(self._columns)}"
-            ) from None
+        unknown = [name for name in names if name not in self._columns]
+        if unknown:
+            raise KeyError(f"no signal {unknown[0]!r}; known: {', '.join(self._columns)}")
+        if all(name in self._states for name in names):
+            self._check()
+            return self._run.state[:, [self._states[name] for name in names]]
+        return self._values()[:, [self._columns[name] for name in names]]
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._columns)
@@ -61,7 +89,15 @@ class Signals(Mapping):
         return len(self._columns)
 
     def __repr__(self) -> str:
-        return f"<Signals at t = {self.t:g} s: {len(self)} names, {self._values.shape[0]} members>"
+        members = self._run.state.shape[0]
+        return f"<Signals at t = {self.t:g} s: {len(self)} names, {members} members>"
+
+
+def state_columns(columns: dict[str, int]) -> dict[str, int]:
+    """The signals of `columns` that are aircraft states: name -> column of the state vector
+    (the signal vector holds the state vector's first N_AIRCRAFT at SIG_STATES)."""
+    return {name: column - SIG_STATES for name, column in columns.items()
+            if SIG_STATES <= column < SIG_STATES + N_AIRCRAFT}  # fmt: skip
 
 
 def apply_commands(
@@ -80,13 +116,16 @@ def apply_commands(
         )
     members = command.shape[0]
     for name, value in commands.items():
-        if name not in inputs:
-            known = ", ".join(inputs)
-            raise UsageError(f"command {name!r}: not an input; the inputs are {known}")
-        j = inputs.index(name)
-        if type(value) is float:  # the common cases first: a number, an array per member
-            finite = math.isfinite(value)
-        elif type(value) is np.ndarray and value.shape == (members,) and value.dtype == float:
+        j = _place(inputs, name)
+        if type(value) is float or type(value) is np.float64:  # the common cases first
+            if not math.isfinite(value):
+                raise UsageError(f"command {name}: values must be finite")
+            if members == 1:
+                command[0, j] = value  # (an element is written 4x faster than a column)
+            else:
+                command[:, j] = value
+            continue
+        if type(value) is np.ndarray and value.shape == (members,) and value.dtype == float:
             finite = math.isfinite(value[0]) if members == 1 else bool(np.isfinite(value).all())
         else:
             value = np.asarray(value, dtype=float)
@@ -100,3 +139,12 @@ def apply_commands(
             raise UsageError(f"command {name}: values must be finite")
         command[:, j] = value
     return True
+
+
+def _place(inputs: tuple[str, ...], name) -> int:
+    """The place of input `name` in `inputs`; UsageError if it is not one."""
+    try:
+        return inputs.index(name)
+    except ValueError:
+        known = ", ".join(inputs)
+        raise UsageError(f"command {name!r}: not an input; the inputs are {known}") from None

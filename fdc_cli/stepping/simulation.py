@@ -16,7 +16,7 @@ from ..simulation.budget import check_size
 from ..simulation.layout import N_SIGNALS
 from ..simulation.run import PreparedRun
 from .loading import Loaded, load
-from .names import Signals, apply_commands, signal_columns
+from .names import Signals, apply_commands, signal_columns, state_columns
 
 #: members from which run() without a controller advances on all cores
 PARALLEL_MEMBERS = 64
@@ -72,7 +72,14 @@ class Simulation:
         compilation.prepare(run)  # fdc sim's kernels: a long compile is announced
         integrators.start(run)
         self._initial = run.state.copy()  # for restart()
+        if run.control is not None:  # the control laws' discrete values at t = 0, for restart()
+            from ..control.arrays import time_columns
+
+            self._initial_disc = run.control.disc.copy()
+            self._disc_values = np.setdiff1d(np.arange(run.control.disc.shape[1]),
+                                             time_columns(run.control))  # fmt: skip
         self._columns = signal_columns(run)
+        self._state_columns = state_columns(self._columns)
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))
         self._step = bound_step(run, self._sig)
         self._fresh = False  # whether _sig holds the signals at t
@@ -126,12 +133,17 @@ class Simulation:
     def signals(self) -> Signals:
         """The named signals of every member at t (states, inputs, wind, turbulence,
         derivatives, outputs, the autopilot's and control laws' signals, by bare name or as
-        group/name): signals["alpha"] is a (members,) array [rad]."""
+        group/name): signals["alpha"] is a (members,) array [rad]. Read them at t: a read
+        after the simulation moved on is an error."""
+        return Signals(self, self._columns, self._state_columns)
+
+    def _signal_values(self) -> np.ndarray:
+        """The signal vector of every member at t (members, n_signals), evaluated once."""
         if not self._fresh:
             k = self._run.steps_done
             self._step(k, k, step_kernel.SIGNALS | self._rerecord)
             self._rerecord, self._fresh = 0, True
-        return Signals(self._sig, self._columns, self.t)
+        return self._sig
 
     @property
     def commands(self) -> dict[str, np.ndarray]:
@@ -198,12 +210,17 @@ class Simulation:
 
     def restart(self, members) -> None:
         """Put members (a (members,) bool mask, or indices) back in their initial state (the
-        whole state vector of t = 0), their commands zero and running again (a stop
-        cleared), while t goes on: the others are not touched. Pilot inputs, wind and
-        turbulence stay on the scenario's clock."""
+        whole state vector of t = 0, and the control laws' discrete states: held values,
+        discrete filters, latches), their commands zero and running again (a stop cleared),
+        while t goes on: the others are not touched. Pilot inputs, wind, turbulence, the
+        control laws' sample instants and the autopilot's modes stay on the scenario's
+        clock."""
         run = self._run
         rows = np.flatnonzero(members) if np.asarray(members).dtype == bool else members
         run.state[rows] = self._initial[rows]
+        if run.control is not None:
+            values = np.ix_(np.atleast_1d(rows), self._disc_values)
+            run.control.disc[values] = self._initial_disc[values]
         run.ensemble.command[rows] = 0.0
         run.status[rows] = 0
         self._rerecord, self._fresh = step_kernel.RERECORD, False
@@ -250,20 +267,22 @@ class Simulation:
             self._advance(k_end)
             return
         every = self._controller_steps(rate_hz)
-        k, h, status, command = run.steps_done, run.h, run.status, run.ensemble.command
-        step, signals, inputs = self._step, step_kernel.SIGNALS, self.input_names
+        k, h, command = run.steps_done, run.h, run.ensemble.command
+        step, inputs = self._step, self.input_names
+        reasons, members = run.status[:, kernel.ST_REASON], len(run.members)
         while True:
             if k % every == 0 and k != self._controlled_at:
                 if apply_commands(command, controller(k * h, self.signals), inputs):
                     self._commands_changed()
                 self._controlled_at = k
-            if k >= k_end or status[:, kernel.ST_REASON].all():  # (all stopped)
+            # (all stopped; count_nonzero is 3x faster than .all(), an element 20x)
+            if k >= k_end or (reasons.item(0) != 0 if members == 1
+                              else np.count_nonzero(reasons) == members):  # fmt: skip
                 break
             k1 = min((k // every + 1) * every, k_end)
-            flags = self._rerecord | (signals if k1 % every == 0 else 0)
-            step(k, k1, flags)
+            step(k, k1, self._rerecord)
             run.steps_done = k = k1
-            self._rerecord, self._fresh = 0, bool(flags & signals)
+            self._rerecord, self._fresh = 0, False
         if self._rerecord:  # the commands of the last instant, in its sample
             self._step(k, k, self._rerecord)
             self._rerecord = 0

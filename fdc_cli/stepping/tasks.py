@@ -56,6 +56,9 @@ class ILSTask(Strict):
 
 TaskSpec = Annotated[AttitudeTask | AltitudeTask | ILSTask, Field(discriminator="type")]
 TASK_TYPES = ("attitude", "altitude", "ils")
+#: in a task's default actions: the aircraft's engine control (the Beaver's n, a jet's
+#: throttle: environment.POWER_INPUTS)
+POWER = "power"
 _SPEC = TypeAdapter(TaskSpec)
 
 
@@ -91,7 +94,6 @@ class Task:
     signals: ClassVar[dict[str, tuple[str, str]]] = {}
     observations: ClassVar[tuple[str, ...]] = ()
     actions: ClassVar[tuple[str, ...]] = ("deltae", "deltaa", "deltar")
-    reads: ClassVar[tuple[str, ...]] = ()  # the simulation's signals that values() reads
 
     def __init__(self, spec, simulation) -> None:
         self.spec = spec
@@ -116,7 +118,6 @@ class Attitude(Task):
     }
     observations = ("V", "alpha", "beta", "p", "q", "r", "theta", "phi",
                     "theta_error", "phi_error")  # fmt: skip
-    reads = ("theta", "phi")
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
         n = len(initial["theta"])
@@ -140,8 +141,7 @@ class Altitude(Task):
         "V_error": ("m/s", "airspeed V − V0 (the initial airspeed)"),
     }
     observations = ("V", "alpha", "q", "theta", "Hdot", "H_error", "V_error")
-    actions = ("deltae", "n")
-    reads = ("H", "V")
+    actions = ("deltae", POWER)
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
         n = len(initial["H"])
@@ -168,8 +168,7 @@ class ILS(Task):
     }
     observations = ("V", "alpha", "beta", "p", "q", "r", "theta", "phi", "loc_error",
                     "gs_error", "yf", "d_gs")  # fmt: skip
-    actions = ("deltae", "deltaa", "deltar", "n")
-    reads = ("xe", "ye", "H")
+    actions = ("deltae", "deltaa", "deltar", POWER)
 
     def __init__(self, spec: ILSTask, simulation) -> None:
         super().__init__(spec, simulation)

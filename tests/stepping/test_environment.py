@@ -86,6 +86,18 @@ def test_same_seed_same_trajectories_in_turbulence_with_a_drawn_reference():
     assert not np.array_equal(first[1:, :, 0], other[1:, :, 0])  # other turbulence (V)
 
 
+def test_a_task_s_default_actions_name_the_aircraft_s_own_engine_control():
+    beaver = FlightVectorEnv(level(1.0), num_envs=2, task="altitude")
+    assert beaver.action_names == ["deltae", "n"]
+    jet = FlightVectorEnv(SCENARIOS / "f16" / "level-flight.yaml", num_envs=2, task="altitude")
+    assert jet.action_names == ["deltae", "throttle"]
+    assert jet.action_scale.tolist() == [0.175, 0.2]  # [rad, 1]
+    jet.reset(seed=0)
+    throttle = jet.simulation.signals["throttle"]
+    jet.step(np.array([[0.0, 0.5], [0.0, -0.5]]))
+    assert np.allclose(jet.simulation.signals["throttle"] - throttle, [0.1, -0.1], atol=1e-15)
+
+
 def test_attitude_and_altitude_rewards_are_the_scaled_squared_deviations():
     task = {"type": "attitude", "pitch_deg": 2.0, "roll_deg": 10.0, "scale_deg": 5.0}
     env = FlightEnv(level(), task, observations=["theta", "phi", "theta_error", "phi_error"])

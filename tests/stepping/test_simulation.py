@@ -98,6 +98,62 @@ def test_set_state_by_name_is_flown_and_recorded_and_partial_results_say_so(tmp_
     assert fdc_cli.read_results(tmp_path / "partial.h5") == partial
 
 
+def test_signals_are_of_their_instant_states_and_model_signals_alike():
+    level = {"initial": {"trim": {"speed": 45, "altitude": 600}},
+             "time": {"duration": 1, "step": 0.01}}  # fmt: skip
+    sim = fdc_cli.Simulation(level, members=2)
+    sim.step(7)
+    signals = sim.signals
+    theta = signals["theta"]  # a state: read from the state vector
+    assert np.array_equal(theta, sim.state["theta"])
+    assert np.array_equal(signals.table(["theta", "V"])[:, 0], theta)
+    deltae = signals["deltae"]  # an input: the signal vector, evaluated at t
+    command = np.array([0.01, -0.02])
+    sim.set_commands(deltae=command)  # at the same instant: read anew
+    assert np.array_equal(signals["deltae"], deltae + command)
+    assert np.array_equal(signals.table(["deltae", "theta"])[:, 1], theta)
+    sim.step()
+    for name in ("theta", "deltae", "Vdot"):
+        with pytest.raises(UsageError, match=r"signals of t = 0\.07 s read after the simulation "
+                                              r"moved on \(to t = 0\.08 s\)"):  # fmt: skip
+            signals[name]
+    with pytest.raises(KeyError, match="no signal 'thetta'"):
+        sim.signals["thetta"]
+    assert sim.signals["theta"].shape == (2,)
+
+
+def test_a_restarted_member_flies_its_discrete_control_law_from_the_start_again():
+    """Restarted at T (a whole number of samples), a member's discrete PI integrator, held
+    samples and latch are those of t = 0 again: nothing else depends on the clock here, so it
+    flies from T as the other member flew from 0."""
+    control = {
+        "sample_rate_hz": 20,
+        "references": {"theta_ref": {"initial": "trim theta",
+                                     "pieces": [{"type": "step", "start": 0, "amplitude_deg": 2}]}},
+        "blocks": {
+            "theta_error": {"type": "sum", "inputs": ["theta_ref", "-theta"]},
+            "attitude": {"type": "pid", "input": "theta_error", "kp": -1.6, "ki": -0.5},
+            "q_held": {"type": "sample_hold", "input": "q", "period": 0.1},
+            "damper": {"type": "gain", "input": "q_held", "gain": 0.6},
+            "climbing": {"type": "switch", "condition": {"signal": "q", "above": 0.001},
+                         "latch": True, "when_true": "damper", "when_false": "attitude"},
+            "elevator": {"type": "sum", "inputs": ["attitude", "damper"]},
+        },
+        "outputs": {"deltae": "elevator"},
+    }  # fmt: skip
+    scenario = {"initial": {"trim": {"speed": 45, "altitude": 1000}}, "control": control,
+                "time": {"duration": 3, "step": 0.01, "output_interval": 0.05}}  # fmt: skip
+    sim = fdc_cli.Simulation(scenario, members=2)
+    sim.run(until=1.0)
+    assert sim.signals["climbing"][0] != sim.signals["attitude"][0]  # latched on the damper
+    sim.restart([1])
+    sim.run(until=2.5)
+    results = sim.results()
+    for name in ("theta", "q", "deltae", "attitude", "q_held", "climbing"):
+        again = results[name][1, 20:51]  # t = 1 s ... 2.5 s
+        np.testing.assert_allclose(again, results[name][0, :31], rtol=0, atol=1e-12, err_msg=name)
+
+
 def test_bad_requests_are_clear_errors():
     sim = fdc_cli.Simulation(
         {"initial": {"trim": {"speed": 45, "altitude": 600}}, "time": {"duration": 1, "step": 0.01}}

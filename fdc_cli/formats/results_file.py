@@ -45,6 +45,10 @@ AXES = ("time", "member")  # the dimension scales, at the root and in every grou
 COMPRESSIONS = ("gzip", "lzf")
 #: bytes of one chunk of a signal (members × samples)
 CHUNK_BYTES = 64 * 2**10
+#: the type and space of a text attribute as h5py's attrs[name] = str makes it (variable-length
+#: UTF-8, scalar), for _text_attribute
+_TEXT = h5py.h5t.py_create(h5py.string_dtype(), logical=True)
+_SCALAR = h5py.h5s.create(h5py.h5s.SCALAR)
 
 
 class ResultsFile:
@@ -63,6 +67,7 @@ class ResultsFile:
         self._members: int | None = None
         self._samples = 1  # expected samples of a complete run (sets the chunks)
         self._axes: list[h5py.Dataset] = []  # the time scales, root's and groups'
+        self._scales: dict[str, tuple] = {}  # group name -> its (time, member) scales
         self._streamed: dict[tuple[str, str], h5py.Dataset] = {}
         self._rows = 0  # samples written
         self.write_time = 0.0  # [s] spent writing (the samples as they come, then the rest)
@@ -214,22 +219,22 @@ class ResultsFile:
         """A signal dataset, resizable along time, empty or holding `values`; its dimension
         scales attached."""
         members = self._members
+        time, member = self._scales.get(group.name) or (group["time"], group.get("member"))
         shape = (0,) if members is None else (members, 0)
-        dataset = group.create_dataset(
+        dataset = group.create_dataset(  # with its values in the same call: a third faster
             name,
             shape=shape if values is None else values.shape,
             dtype=np.float64 if values is None else values.dtype,
+            data=values if values is not None and values.size else None,
             maxshape=(None,) if members is None else (members, None),
             chunks=self._chunks(members),
             **self._filters(),
         )
-        if values is not None and values.size:
-            dataset[...] = values
         if members is None:
-            dataset.dims[0].attach_scale(group["time"])
+            dataset.dims[0].attach_scale(time)
         else:
-            dataset.dims[0].attach_scale(group["member"])
-            dataset.dims[1].attach_scale(group["time"])
+            dataset.dims[0].attach_scale(member)
+            dataset.dims[1].attach_scale(time)
         return dataset
 
     def _new_axes(self, group: h5py.Group, time: np.ndarray | None = None):
@@ -244,11 +249,12 @@ class ResultsFile:
             axis[...] = time
         _describe(axis, "s", "simulation time", "simulation time")
         axis.make_scale("time")
-        if members is None:
-            return axis, None
-        member = group.create_dataset("member", data=np.arange(members, dtype=np.int64))
-        _describe(member, "1", "ensemble member index", "ensemble member index")
-        member.make_scale("member")
+        member = None
+        if members is not None:
+            member = group.create_dataset("member", data=np.arange(members, dtype=np.int64))
+            _describe(member, "1", "ensemble member index", "ensemble member index")
+            member.make_scale("member")
+        self._scales[group.name] = axis, member
         return axis, member
 
     @contextmanager
@@ -270,9 +276,18 @@ def _check_names(results: Results) -> None:
 
 
 def _describe(dataset: h5py.Dataset, units: str, description: str, long_name: str) -> None:
-    dataset.attrs["units"] = units
-    dataset.attrs["description"] = description
-    dataset.attrs["long_name"] = long_name
+    """The text attributes of a new dataset: units, description, long_name (CF's)."""
+    _text_attribute(dataset, "units", units)
+    _text_attribute(dataset, "description", description)
+    _text_attribute(dataset, "long_name", long_name)
+
+
+def _text_attribute(dataset: h5py.Dataset, name: str, text: str) -> None:
+    """A new text attribute, as attrs[name] = text makes it, in half the time (the low-level
+    calls without h5py's type guessing; a file's signals have three each)."""
+    h5py.h5a.create(dataset.id, name.encode(), _TEXT, _SCALAR).write(
+        np.array(text, dtype=h5py.string_dtype())
+    )
 
 
 def _write_trim(f: h5py.File, trim: dict) -> None:

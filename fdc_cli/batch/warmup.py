@@ -146,9 +146,9 @@ def _expected_seconds(kind: Kind) -> float:
     """How long the kind took to compile last time here (the longest of the kinds of run
     compiled with its code), else a guess by what it holds (control laws and the autopilot
     add the most code): the longest compile first, so that the processes finish together."""
-    from ..simulation.compilation import compile_times
+    from ..simulation.compilation import compile_times, first_estimate
 
-    guess = 60.0 * (1 + 2 * ("control laws" in kind.name) + ("autopilot" in kind.name))
+    guess = first_estimate(kind.name)
     known = [seconds for name, seconds in compile_times().items()
              if _compiled_name(name) == kind.name]  # fmt: skip
     return max(known, default=guess)

@@ -24,8 +24,10 @@ from .run import PreparedRun
 
 #: seconds of loading after which a compile is announced (loading a cached kernel is faster)
 NOTICE_AFTER = 1.5
-#: the estimate for a kind of run never compiled on this machine [s]
-FIRST_ESTIMATE = 60.0
+#: the estimates for a kind of run never compiled on this machine [s], by the parts of its
+#: kind (the longest part's): measured on a 2-core machine of 2026
+FIRST_ESTIMATES = {"plain": 100.0, "linear model": 100.0, "autopilot": 120.0,
+                   "control laws": 210.0, "turbulence": 120.0, "stepped": 10.0}  # fmt: skip
 TIMES_FILE = "compile-times.json"
 
 
@@ -92,13 +94,18 @@ def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:
 def _announce(kind: str) -> None:
     if notify is None:
         return
-    estimate = compile_times().get(kind, FIRST_ESTIMATE)
+    estimate = compile_times().get(kind) or first_estimate(kind)
     where = cache_base()
     cached = f"; cached in {where}" if where is not None else ""
     notify(
         f"compiling the simulation kernels for this kind of run ({kind}): first use after "
         f"an install or an update, about {_duration(estimate)}{cached}"
     )
+
+
+def first_estimate(kind: str) -> float:
+    """The estimate [s] for a kind never compiled here: its longest part's."""
+    return max(FIRST_ESTIMATES.get(part, FIRST_ESTIMATES["plain"]) for part in kind.split(", "))
 
 
 def _duration(seconds: float) -> str:
@@ -120,7 +127,10 @@ def _remember(kind: str, seconds: float) -> None:
     if base is None:
         return
     times = compile_times()
-    times[kind] = round(seconds, 1)
+    # a load that only took long (another process compiling, a busy machine) is not a
+    # compile: a time under a quarter of the last one leaves the estimate as it was
+    if seconds >= times.get(kind, 0.0) / 4.0:
+        times[kind] = round(seconds, 1)
     try:
         base.mkdir(parents=True, exist_ok=True)
         (base / TIMES_FILE).write_text(json.dumps(times, indent=1, sort_keys=True))

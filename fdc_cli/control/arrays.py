@@ -10,7 +10,7 @@ from ..navigation.layout import N_PARAMS
 from ..navigation.signals import stack_navaids
 from .encode import EncodedControl
 from .kernels import PAD, ControlArrays
-from .layout import B_DISC, B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, D_NEXT_SAMPLE, KINDS
+from .layout import B_DISC, B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, D_HELD, D_NEXT_SAMPLE, KINDS
 
 #: the kinds that sample at step boundaries (kernels._boundary_samples)
 SAMPLED = ("sample_hold", "noise", "switch")
@@ -65,12 +65,18 @@ def stack_controls(
     )
 
 
-def time_columns(arrays: ControlArrays) -> list[int]:
-    """The columns of the discrete-state vector `disc` that hold times [s]: the next sample
-    of a discrete computer (D_NEXT_SAMPLE) and of each sample-hold and noise block. The other
-    columns hold values (held references and outputs, discrete filter states, latches)."""
-    columns = [D_NEXT_SAMPLE]
+def clock_columns(arrays: ControlArrays) -> list[int]:
+    """The columns of the discrete-state vector `disc` that the scenario's clock drives: the
+    next sample of a discrete computer (D_NEXT_SAMPLE) and its held references (their pieces
+    are functions of time), each sample-hold's and noise block's next sample time, and each
+    noise block's sample (drawn for its instant). The other columns hold what the member's
+    own flight made: held outputs, discrete filter states, latches."""
+    references = arrays.ref_init.shape[1]  # held first, then the blocks' held outputs
+    columns = [D_NEXT_SAMPLE, *range(D_HELD, D_HELD + references)]
     for row in arrays.blocks[0]:
-        if KINDS[int(row[B_KIND])] in TIMED:
+        kind = KINDS[int(row[B_KIND])]
+        if kind in TIMED:
             columns.append(int(row[B_DISC]) + 1)
+        if kind == "noise":
+            columns.append(int(row[B_DISC]))
     return columns

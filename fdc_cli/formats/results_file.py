@@ -284,10 +284,17 @@ def _describe(dataset: h5py.Dataset, units: str, description: str, long_name: st
 
 def _text_attribute(dataset: h5py.Dataset, name: str, text: str) -> None:
     """A new text attribute, as attrs[name] = text makes it, in half the time (the low-level
-    calls without h5py's type guessing; a file's signals have three each)."""
-    h5py.h5a.create(dataset.id, name.encode(), _TEXT, _SCALAR).write(
-        np.array(text, dtype=h5py.string_dtype())
-    )
+    calls without h5py's type guessing; a file's signals have three each). Anything but a
+    str, or text that UTF-8 cannot hold, goes through attrs[name] (which raises for it)."""
+    if not isinstance(text, str):
+        dataset.attrs[name] = text
+        return
+    try:
+        value = np.array(text.encode().decode(), dtype=h5py.string_dtype())
+    except UnicodeError:
+        dataset.attrs[name] = text
+        return
+    h5py.h5a.create(dataset.id, name.encode(), _TEXT, _SCALAR).write(value)
 
 
 def _write_trim(f: h5py.File, trim: dict) -> None:

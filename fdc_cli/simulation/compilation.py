@@ -76,7 +76,7 @@ def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:
     seconds it took. A compile that takes long is announced and its time remembered."""
     import numba
 
-    started = time.perf_counter()
+    started, misses = time.perf_counter(), _cache_misses(calls)
     timer = threading.Timer(NOTICE_AFTER, _announce, (kind,))
     timer.daemon = True
     timer.start()
@@ -86,9 +86,20 @@ def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:
     finally:
         timer.cancel()
     seconds = time.perf_counter() - started
-    if seconds > NOTICE_AFTER:
+    # a load from the cache that only took long (another process compiling, a busy machine)
+    # is no compile time: remembered only when numba missed its cache
+    compiled = misses is None or _cache_misses(calls) != misses
+    if seconds > NOTICE_AFTER and compiled:
         _remember(kind, seconds)
     return seconds
+
+
+def _cache_misses(calls: Sequence[tuple[object, tuple]]) -> int | None:
+    """How often numba missed its cache for these dispatchers so far (None: not known)."""
+    try:
+        return sum(sum(dispatcher.stats.cache_misses.values()) for dispatcher, _ in calls)
+    except AttributeError:
+        return None
 
 
 def _announce(kind: str) -> None:
@@ -127,10 +138,7 @@ def _remember(kind: str, seconds: float) -> None:
     if base is None:
         return
     times = compile_times()
-    # a load that only took long (another process compiling, a busy machine) is not a
-    # compile: a time under a quarter of the last one leaves the estimate as it was
-    if seconds >= times.get(kind, 0.0) / 4.0:
-        times[kind] = round(seconds, 1)
+    times[kind] = round(seconds, 1)
     try:
         base.mkdir(parents=True, exist_ok=True)
         (base / TIMES_FILE).write_text(json.dumps(times, indent=1, sort_keys=True))

@@ -26,16 +26,13 @@ from ..errors import UsageError
 from ..simulation import kernel
 from ..simulation.layout import RECORDED
 from .simulation import Simulation
-from .tasks import POWER, Task, make_task
+from .tasks import Task, make_task
 
 ENV_ID = "fdc/Flight-v0"
 
 #: default action bounds: the largest increment on the trim input [rad; n rpm; pz inHg]
 ACTION_BOUNDS = {"deltae": 0.175, "deltaa": 0.175, "deltar": 0.175, "deltaf": 0.175,
                  "n": 300.0, "pz": 5.0, "throttle": 0.2}  # fmt: skip
-#: the engine controls of the aircraft, in the order looked for: the Beaver's engine speed,
-#: a jet's throttle; a task's default actions name the one its aircraft has (tasks.POWER)
-POWER_INPUTS = ("n", "throttle")
 
 #: the observation space's bounds: the largest float32 (the signals have no common range)
 UNBOUNDED = float(np.finfo(np.float32).max)
@@ -119,10 +116,7 @@ class FlightVectorEnv(gymnasium.vector.VectorEnv):
 
     def _actions(self, names, bounds) -> tuple[list[str], np.ndarray]:
         inputs = self.simulation.input_names
-        if names is None:  # the task's, with the aircraft's own engine control
-            power = next((n for n in POWER_INPUTS if n in inputs), POWER_INPUTS[0])
-            names = [power if n == POWER else n for n in self.task.actions]
-        names = list(names)
+        names = list(self.task.actions if names is None else names)
         defaults = {n: b for n, b in ACTION_BOUNDS.items() if n in inputs}
         bounds = {**defaults, **(bounds or {})}
         problems = [f"actions: {n!r} is not an input ({', '.join(inputs)})"

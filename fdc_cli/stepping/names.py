@@ -39,7 +39,8 @@ class Signals(Mapping):
     The aircraft's states are read from the state vector; the first read of any other signal
     evaluates the whole signal vector (the model's outputs with it), so a controller that
     reads states only costs no evaluation. Read them before the simulation moves on: a read
-    after a step or a reset is an error (the values would be of another instant)."""
+    after a step or a reset is an error (the values would be of another instant); at the same
+    instant, after set_state, set_commands or restart, they are read anew."""
 
     def __init__(self, owner, columns: dict[str, int], states: dict[str, int]):
         """owner: the Simulation (its _run and _signal_values()); columns: name -> column of
@@ -81,6 +82,9 @@ class Signals(Mapping):
             self._check()
             return self._run.state[:, [self._states[name] for name in names]]
         return self._values()[:, [self._columns[name] for name in names]]
+
+    def __contains__(self, name) -> bool:
+        return name in self._columns
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._columns)

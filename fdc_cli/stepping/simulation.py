@@ -73,11 +73,11 @@ class Simulation:
         integrators.start(run)
         self._initial = run.state.copy()  # for restart()
         if run.control is not None:  # the control laws' discrete values at t = 0, for restart()
-            from ..control.arrays import time_columns
+            from ..control.arrays import clock_columns
 
             self._initial_disc = run.control.disc.copy()
             self._disc_values = np.setdiff1d(np.arange(run.control.disc.shape[1]),
-                                             time_columns(run.control))  # fmt: skip
+                                             clock_columns(run.control))  # fmt: skip
         self._columns = signal_columns(run)
         self._state_columns = state_columns(self._columns)
         self._sig = np.empty((len(run.members), N_SIGNALS + run.config.control_signals))
@@ -210,11 +210,11 @@ class Simulation:
 
     def restart(self, members) -> None:
         """Put members (a (members,) bool mask, or indices) back in their initial state (the
-        whole state vector of t = 0, and the control laws' discrete states: held values,
+        whole state vector of t = 0, and the control laws' discrete states: held outputs,
         discrete filters, latches), their commands zero and running again (a stop cleared),
         while t goes on: the others are not touched. Pilot inputs, wind, turbulence, the
-        control laws' sample instants and the autopilot's modes stay on the scenario's
-        clock."""
+        control laws' sample instants, held references and noise samples, and the
+        autopilot's modes stay on the scenario's clock."""
         run = self._run
         rows = np.flatnonzero(members) if np.asarray(members).dtype == bool else members
         run.state[rows] = self._initial[rows]

@@ -56,9 +56,11 @@ class ILSTask(Strict):
 
 TaskSpec = Annotated[AttitudeTask | AltitudeTask | ILSTask, Field(discriminator="type")]
 TASK_TYPES = ("attitude", "altitude", "ils")
-#: in a task's default actions: the aircraft's engine control (the Beaver's n, a jet's
-#: throttle: environment.POWER_INPUTS)
+#: in a task class's default actions: the aircraft's engine control, which a task at work
+#: names by the first of POWER_INPUTS its aircraft has (the Beaver's engine speed, a jet's
+#: throttle)
 POWER = "power"
+POWER_INPUTS = ("n", "throttle")
 _SPEC = TypeAdapter(TaskSpec)
 
 
@@ -97,6 +99,9 @@ class Task:
 
     def __init__(self, spec, simulation) -> None:
         self.spec = spec
+        inputs = simulation.input_names
+        power = next((n for n in POWER_INPUTS if n in inputs), POWER_INPUTS[0])
+        self.actions = tuple(power if n == POWER else n for n in type(self).actions)
 
     def reset(self, simulation, initial: Signals, rng: np.random.Generator) -> None:
         """Draw the references of every member from its initial signals (simulation: the

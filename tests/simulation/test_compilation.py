@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import time
+from collections import Counter
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -59,12 +61,27 @@ def test_a_damaged_times_file_gives_the_default_estimate(notes, tmp_path):
     assert "about 2 min" in notes[0]  # plain's default, 100 s
 
 
+class SlowLoad(SlowDispatcher):
+    """A dispatcher whose kernel takes `seconds` to load from numba's cache (a hit), or,
+    with `missed`, to compile (a miss), as numba's dispatcher stats count them."""
+
+    def __init__(self, seconds: float, missed: bool):
+        super().__init__(seconds)
+        self.missed = missed
+        self.stats = SimpleNamespace(cache_misses=Counter())
+
+    def compile(self, signature):
+        super().compile(signature)
+        if self.missed:
+            self.stats.cache_misses[signature] += 1
+
+
 def test_a_load_that_only_took_long_leaves_the_estimate(notes, tmp_path):
     compilation._remember("control laws", 200.0)
-    compilation._remember("control laws", 3.0)  # loaded from the cache on a busy machine
-    assert compilation.compile_times()["control laws"] == 200.0
-    compilation._remember("control laws", 80.0)  # a compile of new sources, faster
-    assert compilation.compile_times()["control laws"] == 80.0
+    compilation.compile_calls([(SlowLoad(0.1, missed=False), (1.0,))], "control laws")
+    assert compilation.compile_times()["control laws"] == 200.0  # a cache hit
+    seconds = compilation.compile_calls([(SlowLoad(0.1, missed=True), (1.0,))], "control laws")
+    assert compilation.compile_times()["control laws"] == pytest.approx(seconds, abs=0.05)
 
 
 def test_a_kind_never_compiled_is_estimated_by_its_longest_part():

@@ -117,6 +117,7 @@ def test_signals_are_of_their_instant_states_and_model_signals_alike():
         with pytest.raises(UsageError, match=r"signals of t = 0\.07 s read after the simulation "
                                               r"moved on \(to t = 0\.08 s\)"):  # fmt: skip
             signals[name]
+    assert "theta" in signals and "thetta" not in signals  # (asks nothing of the simulation)
     with pytest.raises(KeyError, match="no signal 'thetta'"):
         sim.signals["thetta"]
     assert sim.signals["theta"].shape == (2,)
@@ -125,11 +126,15 @@ def test_signals_are_of_their_instant_states_and_model_signals_alike():
 def test_a_restarted_member_flies_its_discrete_control_law_from_the_start_again():
     """Restarted at T (a whole number of samples), a member's discrete PI integrator, held
     samples and latch are those of t = 0 again: nothing else depends on the clock here, so it
-    flies from T as the other member flew from 0."""
+    flies from T as the other member flew from 0. Its held references stay the clock's."""
     control = {
         "sample_rate_hz": 20,
-        "references": {"theta_ref": {"initial": "trim theta",
-                                     "pieces": [{"type": "step", "start": 0, "amplitude_deg": 2}]}},
+        "references": {
+            "theta_ref": {"initial": "trim theta",
+                          "pieces": [{"type": "step", "start": 0, "amplitude_deg": 2}]},
+            "later": {"initial": 0.0, "units": "rad",  # read by no block
+                      "pieces": [{"type": "step", "start": 0.5, "amplitude_deg": 1}]},
+        },
         "blocks": {
             "theta_error": {"type": "sum", "inputs": ["theta_ref", "-theta"]},
             "attitude": {"type": "pid", "input": "theta_error", "kp": -1.6, "ki": -0.5},
@@ -147,6 +152,7 @@ def test_a_restarted_member_flies_its_discrete_control_law_from_the_start_again(
     sim.run(until=1.0)
     assert sim.signals["climbing"][0] != sim.signals["attitude"][0]  # latched on the damper
     sim.restart([1])
+    np.testing.assert_allclose(sim.signals["later"], np.radians([1.0, 1.0]), rtol=1e-12)  # not 0
     sim.run(until=2.5)
     results = sim.results()
     for name in ("theta", "q", "deltae", "attitude", "q_held", "climbing"):

@@ -29,7 +29,7 @@ def _exit_now(signum, frame) -> None:
     os._exit(128 + signum)
 
 
-def _parent_death_signal(signum: int) -> bool:
+def parent_death_signal(signum: int) -> bool:
     """Ask Linux to send `signum` to this process when its parent dies; False elsewhere."""
     if not sys.platform.startswith("linux"):
         return False
@@ -61,7 +61,7 @@ def worker_started(parent_pid: int) -> None:
     the terminal goes to the parent, which stops its workers."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _exit_now)
-    if not _parent_death_signal(signal.SIGTERM):
+    if not parent_death_signal(signal.SIGTERM):
         watch_parent(parent_pid)
     if os.getppid() != parent_pid:  # the parent died before the above was in place
         os._exit(128 + signal.SIGTERM)

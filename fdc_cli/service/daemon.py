@@ -24,12 +24,15 @@ import sys
 import time
 from collections.abc import Callable
 
-from ..batch.lifetime import _parent_death_signal
+from ..batch.lifetime import parent_death_signal
+from ..formats.interrupts import Terminated
 from .client import connect
 
 REQUEST_TIMEOUT = 2.0  # [s] for a client to send its request once connected
 MAX_REQUEST = 1 << 22  # bytes: argv and environment
 STOPS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+#: held across fork(): the child resets their handlers before it can get one
+HELD = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD)
 
 
 def log(message: str) -> None:
@@ -183,9 +186,14 @@ class Server:
         conn.sendall(json.dumps(self.info()).encode() + b"\n")
 
     def _fork(self, conn: socket.socket, request: dict, fds: list[int]) -> None:
-        pid = os.fork()
-        if pid == 0:
-            self._child(conn, request, fds)  # never returns
+        server_pid = os.getpid()
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, HELD)
+        try:
+            pid = os.fork()
+            if pid == 0:
+                self._child(conn, request, fds, server_pid, held)  # never returns
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
         self.jobs[pid] = conn
         self.served += 1
         self.last_active = time.monotonic()
@@ -222,31 +230,52 @@ class Server:
                     conn.sendall(f"exit {code if code >= 0 else 128 - code}\n".encode())
                 conn.close()
 
-    def _child(self, conn: socket.socket, request: dict, fds: list[int]) -> None:
-        """In the fork: become the client's process, run its command, exit with its status."""
+    def _child(self, conn, request: dict, fds: list[int], server_pid: int, held) -> None:
+        """In the fork: become the client's process, run its command, exit with its status.
+
+        The signals a command gets (the client forwards them as soon as it knows this pid)
+        are blocked until their handlers are those of a fresh process: Ctrl-C raises
+        KeyboardInterrupt, SIGTERM and SIGHUP end the process (until fdc's main() handles
+        SIGTERM), SIGCHLD is ignored."""
         code = 1
         try:
-            signal.set_wakeup_fd(-1)
+            try:
+                signal.set_wakeup_fd(-1)
+                signal.signal(signal.SIGINT, signal.default_int_handler)
+                for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD):
+                    signal.signal(signum, signal.SIG_DFL)
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, held)
             for sock in (*self.wakeup, self.listener, conn, *self.jobs.values()):
                 if sock is not None:
                     sock.close()
-            _parent_death_signal(signal.SIGTERM)
+            parent_death_signal(signal.SIGTERM)
+            if os.getppid() != server_pid:  # the server died before the above was in place
+                code = 128 + signal.SIGTERM
+                return
             adopt(request, fds)
             code = self.run(request["args"])
+        except KeyboardInterrupt as exc:  # before fdc's main() handles it: as a fresh process
+            code = 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+            with contextlib.suppress(Exception):
+                print("fdc: error: interrupted", file=sys.stderr)
         except BaseException:  # the child ends here, whatever happened
             import traceback
 
             traceback.print_exc()
         finally:
-            atexit._run_exitfuncs()
-            for stream in (sys.stdout, sys.stderr):
-                with contextlib.suppress(OSError, ValueError):
-                    stream.flush()
-            os._exit(code)
+            try:  # a late signal must not keep this fork from ending here
+                signal.pthread_sigmask(signal.SIG_BLOCK, HELD)
+                atexit._run_exitfuncs()
+                for stream in (sys.stdout, sys.stderr):
+                    with contextlib.suppress(OSError, ValueError):
+                        stream.flush()
+            finally:
+                os._exit(code)
 
 
 def adopt(request: dict, fds: list[int]) -> None:
-    """Take the client's standard streams, folder, environment, umask and signal defaults."""
+    """Take the client's standard streams, folder, environment and umask."""
     for stream in (sys.stdout, sys.stderr):
         stream.flush()
     for target, fd in enumerate(fds):
@@ -263,6 +292,3 @@ def adopt(request: dict, fds: list[int]) -> None:
     os.environ.clear()
     os.environ.update(request["env"])
     os.umask(request["umask"])
-    signal.signal(signal.SIGINT, signal.default_int_handler)
-    for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD):
-        signal.signal(signum, signal.SIG_DFL)

@@ -13,8 +13,9 @@ import sys
 
 from .key import server_paths
 
-CONNECT_TIMEOUT = 0.5  # [s] a server that does not answer by then is not used
-START_TIMEOUT = 5.0  # [s] until the server says which process runs the command
+CONNECT_TIMEOUT = 0.5  # [s] a server that does not take the connection by then is not used
+START_TIMEOUT = 5.0  # [s] for the server to answer a status or stop request
+PID_TIMEOUT = 30.0  # [s] until the server says which process runs the command
 FORWARDED = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 OFF = ("0", "off", "no", "false")
 
@@ -39,7 +40,9 @@ def connect(path: str, timeout: float = CONNECT_TIMEOUT) -> socket.socket:
 def send(sock: socket.socket, message: dict, fds: list[int] = ()) -> None:
     """One JSON message, its length first (the descriptors ride along with its first byte)."""
     data = json.dumps(message).encode()
-    socket.send_fds(sock, [len(data).to_bytes(4, "big") + data], list(fds))
+    data = len(data).to_bytes(4, "big") + data
+    sent = socket.send_fds(sock, [data], list(fds))
+    sock.sendall(data[sent:])  # (a large environment may not go in one piece)
 
 
 def read_line(sock: socket.socket, buffer: bytearray) -> str | None:
@@ -116,12 +119,14 @@ class _Forward:
         if self.pid is None:
             self.pending.append(signum)
         else:
-            os.kill(self.pid, signum)
+            with contextlib.suppress(ProcessLookupError):  # it ended meanwhile
+                os.kill(self.pid, signum)
 
     def to(self, pid: int) -> None:
         self.pid = pid
         for signum in self.pending:
-            os.kill(pid, signum)
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signum)
 
     def __enter__(self) -> _Forward:
         for signum in FORWARDED:
@@ -134,33 +139,39 @@ class _Forward:
             signal.signal(signum, handler)
 
 
-def _line(sock: socket.socket, buffer: bytearray, timeout: float | None) -> str:
-    try:
-        sock.settimeout(timeout)
-        return read_line(sock, buffer) or ""
-    except OSError:
-        return ""
-
-
 def _run(sock: socket.socket, args: list[str]) -> int | None:
-    """Send the command, forward signals to the process running it, return its status."""
+    """Send the command, forward signals to the process running it, return its status; None
+    when the server ended the connection before starting it (run it here). Once the request
+    is sent the command never runs here otherwise: the server may have started it."""
     buffer = bytearray()
     with _Forward() as forward:
         try:
             for stream in (sys.stdout, sys.stderr):
                 stream.flush()
             send(sock, _request(args), [0, 1, 2])
-        except (OSError, ValueError):
+        except (OSError, ValueError):  # the server ended first: it cannot have started it
             return None
-        line = _line(sock, buffer, START_TIMEOUT)
-        if line.startswith("pid "):
-            forward.to(int(line.split()[1]))
-            line = _line(sock, buffer, None)
-        elif forward.pending:  # interrupted before anything ran
-            print("fdc: error: interrupted", file=sys.stderr)
-            return 128 + forward.pending[0]
-        else:  # not started: run the command here
+        try:
+            sock.settimeout(PID_TIMEOUT)
+            line = read_line(sock, buffer)
+        except TimeoutError:
+            print(f"fdc: error: the fdc server did not start the command within "
+                  f"{PID_TIMEOUT:g} s; FDC_SERVER=0 runs commands without it",
+                  file=sys.stderr)  # fmt: skip
+            return 1  # (the connection closes: a server that gets to it now does not start it)
+        except OSError:  # reset: the server ended without starting it
+            line = None
+        if line is None or not line.startswith("pid "):  # not started (a stopping server)
+            if forward.pending:  # interrupted meanwhile: nothing to run
+                print("fdc: error: interrupted", file=sys.stderr)
+                return 128 + forward.pending[0]
             return None
+        forward.to(int(line.split()[1]))
+        try:
+            sock.settimeout(None)
+            line = read_line(sock, buffer) or ""
+        except OSError:
+            line = ""
     if not line.startswith("exit "):
         print("fdc: error: the fdc server ended before the command did", file=sys.stderr)
         return 1

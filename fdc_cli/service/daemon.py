@@ -56,6 +56,20 @@ def receive(conn: socket.socket) -> tuple[dict, list[int]]:
     return json.loads(data[4 : 4 + size]), fds
 
 
+def _still_open(conn: socket.socket) -> bool:
+    """Whether the client's end of `conn` is still open (it may have sent nothing more)."""
+    timeout = conn.gettimeout()
+    conn.setblocking(False)
+    try:
+        return conn.recv(1, socket.MSG_PEEK) != b""
+    except BlockingIOError:
+        return True
+    except OSError:
+        return False
+    finally:
+        conn.settimeout(timeout)
+
+
 def peer_uid(conn: socket.socket) -> int:
     credentials = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
     return struct.unpack("3i", credentials)[2]
@@ -168,12 +182,18 @@ class Server:
             if peer_uid(conn) != os.getuid():
                 raise ValueError("another user")
             request, fds = receive(conn)
+            if not isinstance(request, dict):
+                raise ValueError("not a JSON object")
             if request.get("op") == "run" and len(fds) == 3 and not self.stopping:
+                if not _still_open(conn):  # its client gave up waiting: it must not run
+                    raise ValueError("client gone before its command started")
                 self._fork(conn, request, fds)
                 return
             self._answer(conn, request.get("op"))
         except (OSError, ValueError) as exc:
             log(f"request refused: {exc}")
+        except Exception as exc:  # one bad request never ends the server
+            log(f"request failed: {exc!r}")
         finally:
             for fd in fds:
                 os.close(fd)

@@ -25,11 +25,13 @@ def connect(path: str, timeout: float = CONNECT_TIMEOUT) -> socket.socket:
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     sock.settimeout(timeout)
     try:
+        before = os.lstat(path).st_ino
         sock.connect(path)
     except ConnectionRefusedError:  # a stale socket: its server is gone
         sock.close()
         with contextlib.suppress(OSError):
-            os.unlink(path)
+            if os.lstat(path).st_ino == before:  # (not a new server's meanwhile)
+                os.unlink(path)
         raise
     except OSError:
         sock.close()

@@ -77,22 +77,37 @@ def peer_uid(conn: socket.socket) -> int:
 
 def listen(path: str) -> socket.socket:
     """A socket listening at `path`, unless a server answers there (OSError); a stale
-    socket file is replaced."""
+    socket file is replaced.
+
+    The socket is bound and listening under a temporary name and only then linked to `path`
+    (a link, unlike a rename, never replaces a file: of two servers starting at once, one
+    gets `path`): a client never finds a socket that refuses it because it is not listening
+    yet, which it would take for a stale one and remove."""
+    temporary = f"{path}.{os.getpid()}"
+    with contextlib.suppress(FileNotFoundError):
+        os.unlink(temporary)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
-        listener.bind(path)
-    except OSError:
+        listener.bind(temporary)
+        os.chmod(temporary, 0o600)  # (its folder is closed to others already)
+        listener.listen(16)
         try:
-            connect(path).close()  # removes a stale socket file
-        except OSError:
-            with contextlib.suppress(FileNotFoundError):
-                os.unlink(path)
-            listener.bind(path)
-        else:
-            listener.close()
-            raise OSError(f"a server listens on {path} already") from None
-    os.chmod(path, 0o600)  # (its folder is closed to others already)
-    listener.listen(16)
+            os.link(temporary, path)
+        except FileExistsError:
+            try:
+                connect(path).close()  # removes a stale socket file
+            except OSError:
+                with contextlib.suppress(FileNotFoundError):
+                    os.unlink(path)
+                os.link(temporary, path)
+            else:
+                raise OSError(f"a server listens on {path} already") from None
+    except BaseException:
+        listener.close()
+        raise
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(temporary)
     return listener
 
 

@@ -39,8 +39,9 @@ def server():
     """A warm server that runs fdc commands in a fraction of a second (opt-in).
 
     While it runs, every `fdc` command of this environment (the same fdc, Python, kernel
-    cache and FDC_*/NUMBA_* variables) runs in a fresh fork of it, with fdc already imported
-    and its compiled kernels loaded: about 0.2 to 0.3 s of start-up instead of 1.8 s.
+    cache and FDC_*/NUMBA_*/PYTHON*/BLAS variables) runs in a fresh fork of it, with fdc
+    already imported and its compiled kernels loaded: about 0.2 to 0.3 s of start-up instead
+    of 1.8 s.
     FDC_SERVER=0 runs a command here instead. It ends after --idle-minutes without commands.
     """
 

@@ -102,9 +102,10 @@ def _request(args: list[str]) -> dict:
     umask = os.umask(0o022)
     os.umask(umask)
     streams = [(s.encoding, s.errors) for s in (sys.stdin, sys.stdout, sys.stderr)]
+    affinity = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None
     return {
         "op": "run", "args": args, "argv0": sys.argv[0], "cwd": os.getcwd(),
-        "env": dict(os.environ), "umask": umask, "streams": streams,
+        "env": dict(os.environ), "umask": umask, "streams": streams, "affinity": affinity,
     }  # fmt: skip
 
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import io
 import json
 import os
 import select
@@ -310,20 +311,35 @@ class Server:
 
 
 def adopt(request: dict, fds: list[int]) -> None:
-    """Take the client's standard streams, folder, environment and umask."""
+    """Take the client's standard streams, folder, environment (time zone and unbuffered
+    output included), umask and CPU affinity."""
     for stream in (sys.stdout, sys.stderr):
         stream.flush()
     for target, fd in enumerate(fds):
         os.dup2(fd, target)
         os.close(fd)
-    (in_enc, in_err), (out_enc, out_err), (err_enc, err_err) = request["streams"]
-    # the process's standard streams, as Python makes them: stdout line-buffered on a
-    # terminal, stderr always
-    sys.stdin = sys.__stdin__ = open(0, encoding=in_enc, errors=in_err, closefd=False)  # noqa: SIM115
-    sys.stdout = sys.__stdout__ = open(1, "w", encoding=out_enc, errors=out_err, closefd=False)  # noqa: SIM115
-    sys.stderr = sys.__stderr__ = open(2, "w", 1, err_enc, err_err, closefd=False)  # noqa: SIM115
-    sys.argv = [request["argv0"], *request["args"]]
-    os.chdir(request["cwd"])
     os.environ.clear()
     os.environ.update(request["env"])
+    time.tzset()
+    (in_enc, in_err), (out_enc, out_err), (err_enc, err_err) = request["streams"]
+    # the process's standard streams, as Python makes them: stdout line-buffered on a
+    # terminal, stderr always; both unbuffered with PYTHONUNBUFFERED (python -u)
+    sys.stdin = sys.__stdin__ = open(0, encoding=in_enc, errors=in_err, closefd=False)  # noqa: SIM115
+    if os.environ.get("PYTHONUNBUFFERED"):
+        sys.stdout = sys.__stdout__ = _unbuffered(1, out_enc, out_err)
+        sys.stderr = sys.__stderr__ = _unbuffered(2, err_enc, err_err)
+    else:
+        sys.stdout = sys.__stdout__ = open(1, "w", encoding=out_enc, errors=out_err, closefd=False)  # noqa: SIM115
+        sys.stderr = sys.__stderr__ = open(2, "w", 1, err_enc, err_err, closefd=False)  # noqa: SIM115
+    sys.argv = [request["argv0"], *request["args"]]
+    os.chdir(request["cwd"])
     os.umask(request["umask"])
+    if request.get("affinity") and hasattr(os, "sched_setaffinity"):
+        with contextlib.suppress(OSError, ValueError):  # (CPUs the server may not use)
+            os.sched_setaffinity(0, request["affinity"])
+
+
+def _unbuffered(fd: int, encoding: str, errors: str) -> io.TextIOWrapper:
+    """A text stream on `fd` as `python -u` makes it: no buffer below, written through."""
+    raw = open(fd, "wb", buffering=0, closefd=False)  # noqa: SIM115
+    return io.TextIOWrapper(raw, encoding, errors, write_through=True)

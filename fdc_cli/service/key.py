@@ -11,10 +11,12 @@ import sys
 
 PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-#: environment variables the key holds: fdc's, numba's (read once, at import) and Python's;
-#: HOME and XDG_CACHE_HOME place the kernel cache when FDC_CACHE_DIR is not set
-KEYED_PREFIXES = ("FDC_", "NUMBA_", "PYTHON")
-KEYED_NAMES = ("HOME", "XDG_CACHE_HOME")
+#: environment variables the key holds: fdc's, numba's (read once, at import), Python's and
+#: those of the BLAS and OpenMP libraries (read when numpy loads them); HOME and
+#: XDG_CACHE_HOME place the kernel cache when FDC_CACHE_DIR is not set; TZ, as what was
+#: imported may have read it (each fork re-reads it too: time.tzset)
+KEYED_PREFIXES = ("FDC_", "NUMBA_", "PYTHON", "OMP_", "OPENBLAS_", "MKL_")
+KEYED_NAMES = ("HOME", "XDG_CACHE_HOME", "TZ")
 UNKEYED = ("FDC_SERVER",)  # whether to use a server changes nothing in it
 MAX_SOCKET_PATH = 100  # bytes: a Unix socket path holds at most 107
 

@@ -44,7 +44,8 @@ def send(sock: socket.socket, message: dict, fds: list[int] = ()) -> None:
     data = json.dumps(message).encode()
     data = len(data).to_bytes(4, "big") + data
     sent = socket.send_fds(sock, [data], list(fds))
-    sock.sendall(data[sent:])  # (a large environment may not go in one piece)
+    if sent < len(data):  # (a large environment may not go in one piece)
+        sock.sendall(data[sent:])
 
 
 def read_line(sock: socket.socket, buffer: bytearray) -> str | None:

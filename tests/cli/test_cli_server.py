@@ -131,8 +131,10 @@ def _timeless(text: str) -> str:
     return re.sub(r"[0-9.,]+ ?(s|ms)\b|[0-9,]+ member-steps/s|[0-9,.]+× real time", "#", text)
 
 
-def test_json_on_stdout_and_stdin_of_the_client(env, tmp_path):
+def test_json_on_stdout_of_the_client(env, tmp_path):
+    before = served(env, tmp_path)
     warm = fdc("trim", "--speed", "45", "--altitude", "609.6", "--json", env=env, cwd=tmp_path)
+    assert served(env, tmp_path) == before + 1  # it went through the server
     cold = fdc("trim", "--speed", "45", "--altitude", "609.6", "--json", env=local(env),
                cwd=tmp_path)  # fmt: skip
     assert warm.returncode == 0 and warm.stderr == cold.stderr
@@ -142,6 +144,7 @@ def test_json_on_stdout_and_stdin_of_the_client(env, tmp_path):
 @pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_a_signal_to_the_client_stops_the_command_as_locally(env, tmp_path, signum, code):
     (tmp_path / "long.yaml").write_text(LONG)
+    before = served(env, tmp_path)
     run = Fdc("sim", "long.yaml", "-o", "long.h5", cwd=tmp_path, env=env)
     run.wait_for("%")  # the progress bar on the client's terminal: integrating
     assert run.stop(signum) == code
@@ -149,6 +152,52 @@ def test_a_signal_to_the_client_stops_the_command_as_locally(env, tmp_path, sign
     with h5py.File(tmp_path / "long.h5") as f:
         assert not f.attrs["complete"] and f.attrs["stop_reason"] == "interrupted"
     assert status(env, tmp_path)["commands_running"] == 0
+    assert served(env, tmp_path) == before + 1  # it ran in the server, not here
+
+
+def _send_command(env: dict, cwd: Path, args: list[str], streams: list[int]) -> socket.socket:
+    """A connection to the module's server with `fdc args` sent on it, as the client sends
+    it (standard streams `streams`)."""
+    from fdc_cli.service.client import connect, send
+
+    sock = connect(status(env, cwd)["socket"], 30)
+    request = {"op": "run", "args": args, "argv0": "fdc", "cwd": str(cwd), "env": env,
+               "umask": 0o022, "streams": [("utf-8", "strict")] * 3}  # fmt: skip
+    send(sock, request, streams)
+    return sock
+
+
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_as_soon_as_the_command_starts_stops_it(env, tmp_path, signum, code):
+    """The client forwards a signal (a Ctrl-C pressed while it connected) the moment it
+    learns the pid: the fresh fork, still setting itself up, must act on it."""
+    from fdc_cli.service.client import read_line
+
+    (tmp_path / "short.yaml").write_text(SHORT)
+    before = served(env, tmp_path)
+    with open(os.devnull) as null, open(tmp_path / "out.txt", "w") as out:
+        for _ in range(5):
+            with _send_command(env, tmp_path, ["sim", "short.yaml", "-o", "run.h5"],
+                               [null.fileno(), out.fileno(), out.fileno()]) as sock:  # fmt: skip
+                buffer = bytearray()
+                line = read_line(sock, buffer)
+                assert line.startswith("pid "), line
+                os.kill(int(line.split()[1]), signum)
+                assert read_line(sock, buffer) == f"exit {code}"
+    assert "Traceback" not in (tmp_path / "out.txt").read_text()
+    assert served(env, tmp_path) == before + 5
+
+
+def test_a_request_that_is_not_a_json_object_does_not_end_the_server(env, tmp_path):
+    from fdc_cli.service.client import connect
+
+    info = status(env, tmp_path)
+    for payload in (b"[1, 2]", b'"run"', b"null", b"{not json"):
+        with connect(info["socket"], 30) as sock:
+            sock.sendall(len(payload).to_bytes(4, "big") + payload)
+            assert sock.recv(4096) == b""  # refused: the connection closes
+    after = status(env, tmp_path)
+    assert after["running"] and after["pid"] == info["pid"]
 
 
 def test_a_client_that_dies_takes_its_command_with_it(env, tmp_path):

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import io
 import json
 import os
 import select
@@ -24,12 +25,15 @@ import sys
 import time
 from collections.abc import Callable
 
-from ..batch.lifetime import _parent_death_signal
+from ..batch.lifetime import parent_death_signal
+from ..formats.interrupts import Terminated
 from .client import connect
 
 REQUEST_TIMEOUT = 2.0  # [s] for a client to send its request once connected
 MAX_REQUEST = 1 << 22  # bytes: argv and environment
 STOPS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+#: held across fork(): the child resets their handlers before it can get one
+HELD = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD)
 
 
 def log(message: str) -> None:
@@ -53,6 +57,20 @@ def receive(conn: socket.socket) -> tuple[dict, list[int]]:
     return json.loads(data[4 : 4 + size]), fds
 
 
+def _still_open(conn: socket.socket) -> bool:
+    """Whether the client's end of `conn` is still open (it may have sent nothing more)."""
+    timeout = conn.gettimeout()
+    conn.setblocking(False)
+    try:
+        return conn.recv(1, socket.MSG_PEEK) != b""
+    except BlockingIOError:
+        return True
+    except OSError:
+        return False
+    finally:
+        conn.settimeout(timeout)
+
+
 def peer_uid(conn: socket.socket) -> int:
     credentials = conn.getsockopt(socket.SOL_SOCKET, socket.SO_PEERCRED, struct.calcsize("3i"))
     return struct.unpack("3i", credentials)[2]
@@ -60,22 +78,37 @@ def peer_uid(conn: socket.socket) -> int:
 
 def listen(path: str) -> socket.socket:
     """A socket listening at `path`, unless a server answers there (OSError); a stale
-    socket file is replaced."""
+    socket file is replaced.
+
+    The socket is bound and listening under a temporary name and only then linked to `path`
+    (a link, unlike a rename, never replaces a file: of two servers starting at once, one
+    gets `path`): a client never finds a socket that refuses it because it is not listening
+    yet, which it would take for a stale one and remove."""
+    temporary = f"{path}.{os.getpid()}"
+    with contextlib.suppress(FileNotFoundError):
+        os.unlink(temporary)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     try:
-        listener.bind(path)
-    except OSError:
+        listener.bind(temporary)
+        os.chmod(temporary, 0o600)  # (its folder is closed to others already)
+        listener.listen(16)
         try:
-            connect(path).close()  # removes a stale socket file
-        except OSError:
-            with contextlib.suppress(FileNotFoundError):
-                os.unlink(path)
-            listener.bind(path)
-        else:
-            listener.close()
-            raise OSError(f"a server listens on {path} already") from None
-    os.chmod(path, 0o600)  # (its folder is closed to others already)
-    listener.listen(16)
+            os.link(temporary, path)
+        except FileExistsError:
+            try:
+                connect(path).close()  # removes a stale socket file
+            except OSError:
+                with contextlib.suppress(FileNotFoundError):
+                    os.unlink(path)
+                os.link(temporary, path)
+            else:
+                raise OSError(f"a server listens on {path} already") from None
+    except BaseException:
+        listener.close()
+        raise
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(temporary)
     return listener
 
 
@@ -165,12 +198,18 @@ class Server:
             if peer_uid(conn) != os.getuid():
                 raise ValueError("another user")
             request, fds = receive(conn)
+            if not isinstance(request, dict):
+                raise ValueError("not a JSON object")
             if request.get("op") == "run" and len(fds) == 3 and not self.stopping:
+                if not _still_open(conn):  # its client gave up waiting: it must not run
+                    raise ValueError("client gone before its command started")
                 self._fork(conn, request, fds)
                 return
             self._answer(conn, request.get("op"))
         except (OSError, ValueError) as exc:
             log(f"request refused: {exc}")
+        except Exception as exc:  # one bad request never ends the server
+            log(f"request failed: {exc!r}")
         finally:
             for fd in fds:
                 os.close(fd)
@@ -183,9 +222,14 @@ class Server:
         conn.sendall(json.dumps(self.info()).encode() + b"\n")
 
     def _fork(self, conn: socket.socket, request: dict, fds: list[int]) -> None:
-        pid = os.fork()
-        if pid == 0:
-            self._child(conn, request, fds)  # never returns
+        server_pid = os.getpid()
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, HELD)
+        try:
+            pid = os.fork()
+            if pid == 0:
+                self._child(conn, request, fds, server_pid, held)  # never returns
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
         self.jobs[pid] = conn
         self.served += 1
         self.last_active = time.monotonic()
@@ -222,47 +266,80 @@ class Server:
                     conn.sendall(f"exit {code if code >= 0 else 128 - code}\n".encode())
                 conn.close()
 
-    def _child(self, conn: socket.socket, request: dict, fds: list[int]) -> None:
-        """In the fork: become the client's process, run its command, exit with its status."""
+    def _child(self, conn, request: dict, fds: list[int], server_pid: int, held) -> None:
+        """In the fork: become the client's process, run its command, exit with its status.
+
+        The signals a command gets (the client forwards them as soon as it knows this pid)
+        are blocked until their handlers are those of a fresh process: Ctrl-C raises
+        KeyboardInterrupt, SIGTERM and SIGHUP end the process (until fdc's main() handles
+        SIGTERM), SIGCHLD is ignored."""
         code = 1
         try:
-            signal.set_wakeup_fd(-1)
+            try:
+                signal.set_wakeup_fd(-1)
+                signal.signal(signal.SIGINT, signal.default_int_handler)
+                for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD):
+                    signal.signal(signum, signal.SIG_DFL)
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, held)
             for sock in (*self.wakeup, self.listener, conn, *self.jobs.values()):
                 if sock is not None:
                     sock.close()
-            _parent_death_signal(signal.SIGTERM)
+            parent_death_signal(signal.SIGTERM)
+            if os.getppid() != server_pid:  # the server died before the above was in place
+                code = 128 + signal.SIGTERM
+                return
             adopt(request, fds)
             code = self.run(request["args"])
+        except KeyboardInterrupt as exc:  # before fdc's main() handles it: as a fresh process
+            code = 128 + (signal.SIGTERM if isinstance(exc, Terminated) else signal.SIGINT)
+            with contextlib.suppress(Exception):
+                print("fdc: error: interrupted", file=sys.stderr)
         except BaseException:  # the child ends here, whatever happened
             import traceback
 
             traceback.print_exc()
         finally:
-            atexit._run_exitfuncs()
-            for stream in (sys.stdout, sys.stderr):
-                with contextlib.suppress(OSError, ValueError):
-                    stream.flush()
-            os._exit(code)
+            try:  # a late signal must not keep this fork from ending here
+                signal.pthread_sigmask(signal.SIG_BLOCK, HELD)
+                atexit._run_exitfuncs()
+                for stream in (sys.stdout, sys.stderr):
+                    with contextlib.suppress(OSError, ValueError):
+                        stream.flush()
+            finally:
+                os._exit(code)
 
 
 def adopt(request: dict, fds: list[int]) -> None:
-    """Take the client's standard streams, folder, environment, umask and signal defaults."""
+    """Take the client's standard streams, folder, environment (time zone and unbuffered
+    output included), umask and CPU affinity."""
     for stream in (sys.stdout, sys.stderr):
         stream.flush()
     for target, fd in enumerate(fds):
         os.dup2(fd, target)
         os.close(fd)
-    (in_enc, in_err), (out_enc, out_err), (err_enc, err_err) = request["streams"]
-    # the process's standard streams, as Python makes them: stdout line-buffered on a
-    # terminal, stderr always
-    sys.stdin = sys.__stdin__ = open(0, encoding=in_enc, errors=in_err, closefd=False)  # noqa: SIM115
-    sys.stdout = sys.__stdout__ = open(1, "w", encoding=out_enc, errors=out_err, closefd=False)  # noqa: SIM115
-    sys.stderr = sys.__stderr__ = open(2, "w", 1, err_enc, err_err, closefd=False)  # noqa: SIM115
-    sys.argv = [request["argv0"], *request["args"]]
-    os.chdir(request["cwd"])
     os.environ.clear()
     os.environ.update(request["env"])
+    time.tzset()
+    (in_enc, in_err), (out_enc, out_err), (err_enc, err_err) = request["streams"]
+    # the process's standard streams, as Python makes them: stdout line-buffered on a
+    # terminal, stderr always; both unbuffered with PYTHONUNBUFFERED (python -u)
+    sys.stdin = sys.__stdin__ = open(0, encoding=in_enc, errors=in_err, closefd=False)  # noqa: SIM115
+    if os.environ.get("PYTHONUNBUFFERED"):
+        sys.stdout = sys.__stdout__ = _unbuffered(1, out_enc, out_err)
+        sys.stderr = sys.__stderr__ = _unbuffered(2, err_enc, err_err)
+    else:
+        sys.stdout = sys.__stdout__ = open(1, "w", encoding=out_enc, errors=out_err, closefd=False)  # noqa: SIM115
+        sys.stderr = sys.__stderr__ = open(2, "w", 1, err_enc, err_err, closefd=False)  # noqa: SIM115
+    sys.argv = [request["argv0"], *request["args"]]
+    os.chdir(request["cwd"])
     os.umask(request["umask"])
-    signal.signal(signal.SIGINT, signal.default_int_handler)
-    for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGCHLD):
-        signal.signal(signum, signal.SIG_DFL)
+    if request.get("affinity") and hasattr(os, "sched_setaffinity"):
+        with contextlib.suppress(OSError, ValueError):  # (CPUs the server may not use)
+            os.sched_setaffinity(0, request["affinity"])
+
+
+def _unbuffered(fd: int, encoding: str, errors: str) -> io.TextIOWrapper:
+    """A text stream on `fd` as `python -u` makes it: no buffer below, written through."""
+    raw = open(fd, "wb", buffering=0, closefd=False)  # noqa: SIM115
+    return io.TextIOWrapper(raw, encoding, errors, write_through=True)

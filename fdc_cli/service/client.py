@@ -11,7 +11,7 @@ import signal
 import socket
 import sys
 
-from .key import server_paths
+from .key import any_socket, server_paths
 
 CONNECT_TIMEOUT = 0.5  # [s] a server that does not take the connection by then is not used
 START_TIMEOUT = 5.0  # [s] for the server to answer a status or stop request
@@ -86,7 +86,7 @@ def wanted(args: list[str]) -> bool:
 def run_in_server(args: list[str]) -> int | None:
     """Run `fdc args` in the warm server of this environment and return its exit status;
     None when there is none (or it cannot take the command): run it here."""
-    if not wanted(args) or None in (sys.stdin, sys.stdout, sys.stderr):
+    if not wanted(args) or None in (sys.stdin, sys.stdout, sys.stderr) or not any_socket():
         return None
     paths = server_paths()
     if paths is None or not os.path.exists(paths["socket"]):

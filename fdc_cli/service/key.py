@@ -68,6 +68,19 @@ def server_directory() -> str:
     return fallback_directory()
 
 
+def any_socket() -> bool:
+    """Whether some server may listen: a socket file in a folder servers use (a listing, far
+    cheaper than the key, which a command without any server need not compute)."""
+    for folder in (server_directory(), fallback_directory()):
+        try:
+            with os.scandir(folder) as entries:
+                if any(entry.name.endswith(".sock") for entry in entries):
+                    return True
+        except OSError:  # no such folder
+            continue
+    return False
+
+
 def private_directory(path: str, create: bool) -> bool:
     """Whether `path` is a real folder of this user's, closed to others (created, mode 0700,
     with `create`): only the user may talk to their server."""

@@ -100,7 +100,7 @@ def evaluate(aircraft, point_file, assignments, as_json):
         "state": dict(zip(states, x.tolist())),
         "inputs": dict(zip(inputs, u.tolist())),
         "wind": dict(zip(wind, w.tolist())),
-        "derivatives": dict(zip((f"{s}dot" for s in states), xdot[0].tolist())),
+        "derivatives": dict(zip(model.derivative_names, xdot[0].tolist())),
         "outputs": {n: float(y[0, OUTPUT_NAMES.index(n)]) for n in model.output_names},
     }
     if as_json:

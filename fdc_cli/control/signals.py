@@ -79,9 +79,8 @@ def input_place(name: str) -> int:
 def aircraft_signal_names(aircraft) -> frozenset[str]:
     """The aircraft signals of the bus that `aircraft` (a model.Aircraft) has: time, its
     states and their derivatives, the wind, its inputs, the outputs its model defines."""
-    states = aircraft.state_names
     return frozenset(
-        ("t", *states, *(f"{s}dot" for s in states), *(s.name for s in WIND),
+        ("t", *aircraft.state_names, *aircraft.derivative_names, *(s.name for s in WIND),
          *aircraft.input_names, *aircraft.output_names)
     )  # fmt: skip
 

@@ -187,6 +187,11 @@ class Aircraft:
         return tuple(s.name for s in self.states)
 
     @property
+    def derivative_names(self) -> tuple[str, ...]:
+        """The names of the state derivatives, in state order (Vdot … Hdot, then e.g. powdot)."""
+        return tuple(f"{name}dot" for name in self.state_names)
+
+    @property
     def has_outputs(self) -> bool:
         """Whether the model computes FDC's additional outputs, the piston engine's too (the
         trim's power check, the linear models' default outputs); every model computes

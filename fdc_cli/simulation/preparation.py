@@ -219,11 +219,10 @@ def initial_signals(aircraft, x0: np.ndarray, u0: np.ndarray) -> dict[str, float
 
     values = {"t": 0.0, **dict.fromkeys(WIND_NAMES, 0.0)}
     values.update(aircraft.outputs(x0, u0))
-    states = aircraft.state_names
     rates = np.asarray(aircraft.derivatives(x0, u0), float)
-    values.update(zip((f"{s}dot" for s in states), rates))
+    values.update(zip(aircraft.derivative_names, rates))
     values.update(zip(aircraft.input_names, u0))
-    values.update(zip(states, x0))
+    values.update(zip(aircraft.state_names, x0))
     return {name: float(v) for name, v in values.items()}
 
 

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..layout import Layout
-from ..model._jit import inline_kernel, kernel
+from ..model._jit import inline_kernel, kernel, managed_kernel
 from .actuators import ACT_WIDTH, N_ACT_STATES, actuator_derivative, actuator_output
 from .asymmetric import asymmetric_law
 from .delay import DELAY_WIDTH, pade_derivative, pade_output, queue_pop_due, queue_push
@@ -179,19 +179,19 @@ SIG_DH_MEAS = SIGNAL_INDEX["dH_meas"]
 SIG_DHDOT_MEAS = SIGNAL_INDEX["dHdot_meas"]
 
 
-@kernel
+@managed_kernel
 def new_work():
     """Scratch space of the kernels (one per member and thread)."""
     return np.zeros(N_WORK)
 
 
-@kernel
+@inline_kernel
 def _delay_block(prm, channel):
     start = int(prm[B_DELAY]) + (DL_E + channel) * DELAY_WIDTH
     return prm[start : start + DELAY_WIDTH]
 
 
-@kernel
+@inline_kernel
 def _act_block(prm, channel):
     start = int(prm[B_ACT]) + channel * ACT_WIDTH
     return prm[start : start + ACT_WIDTH]

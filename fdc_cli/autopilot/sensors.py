@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 
-from ..model._jit import kernel
+from ..model._jit import inline_kernel, kernel
 from ..navigation.layout import (
     O_CONE,
     O_GLOC,
@@ -112,7 +112,7 @@ def build_measurements(y, ydot, meas):
     meas[M_HDOT] = ydot[11]
 
 
-@kernel
+@inline_kernel
 def _block(prm, which):
     start = int(prm[B_DELAY]) + which * DELAY_WIDTH
     return prm[start : start + DELAY_WIDTH]

@@ -8,10 +8,9 @@ discrete states; `bus` is the signal bus. `xs[xo:]` holds a block's states (the 
 state vector for a continuous controller, its discrete states for a discrete one).
 
 Written for speed: one loop over the blocks per kernel with the kind dispatch in its body,
-helpers that take scalars or named tuples, arrays indexed in place (`params[i, k]`) and not
-bound to names. numba counts references to arrays: an array passed to a compiled function,
-or held in a name whose last use differs between branches, costs atomic reference counting
-on every call (some 40 ns a block with the first design; now a few ns).
+helpers that take scalars or named tuples, arrays indexed in place (`params[i, k]`). The
+kernels count no references to the arrays they are given (model/_jit.py); the two that
+allocate (`discrete_updates`, the steady start's solve) run at sample instants only.
 """
 
 from __future__ import annotations
@@ -20,7 +19,7 @@ import math
 
 import numpy as np
 
-from ..model._jit import inline_kernel, kernel
+from ..model._jit import inline_kernel, kernel, managed_kernel
 from .layout import (
     AW_BACK_CALCULATION,
     AW_CLAMPING,
@@ -362,7 +361,7 @@ def _pid_rate(params, i, p0, e, integral, filtered):
                              filtered)  # fmt: skip
 
 
-@kernel
+@managed_kernel
 def discrete_updates(blocks, params, wires, i, bus, xs, period):
     """A discrete controller's block states after the sample (x[k] -> x[k+1]); xs is
     disc[i], the bus holds the outputs of this sample."""

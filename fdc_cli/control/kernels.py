@@ -18,8 +18,7 @@
 `c` is a ControlArrays (member i: c.blocks[i], ...; indexed in place, no views of a member),
 `bus` the signal bus. Rows and columns: layout.py. With navigation signals read,
 control_early puts them on the bus first. control_early and control_late are inlined into
-the derivative: a compiled call costs a reference count on every array it is passed
-(block_kernels.py), so the blocks' kernels are passed the few arrays they read.
+the derivative, and the blocks' kernels are passed the few arrays they read.
 """
 
 from __future__ import annotations
@@ -28,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..model._jit import inline_kernel, kernel
+from ..model._jit import inline_kernel, kernel, managed_kernel
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import navaid_signals
 from ..simulation.pilot_inputs.kernel import pilot_inputs
@@ -306,7 +305,7 @@ def control_start(y, offset, c, i, bus):
                 y[k + 1] = 0.0
 
 
-@kernel
+@managed_kernel
 def _steady_linear(c, i, b, bus, xs, xo, discrete):
     """x with A x + B u = 0 (continuous) or x = Ad x + Bd u (discrete), when it is unique."""
     p0 = int(c.blocks[i, b, B_PARAM])

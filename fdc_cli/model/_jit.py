@@ -3,6 +3,26 @@
 The physics is written once, as plain scalar Python that numba compiles. Setting the
 environment variable ``FDC_DISABLE_JIT=1`` before fdc is imported runs exactly the same code
 interpreted (pure Python and numpy), for debugging, stepping through and coverage.
+
+Reference counting. numba counts the references to every array it handles, with atomic
+operations on the array's memory record. Where a function's control flow is not simple it
+cannot drop the pairs it adds, and a named tuple of arrays (the loop's MemberArrays, Work,
+ControlArrays, ...) handed to an inlined function costs a pair per array at every
+evaluation of the derivative. So the kernels are compiled in two kinds:
+
+- `kernel` (most of them): no reference counting at all (numba's ``_nrt=False``). Such a
+  kernel reads and writes arrays it is given, makes views of them, and returns scalars; it
+  cannot allocate an array, and must not return one (its caller would count a reference
+  that was never taken).
+- `managed_kernel`, `inline_kernel`, `parallel_kernel`: counted, as numba does by default.
+  A kernel that allocates its scratch (the loop's `advance_member`, `signal_vector`, the
+  functions called from Python that return arrays) is managed, and hands its arrays to
+  the uncounted kernels that do the work. A kernel that returns a view of an array it was
+  given is inlined, so that it takes its caller's kind.
+
+numba passes an option it is not given from caller to callee, so each decorator states its
+kind. Without the counting, a plain 600 s run integrates 1.4 times as fast, and the fixed cost
+of a controller (its bus, references and block loop) fell from 0.8 to 0.2 of a plain run.
 """
 
 from __future__ import annotations
@@ -152,19 +172,25 @@ if JIT_ENABLED:
     if CACHE:
         numba.config.CACHE_DIR = str(_cache)
 
+    _OPTIONS = {"cache": CACHE, "fastmath": False, "error_model": "numpy"}
+
     def kernel(function):
-        """Compile a scalar physics function (cached on disk between processes)."""
-        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy")(function)
+        """Compile a scalar physics function (cached on disk between processes), without
+        reference counting: it allocates no array and returns none (module docstring)."""
+        return numba.njit(**_OPTIONS, _nrt=False)(function)
+
+    def managed_kernel(function):
+        """Compile a kernel that allocates arrays or returns them (reference counted)."""
+        return numba.njit(**_OPTIONS, _nrt=True)(function)
 
     def parallel_kernel(function):
         """Compile a loop over ensemble members whose `prange` loop runs on all cores."""
-        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy", parallel=True)(function)
+        return numba.njit(**_OPTIONS, parallel=True, _nrt=True)(function)
 
     def inline_kernel(function):
-        """Compile a small kernel that is inlined into its callers (no call overhead)."""
-        return numba.njit(cache=CACHE, fastmath=False, error_model="numpy", inline="always")(
-            function
-        )
+        """Compile a small kernel that is inlined into its callers (no call overhead; inlined,
+        it is counted or not as its caller is)."""
+        return numba.njit(**_OPTIONS, inline="always", _nrt=True)(function)
 
     prange = numba.prange
 
@@ -173,5 +199,5 @@ else:
     def kernel(function):
         return function
 
-    parallel_kernel = inline_kernel = kernel
+    parallel_kernel = inline_kernel = managed_kernel = kernel
     prange = range

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..units import FT, RANKINE, SLUG
-from ._jit import kernel
+from ._jit import kernel, managed_kernel
 from .constants import G0, P0, R_AIR, R_EARTH, SUTHERLAND_BETA, SUTHERLAND_S, T0
 
 # FDC writes the pressure exponent's denominator as 1.86584 = 0.0065 * 287.053, rounded; the
@@ -18,13 +18,14 @@ from .constants import G0, P0, R_AIR, R_EARTH, SUTHERLAND_BETA, SUTHERLAND_S, T0
 _LAPSE_TIMES_R = 1.86584
 
 
-@kernel
+# managed (reference counted: model/_jit.py), as both accept arrays of altitudes too
+@managed_kernel
 def gravity(H):
     """Gravitational acceleration g [m/s^2] at altitude H [m] (inverse-square law)."""
     return G0 * (R_EARTH / (R_EARTH + H)) ** 2
 
 
-@kernel
+@managed_kernel
 def atmosphere(H):
     """Return (g, T, ps, rho, mu) at altitude H [m].
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import inline_kernel, kernel
+from ._jit import inline_kernel, kernel, managed_kernel
 from .aerodynamics import N_COEFFICIENTS, ONE, TABLE_SLOTS, coefficients
 from .airdata import air_data
 from .atmosphere import atmosphere
@@ -241,7 +241,7 @@ def write_outputs(out, V, m, cbar, angles, rates, rates_and_engine, C, aerodynam
         out[k] = values[k]
 
 
-@kernel
+@managed_kernel
 def derivatives_one(x, u, w, prm, table):
     """State derivative (12,) of one state."""
     xdot = np.empty(12)
@@ -249,7 +249,7 @@ def derivatives_one(x, u, w, prm, table):
     return xdot
 
 
-@kernel
+@managed_kernel
 def derivatives_many(X, U, W, prm, table):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
@@ -260,7 +260,7 @@ def derivatives_many(X, U, W, prm, table):
     return Xdot
 
 
-@kernel
+@managed_kernel
 def outputs_many(X, U, W, prm, table):
     """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]

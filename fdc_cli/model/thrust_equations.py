@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import kernel
+from ._jit import kernel, managed_kernel
 from .atmosphere import atmosphere, stevens_lewis_atmosphere
 from .constants import AIRDATA_GAMMA_R
 from .equations_of_motion import (
@@ -107,7 +107,7 @@ def evaluate(x, u, w, prm, terms, xdot, engine_at, out, work):
     )  # fmt: skip
 
 
-@kernel
+@managed_kernel
 def derivatives_one(x, u, w, prm, terms):
     """State derivative (13,) of one state."""
     xdot = np.empty(N_STATES)
@@ -116,7 +116,7 @@ def derivatives_one(x, u, w, prm, terms):
     return xdot
 
 
-@kernel
+@managed_kernel
 def derivatives_many(X, U, W, prm, terms):
     """State derivatives (N, 13) of an ensemble; X (N, 13), U (N, 5), W (N, 6)."""
     n = X.shape[0]
@@ -127,7 +127,7 @@ def derivatives_many(X, U, W, prm, terms):
     return Xdot
 
 
-@kernel
+@managed_kernel
 def outputs_many(X, U, W, prm, terms):
     """State derivatives (N, 13) and the outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]

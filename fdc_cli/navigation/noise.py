@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..model._jit import kernel
+from ..model._jit import kernel, managed_kernel
 
 NAV_DOMAIN = 0x4E4156  # "NAV": keeps navigation streams apart from other uses of the seed
 DEFAULT_SAMPLE_TIME = 0.01  # [s], when neither the scenario nor the caller gives one
@@ -103,7 +103,7 @@ def discretise(noise_filter: NoiseFilter, dt: float):
     return Ad, Bd[:, 0].copy(), C[0].copy(), 0.5 * (P + P.T)
 
 
-@kernel
+@managed_kernel
 def _run_filter(Ad, Bd, C, x0, w, out):
     n = Ad.shape[0]
     x = x0.copy()

@@ -5,10 +5,9 @@ distance, gust distances, turbulence filters, autopilot states). For each member
 integrates steps k0..k1 with the chosen method, checks the stop conditions after every step,
 runs the autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in
 start_members) and then records the signal vector (layout.SIGNALS) every `record_every`
-steps. The Python driver (integrators.py) calls it in chunks so that progress can be shown
-and Ctrl-C honoured between chunks.
+steps. integrators.py calls it in chunks (progress and Ctrl-C between them).
 
-Arguments are named tuples (numba compiles attribute access to plain loads):
+Arguments are named tuples (attribute access compiles to plain loads; see model/_jit.py):
   config     LoopConfig: the run's switches and offsets
   model      fdc_cli.model.aircraft.ModelArrays: the aircraft (equations_of_motion)
   ensemble   EnsembleArrays: per-member arrays stacked along a first axis (tables shared);
@@ -45,7 +44,7 @@ from ..control.kernels import (
     control_update,
 )
 from ..layout import Layout
-from ..model._jit import inline_kernel, kernel, parallel_kernel, prange
+from ..model._jit import inline_kernel, kernel, managed_kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate, work_size
 from ..model.signals import INPUT_NAMES, WIND_NAMES
 from ..model.thrust_equations import evaluate as evaluate_jet
@@ -157,7 +156,7 @@ class Work(NamedTuple):
     model: np.ndarray  # the aircraft model's scratch (equations_of_motion.work_size)
 
 
-@kernel
+@inline_kernel
 def member_arrays(ensemble, i):
     """Member i's MemberArrays."""
     e = ensemble
@@ -174,7 +173,7 @@ def member_arrays(ensemble, i):
     )
 
 
-@kernel
+@managed_kernel
 def new_work(config, model):
     """Scratch arrays of `derivative`; w, earth and gust start at zero. The autopilot's arrays
     are sized by config, the aircraft model's by its arrays (ModelArrays)."""
@@ -288,7 +287,7 @@ def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise,
     return changed
 
 
-@kernel
+@managed_kernel
 def signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig):
     """Fill sig (layout.SIGNALS, then the control signals) with the recorded signals at t."""
     ydot = np.empty(y.shape[0])
@@ -342,7 +341,7 @@ def stop_reason(y, stops):
     return 0
 
 
-@kernel
+@inline_kernel
 def noise_row(noise, i, k, every):
     """White-noise samples (3,) of member i held over step k."""
     return noise[i, k // every]
@@ -378,24 +377,29 @@ def run_chunk(k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, 
                            stops, status, history, rec_cols, records)  # fmt: skip
 
 
-@kernel
+@managed_kernel
 def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
                    status, history, rec_cols, records):  # fmt: skip
-    """Advance running member i from step k0 to step k1 (run_chunk's arguments).
+    """Advance running member i from step k0 to step k1 (run_chunk's arguments): allocate the
+    scratch, run the uncounted loop (_advance). Shared by run_chunk and the stepping kernel, so
+    the loop compiles once per kind of run (inlined into run_chunk, 1000-member ensembles ran
+    10 % faster, but each kind of stepped run compiled it once more: minutes)."""
+    sig = np.empty(N_SIGNALS + config.control_signals)
+    stages = np.empty((5, Y.shape[1]))
+    _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
+             status, history, rec_cols, records, sig, np.empty(0), new_work(config, model),
+             stages)  # fmt: skip
 
-    A function of its own, shared by run_chunk and the stepping kernel, so that the loop body
-    compiles once per kind of run. Inlined into run_chunk's parallel loop, 1000-member RK4
-    ensembles ran about 10 % faster, but every kind of stepped run then compiled the body
-    once more (minutes)."""
+
+@kernel
+def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
+             status, history, rec_cols, records, sig, no_out, work, stages):  # fmt: skip
+    """advance_member's loop, with its scratch (no reference counting: model/_jit.py)."""
     ny = Y.shape[1]
     method, every, noise_every = config.method, config.record_every, config.noise_every
     member = member_arrays(ensemble, i)
-    sig = np.empty(N_SIGNALS + config.control_signals)
-    no_out = np.empty(0)
-    work = new_work(config, model)
     y = Y[i]
-    f1, f2, f3, f4 = np.empty(ny), np.empty(ny), np.empty(ny), np.empty(ny)
-    tmp = np.empty(ny)
+    f1, f2, f3, f4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
     hist = history[i]
     # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
     derivative(k0 * h, y, f1, config, model, member, autopilot, control, i,
@@ -456,7 +460,7 @@ def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control,
             return
 
 
-@kernel
+@managed_kernel
 def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_cols, records):
     """Start the control laws' filters in equilibrium (when asked), run the discrete logic
     at t = 0 (modes engaged at the start, events at t = 0) and record sample 0 of every
@@ -479,7 +483,7 @@ def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_col
             records[i, 0, c] = sig[rec_cols[c]]
 
 
-@kernel
+@managed_kernel
 def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
     """State derivative of member i (scipy's adaptive integrators, linearisation)."""
     ydot = np.empty(y.shape[0])
@@ -488,7 +492,7 @@ def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
     return ydot
 
 
-@kernel
+@managed_kernel
 def signals_one(t, y, config, model, member, autopilot, control, i, noise):
     """The signal vector of member i (for scipy's adaptive integrators)."""
     sig = np.empty(N_SIGNALS + config.control_signals)

@@ -109,7 +109,8 @@ def _in_package_imports(module: str, path: Path) -> set[str]:
 def _compiles(text: str) -> bool:
     """The module compiles kernels: it imports one of _jit's decorators (not merely its
     settings, as simulation/compilation.py and the warm-up do)."""
-    return bool(re.search(r"_jit import [^\n]*\b(inline_kernel|kernel|parallel_kernel)\b", text))
+    decorators = "inline_kernel|kernel|managed_kernel|parallel_kernel"
+    return bool(re.search(rf"_jit import [^\n]*\b({decorators})\b", text))
 
 
 def test_a_module_compiles_when_it_imports_a_decorator():

@@ -167,8 +167,8 @@ def _sweep_taper(tau, d, fade_in, fade_out):
 def pilot_inputs(t, pieces, table_time, table_value, du):
     """Add the value of every piece at time t [s] to du (6,), by channel (du zeroed by caller).
 
-    Inlined into the derivative: a compiled call with array arguments costs about 50 ns, as
-    much as evaluating a piece."""
+    Inlined into the derivative (a compiled call with array arguments cost about 50 ns while
+    the kernels counted references, as much as evaluating a piece)."""
     for i in range(pieces.shape[0]):
         du[int(pieces[i, COL_CHANNEL])] += piece_value(t, pieces, i, table_time, table_value)
 

@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable, Sequence
 
 from ..model._jit import JIT_ENABLED, cache_base
-from . import kernel
+from . import kernel, pointwise
 from .run import PreparedRun
 
 #: seconds of loading after which a compile is announced (loading a cached kernel is faster)
@@ -62,7 +62,7 @@ def prepare(run: PreparedRun, adaptive: bool = False) -> float:
         return 0.0
     if adaptive:
         member = run.member_arrays(0)
-        calls = [(kernel.derivative_one, (0.0, run.state[0], run.config, run.model, member,
+        calls = [(pointwise.derivative_one, (0.0, run.state[0], run.config, run.model, member,
                                           None, None, 0, run.noise_at(0, 0.0)))]  # fmt: skip
     else:
         chunk = (run.steps_done, run.steps_done, run.h, run.state, *run.loop_arrays,

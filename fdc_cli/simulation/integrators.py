@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import kernel
+from . import kernel, pointwise
 from .recording import RecordSink
 from .run import PreparedRun
 from .stops import FIRST_CODE
@@ -86,7 +86,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         member = run.member_arrays(i)
 
         def rhs(t, y, i=i, member=member):
-            return kernel.derivative_one(
+            return pointwise.derivative_one(
                 t, y, run.config, run.model, member, None, None, 0, run.noise_at(i, t)
             )
 
@@ -103,7 +103,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
             max_step=noise_dt if run.scenario.turbulence else np.inf,
         )
         for row, t in enumerate(solution.t):
-            sig = kernel.signals_one(
+            sig = pointwise.signals_one(
                 t,
                 solution.y[:, row],
                 run.config,

@@ -401,6 +401,9 @@ def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise
     y = Y[i]
     f1, f2, f3, f4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
     hist = history[i]
+    states_only = True  # only aircraft states recorded: copied from y
+    for c in range(rec_cols.shape[0]):
+        states_only &= SIG_STATES <= rec_cols[c] < SIG_STATES + N_AIRCRAFT
     # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
     derivative(k0 * h, y, f1, config, model, member, autopilot, control, i,
                noise_row(noise, i, k0, noise_every), work, no_out)  # fmt: skip
@@ -449,11 +452,13 @@ def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise
                 status[i, ST_HISTORY] = 0  # states were reset: restart the history
         if reason != NOT_FINITE and (k + 1) % every == 0:
             # also the sample where a stop condition was met
-            signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
-                          n_next, sig)  # fmt: skip
             row = (k + 1) // every
+            if not states_only:  # (else signal_vector would evaluate every signal)
+                signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
+                              n_next, sig)  # fmt: skip
             for c in range(rec_cols.shape[0]):
-                records[i, row, c] = sig[rec_cols[c]]
+                col = rec_cols[c]
+                records[i, row, c] = y[col - SIG_STATES] if states_only else sig[col]
         if reason != 0:
             status[i, ST_REASON] = reason
             status[i, ST_STEP] = k + 1
@@ -481,20 +486,3 @@ def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_col
         signal_vector(0.0, Y[i], config, model, member, autopilot, control, i, noise[i, 0], sig)
         for c in range(rec_cols.shape[0]):
             records[i, 0, c] = sig[rec_cols[c]]
-
-
-@managed_kernel
-def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
-    """State derivative of member i (scipy's adaptive integrators, linearisation)."""
-    ydot = np.empty(y.shape[0])
-    derivative(t, y, ydot, config, model, member, autopilot, control, i, noise,
-               new_work(config, model), np.empty(0))  # fmt: skip
-    return ydot
-
-
-@managed_kernel
-def signals_one(t, y, config, model, member, autopilot, control, i, noise):
-    """The signal vector of member i (for scipy's adaptive integrators)."""
-    sig = np.empty(N_SIGNALS + config.control_signals)
-    signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig)
-    return sig

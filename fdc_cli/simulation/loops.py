@@ -38,7 +38,7 @@ from ..analysis.margins import LoopMargins, loop_margins
 from ..control.graph import wired
 from ..control.signals import AIRCRAFT_SIGNALS, split_sign
 from ..errors import UsageError
-from . import integrators, kernel
+from . import integrators, kernel, pointwise
 from .closed_loop import _PASSIVE
 from .resources import Resources
 from .run import PreparedRun
@@ -111,7 +111,7 @@ class _Point:
 
     def signals(self, y: np.ndarray) -> np.ndarray:
         run = self.run
-        return kernel.signals_one(self.t, y, run.config, run.model, run.member_arrays(0),
+        return pointwise.signals_one(self.t, y, run.config, run.model, run.member_arrays(0),
                                   run.autopilot, run.control, 0, self.noise)  # fmt: skip
 
     def column(self, name: str) -> int:

@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import UsageError
 from ..layout import Layout
 from ..model.signals import Signal
-from . import kernel
+from . import kernel, pointwise
 from .layout import N_SIGNALS, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
 from .recording import recorded_groups
@@ -305,7 +305,7 @@ class PreparedRun:
         """The compiled state derivative of member i at (t, y), the autopilot's discrete
         state and the noise (default: the sample held at t) as they are."""
         noise = self.noise_at(i, t) if noise is None else noise
-        return kernel.derivative_one(
+        return pointwise.derivative_one(
             t,
             np.asarray(y, dtype=float),
             self.config,

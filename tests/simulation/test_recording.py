@@ -51,3 +51,27 @@ def test_the_results_file_size_counts_what_is_recorded():
     size = estimate(scenario(ensemble={"members": 20}))
     assert (size.columns, size.samples) == (18, 101)
     assert size.file_bytes == 20 * 101 * 18 * 8
+
+
+def test_states_recorded_alone_are_those_of_a_full_recording():
+    """A run that records only the aircraft's states copies them from the state vector, not
+    from the signal vector: to the bit the same samples, also at a stop between samples and
+    for each member of a turbulent ensemble."""
+    from pathlib import Path
+
+    import numpy as np
+
+    from fdc_cli.formats.scenario_file import read_scenario
+    from fdc_cli.simulation.engine import simulate
+
+    scenario = Path(__file__).resolve().parents[2] / "scenarios" / "oloop2-dryden.yaml"
+    common = ["time.duration=30", "ensemble.members=3", "stop.altitude_above=616"]
+    runs = {}
+    for record in ("[states]", "[states, inputs, outputs]"):
+        loaded = read_scenario(scenario, [*common, f"record={record}"])
+        runs[record] = simulate(loaded.scenario, loaded.resources)
+    alone, full = runs["[states]"], runs["[states, inputs, outputs]"]
+    assert "outputs" not in alone.groups
+    assert "2 of 3 members stopped early" in alone.metadata["stop_reason"]  # above 616 m
+    for name, values in full.groups["states"].items():
+        assert np.array_equal(alone.groups["states"][name], values, equal_nan=True), name

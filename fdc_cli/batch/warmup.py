@@ -36,8 +36,35 @@ class Kind:
     alternatives: tuple[Path, ...] = ()
 
 
-def bundled_scenarios(root: Path) -> list[Path]:
+def bundled_scenarios(root: Path | None = None) -> list[Path]:
+    """The bundled scenarios under `root` (default: bundled_root())."""
+    root = bundled_root() if root is None else root
     return sorted(p for pattern in BUNDLED for p in root.glob(pattern))
+
+
+def bundled_root() -> Path:
+    """The folder holding the bundled scenarios: the source tree, or the current folder."""
+    source = Path(__file__).resolve().parents[2]
+    return source if (source / "scenarios").is_dir() else Path.cwd()
+
+
+def load_warmed_kinds() -> int:
+    """Load the serial kernels of every kind of run among the bundled scenarios, if `fdc
+    warmup` compiled them for this version of the sources (else nothing: a compile here
+    would take minutes). For a process that forks the runs after (the warm server): they
+    then load nothing. The number of kinds loaded."""
+    paths = bundled_scenarios()
+    stamp = _stamp(paths)
+    if stamp is None or not stamp.exists():
+        return 0
+    from ..simulation import compilation
+
+    found, _ = kinds(paths)
+    notify = compilation.notify  # (_compile silences it: a worker's parent reports)
+    try:
+        return sum(_compile(kind, every_loop=False)[1] is not None for kind in found)
+    finally:
+        compilation.notify = notify
 
 
 def kind_of_scenario(scenario) -> tuple[str, str]:
@@ -74,9 +101,10 @@ def kinds(paths: Iterable[Path]) -> tuple[list[Kind], list[str]]:
             for signature, (name, group) in found.items()], skipped  # fmt: skip
 
 
-def _compile(kind: Kind) -> tuple[Kind, float | None, list[str]]:
+def _compile(kind: Kind, every_loop: bool = True) -> tuple[Kind, float | None, list[str]]:
     """In a worker: prepare the kind's scenario (an ensemble's kernels are those of a single
-    run) and compile (or load) its kernels; (kind, seconds or None when none of its
+    run) and compile (or load) its kernels, the parallel loop of ensembles too unless not
+    `every_loop`; (kind, seconds or None when none of its
     scenarios could be prepared, the messages of those skipped)."""
     from ..errors import FdcError
     from ..formats.scenario_file import read_scenario
@@ -94,7 +122,7 @@ def _compile(kind: Kind) -> tuple[Kind, float | None, list[str]]:
         except FdcError as exc:
             skipped.append(f"{path}: skipped ({exc.messages()[0]})")
             continue
-        seconds = compilation.prepare(run, scenario.integrator.method in ADAPTIVE)
+        seconds = compilation.prepare(run, scenario.integrator.method in ADAPTIVE, every_loop)
         return Kind(kind.name, kind.signature, path), seconds, skipped
     return kind, None, skipped
 

@@ -68,11 +68,13 @@ def start(idle_minutes: float, foreground: bool) -> None:
 
 def _serve(paths: dict, idle_minutes: float) -> None:
     from ..batch.runner import preload
+    from ..batch.warmup import load_warmed_kinds
     from ..service.daemon import Server, log
     from .main import COMMANDS
 
     log(f"loading fdc (pid {os.getpid()})")
     preload()
+    log(f"loaded the kernels of {load_warmed_kinds()} kinds of run")
     for module, _, _ in COMMANDS.values():
         __import__(module)
     try:

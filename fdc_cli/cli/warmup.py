@@ -27,19 +27,13 @@ def warmup(jobs, scenarios):
     from ..batch.warmup import bundled_scenarios, warm_up
     from ..model._jit import cache_base
 
-    paths = _scenario_paths(scenarios) if scenarios else bundled_scenarios(_root())
+    paths = _scenario_paths(scenarios) if scenarios else bundled_scenarios()
     jobs = jobs or max(1, min(4, os.cpu_count() or 1))
     n = len(paths)
     click.echo(f"compiling the kernels of {n} scenario{'s' * (n != 1)} ({jobs} "
                f"process{'es' * (jobs != 1)}) into {cache_base()}", err=True)  # fmt: skip
     seconds = warm_up(paths, jobs, lambda line: click.echo(f"  {line}", err=True))
     click.echo(f"warm-up done in {seconds:.1f} s", err=True)
-
-
-def _root() -> Path:
-    """The folder holding the bundled scenarios: the source tree, or the current folder."""
-    source = Path(__file__).resolve().parents[2]
-    return source if (source / "scenarios").is_dir() else Path.cwd()
 
 
 def _scenario_paths(arguments) -> list[Path]:

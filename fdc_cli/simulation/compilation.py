@@ -19,7 +19,7 @@ import time
 from collections.abc import Callable, Sequence
 
 from ..model._jit import JIT_ENABLED, cache_base
-from . import kernel, pointwise
+from . import integrators, kernel, pointwise
 from .run import PreparedRun
 
 #: seconds of loading after which a compile is announced (loading a cached kernel is faster)
@@ -56,8 +56,10 @@ def kind_of(run: PreparedRun) -> str:
     return ", ".join(parts) or "plain"
 
 
-def prepare(run: PreparedRun, adaptive: bool = False) -> float:
-    """Compile or load the kernels `run` calls; the seconds it took."""
+def prepare(run: PreparedRun, adaptive: bool = False, every_loop: bool = False) -> float:
+    """Compile or load the kernels `run` calls (`every_loop`: the serial and the parallel
+    loop, for a kind of run whose ensembles and single runs are to be ready); the seconds
+    it took."""
     if not JIT_ENABLED:
         return 0.0
     if adaptive:
@@ -65,9 +67,9 @@ def prepare(run: PreparedRun, adaptive: bool = False) -> float:
         calls = [(pointwise.derivative_one, (0.0, run.state[0], run.config, run.model, member,
                                           None, None, 0, run.noise_at(0, 0.0)))]  # fmt: skip
     else:
-        chunk = (run.steps_done, run.steps_done, run.h, run.state, *run.loop_arrays,
-                 run.stop_table, run.status, run.history, run.rec_cols, run.records)  # fmt: skip
-        calls = [(kernel.start_members, run.start_arguments()), (kernel.run_chunk, chunk)]
+        loops = (True, False) if every_loop else (None,)
+        calls = [(kernel.start_members, run.start_arguments())]
+        calls += [integrators.chunk_call(run, run.steps_done, serial) for serial in loops]
     return compile_calls(calls, kind_of(run))
 
 

@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from . import kernel, pointwise
+from . import kernel, pointwise, step_kernel
 from .recording import RecordSink
 from .run import PreparedRun
 from .stops import FIRST_CODE
@@ -31,9 +31,30 @@ def start(run: PreparedRun) -> None:
 def advance(run: PreparedRun, k_end: int) -> None:
     """Integrate every running member from run.steps_done to step k_end (fixed step)."""
     k_end = min(k_end, run.n_steps)
-    kernel.run_chunk(run.steps_done, k_end, run.h, run.state, *run.loop_arrays, run.stop_table,
-                     run.status, run.history, run.rec_cols, run.records)  # fmt: skip
+    function, arguments = chunk_call(run, k_end)
+    function(*arguments)
     run.steps_done = k_end
+
+
+def chunk_call(run: PreparedRun, k_end: int, serial: bool | None = None) -> tuple:
+    """(kernel, arguments) that advance the run to step k_end. On all cores (kernel.run_chunk)
+    unless `serial` (default: one member, or numba on one thread, as in a batch's workers):
+    then on this thread, by the stepping kernel's loop. That loop is the same (the members
+    advance as in run_chunk, to the bit), and a process can load it before it forks (the warm
+    server does), where run_chunk's thread pool makes forking unsafe."""
+    if serial is None:
+        serial = len(run.members) == 1 or _threads() == 1
+    arguments = (run.steps_done, k_end, run.h, run.state, *run.loop_arrays, run.stop_table,
+                 run.status, run.history, run.rec_cols, run.records)  # fmt: skip
+    if serial:
+        return step_kernel.step_members, (*arguments, np.empty((len(run.members), 0)), 0)
+    return kernel.run_chunk, arguments
+
+
+def _threads() -> int:
+    import numba
+
+    return numba.get_num_threads()
 
 
 def all_stopped(run: PreparedRun) -> bool:

@@ -72,3 +72,21 @@ def test_kinds_are_told_from_the_validated_scenario_without_preparing_it(monkeyp
         ("autopilot", AUTOPILOT, ()),
         ("control laws", control, ()),
     ]
+
+
+def test_a_warm_server_loads_the_kinds_only_once_warmed_up(monkeypatch, tmp_path):
+    """load_warmed_kinds (fdc server) loads the serial kernels of each kind of the bundled
+    scenarios after `fdc warmup` of them, and nothing before (it would compile for minutes);
+    the compile announcements stay on for the commands the server forks."""
+    from fdc_cli.batch import warmup
+    from fdc_cli.simulation import compilation
+
+    chosen = [tmp_path / "oloop1.yaml", tmp_path / "alh.yaml"]
+    chosen[0].write_text((ROOT / "scenarios" / "oloop1-elevator-block.yaml").read_text())
+    chosen[1].write_text((ROOT / "scenarios" / "apilot1-alh.yaml").read_text())
+    monkeypatch.setattr(warmup, "bundled_scenarios", lambda root=None: chosen)
+    assert warmup.load_warmed_kinds() == 0  # these copies were never warmed up
+    warmup.warm_up(chosen)
+    notify = compilation.notify
+    assert warmup.load_warmed_kinds() == 2  # plain, autopilot
+    assert compilation.notify is notify

@@ -57,14 +57,8 @@ def load_warmed_kinds() -> int:
     stamp = _stamp(paths)
     if stamp is None or not stamp.exists():
         return 0
-    from ..simulation import compilation
-
     found, _ = kinds(paths)
-    notify = compilation.notify  # (_compile silences it: a worker's parent reports)
-    try:
-        return sum(_compile(kind, every_loop=False)[1] is not None for kind in found)
-    finally:
-        compilation.notify = notify
+    return sum(_compile(kind, every_loop=False)[1] is not None for kind in found)
 
 
 def kind_of_scenario(scenario) -> tuple[str, str]:
@@ -102,17 +96,26 @@ def kinds(paths: Iterable[Path]) -> tuple[list[Kind], list[str]]:
 
 
 def _compile(kind: Kind, every_loop: bool = True) -> tuple[Kind, float | None, list[str]]:
-    """In a worker: prepare the kind's scenario (an ensemble's kernels are those of a single
-    run) and compile (or load) its kernels, the parallel loop of ensembles too unless not
-    `every_loop`; (kind, seconds or None when none of its
-    scenarios could be prepared, the messages of those skipped)."""
+    """Prepare the kind's scenario (an ensemble's kernels are those of a single run) and
+    compile (or load) its kernels, the parallel loop of ensembles too unless not
+    `every_loop`, without announcing it (the caller reports); (kind, seconds or None when none
+    of its scenarios could be prepared, the messages of those skipped)."""
+    from ..simulation import compilation
+
+    notify, compilation.notify = compilation.notify, None
+    try:
+        return _compile_quietly(kind, every_loop)
+    finally:
+        compilation.notify = notify
+
+
+def _compile_quietly(kind: Kind, every_loop: bool) -> tuple[Kind, float | None, list[str]]:
     from ..errors import FdcError
     from ..formats.scenario_file import read_scenario
     from ..simulation import compilation
     from ..simulation.run import PreparedRun
     from ..simulation.scenario import ADAPTIVE
 
-    compilation.notify = None  # the parent reports
     skipped = []
     for path in (kind.scenario, *kind.alternatives):
         try:

@@ -163,7 +163,7 @@ def _stamp(paths: list[Path]) -> Path | None:
     of the sources: in its kernel cache directory (None without one)."""
     from ..model import _jit
 
-    directory = getattr(_jit, "_cache", None)
+    directory = getattr(_jit, "CACHE_DIRECTORY", None)
     if directory is None:
         return None
     try:

@@ -6,9 +6,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..model._jit import JIT_ENABLED
 from ..navigation.layout import N_PARAMS
 from ..navigation.signals import stack_navaids
 from .encode import EncodedControl
+from .generated import nothing
 from .kernels import PAD, ControlArrays
 from .layout import B_DISC, B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, D_HELD, D_NEXT_SAMPLE, KINDS
 
@@ -24,7 +26,8 @@ def stack_controls(
     """Stack the members' controllers (same structure; parameters may differ), with the
     EncodedNavaids and their noise tables (navigation.signals.noise_sequences) of each
     member when the blocks read navigation signals. The discrete states are copies: the
-    loop's updates leave `encoded` as it was."""
+    loop's updates leave `encoded` as it was. The blocks are left to the interpreter
+    (generated.with_compiled_blocks compiles them; simulation/compilation.prepare does)."""
     first = encoded[0]
     n = len(encoded)
     blocks = first.blocks.reshape(-1, BLOCK_ROW.size)
@@ -38,10 +41,13 @@ def stack_controls(
     else:
         nav_prm, nav_noise = np.zeros((n, 0, N_PARAMS)), np.zeros((n, 0, 0))
         nav_dt, nav_count = np.zeros((n, 0)), np.zeros((n, 0), dtype=np.int64)
+    member_blocks, wires, params = stacked("blocks"), stacked("wires"), stacked("params")
+    params = np.concatenate([params, np.zeros((n, PAD))], axis=1)
+    interpreted = nothing() if JIT_ENABLED else 0  # (generated.with_compiled_blocks)
     return ControlArrays(
-        blocks=stacked("blocks"),
-        wires=stacked("wires"),
-        params=np.concatenate([stacked("params"), np.zeros((n, PAD))], axis=1),
+        blocks=member_blocks,
+        wires=wires,
+        params=params,
         ref_init=stacked("ref_init"),
         ref_pieces=stacked("ref_pieces"),
         ref_time=first.ref_time,
@@ -62,6 +68,9 @@ def stack_controls(
         n_late=int(np.sum(blocks[:, B_PHASE] == 1.0)) if continuous else 0,
         n_filters=int(np.sum(blocks[:, B_N_STATES] > 0.0)),
         sampled=int(any(KINDS[int(k)] in SAMPLED for k in blocks[:, B_KIND])),
+        compiled=0,
+        early_blocks=interpreted,
+        late_blocks=interpreted,
     )
 
 

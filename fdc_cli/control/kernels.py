@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..model._jit import inline_kernel, kernel, managed_kernel
+from ..model._jit import address, call_block_code, inline_kernel, kernel, managed_kernel
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import navaid_signals
 from ..simulation.pilot_inputs.kernel import pilot_inputs
@@ -114,6 +114,9 @@ class ControlArrays(NamedTuple):
     n_late: int  # blocks computed after it (continuous)
     n_filters: int  # blocks with continuous states
     sampled: int  # 1: some block samples at step boundaries (sample-hold, noise, latch)
+    compiled: int  # 1: the blocks run as code of their own (generated.py), 0: interpreted
+    early_blocks: int  # the addresses of the compiled functions of the blocks before and
+    late_blocks: int  # after the aircraft model (generated.py; interpreted: do nothing)
 
 
 @kernel
@@ -167,16 +170,23 @@ def _navigation(t, y, c, i, bus):
 def control_early(t, y, w, offset, c, i, bus, u):
     """Before the aircraft model (module docstring)."""
     bus[BUS_T] = t
-    for j in range(12):
-        bus[BUS_STATES + j] = y[j]
     engine = offset + c.n_states  # an engine's own states follow the control laws'
     for j in range(N_ENGINE_STATES):
         bus[BUS_ENGINE_STATES + j] = y[engine + j] if engine + j < y.shape[0] else np.nan
-    for j in range(6):
-        bus[BUS_WIND + j] = w[j]
+    if c.compiled == 0:  # (compiled: the signals read are copied by the compiled blocks)
+        for j in range(12):
+            bus[BUS_STATES + j] = y[j]
+        for j in range(6):
+            bus[BUS_WIND + j] = w[j]
     if c.nav_prm.shape[1] > 0:
         _navigation(t, y, c, i, bus)
-    if c.period > 0.0:  # the values held since the last sample
+    if c.compiled != 0:  # the references and the blocks (generated.py)
+        yp = address(y)  # (no derivatives: y stands for ydot)
+        call_block_code(c.early_blocks, address(bus), address(c.params[i]), yp, yp,
+                        address(c.disc[i]), address(w), address(u), address(c.ref_init[i]),
+                        address(c.ref_pieces[i]), address(c.ref_time), address(c.ref_value), t,
+                        offset)  # fmt: skip
+    elif c.period > 0.0:  # the values held since the last sample
         for j in range(c.held):
             bus[BUS_REFERENCES + j] = c.disc[i, D_HELD + j]
     else:  # (calls only when there is something to do: each costs reference counts)
@@ -200,16 +210,22 @@ def control_early(t, y, w, offset, c, i, bus, u):
 @inline_kernel
 def control_late(y, ydot, out, offset, c, i, bus, u):
     """After the aircraft model (module docstring); out: the model outputs, or empty."""
-    for j in range(6):
-        bus[BUS_INPUTS + j] = u[j]
-    for j in range(12):
-        bus[BUS_DERIVATIVES + j] = ydot[j]
+    if c.compiled == 0:  # (compiled: the signals read are copied by the compiled blocks)
+        for j in range(6):
+            bus[BUS_INPUTS + j] = u[j]
+        for j in range(12):
+            bus[BUS_DERIVATIVES + j] = ydot[j]
     engine = offset + c.n_states
     for j in range(N_ENGINE_STATES):
         bus[BUS_ENGINE_DERIVATIVES + j] = ydot[engine + j] if engine + j < y.shape[0] else np.nan
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
-    if c.period == 0.0:
+    if c.compiled != 0:
+        call_block_code(c.late_blocks, address(bus), address(c.params[i]), address(y),
+                        address(ydot), address(c.disc[i]), address(y), address(u),
+                        address(c.ref_init[i]), address(c.ref_pieces[i]), address(c.ref_time),
+                        address(c.ref_value), bus[BUS_T], offset)  # fmt: skip
+    elif c.period == 0.0:
         t = bus[BUS_T]
         if c.n_late > 0:
             block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, False, 0,

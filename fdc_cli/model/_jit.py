@@ -28,11 +28,14 @@ of a controller (its bus, references and block loop) fell from 0.8 to 0.2 of a p
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import os
 import shutil
 import stat
+import sys
 import tempfile
 import time
+from functools import cache
 from pathlib import Path
 
 JIT_ENABLED = os.environ.get("FDC_DISABLE_JIT", "0").lower() in ("", "0", "false", "no")
@@ -167,10 +170,10 @@ def cache_directory() -> Path | None:
 if JIT_ENABLED:
     import numba
 
-    _cache = cache_directory()
-    CACHE = _cache is not None  # False: compile in every process (no safe place to cache)
+    CACHE_DIRECTORY = cache_directory()
+    CACHE = CACHE_DIRECTORY is not None  # False: compile in every process (no safe place)
     if CACHE:
-        numba.config.CACHE_DIR = str(_cache)
+        numba.config.CACHE_DIR = str(CACHE_DIRECTORY)
 
     _OPTIONS = {"cache": CACHE, "fastmath": False, "error_model": "numpy"}
 
@@ -194,6 +197,67 @@ if JIT_ENABLED:
 
     prange = numba.prange
 
+    from numba.core import types as _types
+    from numba.core.errors import TypingError as _TypingError
+    from numba.extending import intrinsic as _intrinsic
+
+    def _pointer_type(array):
+        if not isinstance(array, _types.Array) or array.layout != "C":
+            raise _TypingError(f"address: a C-contiguous array only, not {array}")
+        return _types.CPointer(array.dtype)
+
+    @_intrinsic
+    def address(typingctx, array):
+        """The address of a C-contiguous array's first element, as a typed pointer (for the
+        compiled functions the loop calls through a pointer: compiled_function)."""
+
+        def codegen(context, builder, signature, args):
+            return context.make_array(signature.args[0])(context, builder, args[0]).data
+
+        return _pointer_type(array)(array), codegen
+
+    @_intrinsic
+    def address_at(typingctx, array, index):
+        """The address of element `index` of a C-contiguous one-dimensional array."""
+
+        def codegen(context, builder, signature, args):
+            data = context.make_array(signature.args[0])(context, builder, args[0]).data
+            return builder.gep(data, [args[1]])
+
+        return _pointer_type(array)(array, _types.intp), codegen
+
+    def _call_address(context, builder, signature, args):
+        """Call the C function at the address args[0] with args[1:] (signature's types)."""
+        from llvmlite import ir
+
+        returns = signature.return_type
+        result = ir.VoidType() if returns == _types.void else context.get_value_type(returns)
+        arguments = [context.get_value_type(a) for a in signature.args[1:]]
+        function = builder.inttoptr(args[0], ir.FunctionType(result, arguments).as_pointer())
+        value = builder.call(function, args[1:])
+        return context.get_dummy_value() if returns == _types.void else value
+
+    @_intrinsic
+    def call_term_code(typingctx, function, variables, parameters, C):
+        """CY_betadot from the term code at address `function` (model/term_code.py: a
+        compiled_function's `.address`, an integer)."""
+        return _types.float64(_types.intp, variables, parameters, C), _call_address
+
+    @_intrinsic
+    def call_block_code(typingctx, function, bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv,
+                        t, offset):  # fmt: skip
+        """Call the block code at address `function` (control/generated.py: a
+        compiled_function's `.address`, an integer)."""
+        arguments = (bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset)
+        return _types.void(_types.intp, *arguments), _call_address
+
+    def compiled_function(signature):
+        """Compile a function to a C-callable one of `signature` (numba's cfunc, cached on
+        disk as the kernels are), which compiled code calls through a pointer without being
+        compiled again for each such function. Counted, for numba's `carray` views of the
+        pointers it is given (they own no memory: nothing to count)."""
+        return numba.cfunc(signature, **_OPTIONS, nopython=True, _nrt=True)
+
 else:
 
     def kernel(function):
@@ -201,3 +265,65 @@ else:
 
     parallel_kernel = inline_kernel = managed_kernel = kernel
     prange = range
+
+    def address(array, index=0):  # pragma: no cover - only compiled code takes addresses
+        raise RuntimeError("address() is for compiled code only")
+
+    address_at = call_term_code = call_block_code = address
+
+    compiled_function = None
+    CACHE_DIRECTORY = None
+
+
+# --- generated code (control/generated.py, model/term_code.py) ------------------------------
+
+
+def generated_module(source: str):
+    """The module of generated `source` (which compiles its functions when it is imported):
+    imported once per process, its file written once, named by the digest of the source, in
+    the kernel cache's folder `generated` (numba keeps its compiled code beside it)."""
+    return _generated(_digest(source), source)
+
+
+def generated_before(source: str) -> bool:
+    """Whether the module of `source` was compiled before (loaded here, or its file written:
+    its compiled code is then in numba's cache)."""
+    name = _module_name(_digest(source))
+    return name in sys.modules or (_generated_directory() / f"{name}.py").exists()
+
+
+def _digest(source: str) -> str:
+    return hashlib.sha1(source.encode()).hexdigest()[:20]
+
+
+def _module_name(digest: str) -> str:
+    return f"fdc_generated_{digest}"
+
+
+@cache
+def _generated(digest: str, source: str):
+    name = _module_name(digest)
+    path = _generated_directory() / f"{name}.py"
+    if not path.exists():
+        temporary = path.with_suffix(f".{os.getpid()}.tmp")
+        temporary.write_text(source)
+        os.replace(temporary, path)  # whole, for a process that reads it at the same time
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+@cache
+def _generated_directory() -> Path:
+    """The kernel cache's folder `generated`, else a temporary folder of this process (no
+    cache: compiled in every process)."""
+    if CACHE_DIRECTORY is not None:
+        directory = CACHE_DIRECTORY / "generated"
+        try:
+            directory.mkdir(exist_ok=True)
+            return directory
+        except OSError:
+            pass
+    return Path(tempfile.mkdtemp(prefix="fdc-generated-"))

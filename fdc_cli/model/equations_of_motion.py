@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._jit import inline_kernel, kernel, managed_kernel
+from ._jit import address_at, call_term_code, inline_kernel, kernel, managed_kernel
 from .aerodynamics import N_COEFFICIENTS, ONE, TABLE_SLOTS, coefficients
 from .airdata import air_data
 from .atmosphere import atmosphere
@@ -106,10 +106,11 @@ def work_size(prm, table):
 
 @inline_kernel
 def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, terms, n_tab,
-                      work):  # fmt: skip
+                      work, code, coded):  # fmt: skip
     """The coefficients C of the term model and CY_betadot; C is a view of `work` (at least
     work_size long). prm: the parameters, with the term values from values_at, then the
-    tables (the first n_tab of them are the terms'); terms: the term table."""
+    tables (the first n_tab of them are the terms'); terms: the term table; code: the
+    address of its compiled sums when coded is 1 (term_code.py), else the table is summed."""
     tables_at = values_at + terms.shape[0]
     split = TABLE_SLOTS + n_tab
     variables, C = work[:split], work[split : split + N_COEFFICIENTS + 1]
@@ -118,7 +119,11 @@ def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, ter
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
     variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
     table_values(variables, TABLE_SLOTS, prm, tables_at, n_tab)
-    CYbetadot = coefficients(variables, prm[values_at:], terms, C)
+    if coded != 0:
+        CYbetadot = call_term_code(code, address_at(work, 0), address_at(prm, 0),
+                                   address_at(work, split))  # fmt: skip
+    else:
+        CYbetadot = coefficients(variables, prm[values_at:], terms, C)
     return C, CYbetadot
 
 
@@ -154,11 +159,12 @@ def rigid_body(prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S
 
 
 @kernel
-def evaluate(x, u, w, prm, table, xdot, out, work):
+def evaluate(x, u, w, prm, table, code, coded, xdot, out, work):
     """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty.
 
     prm: the parameters (P_*: then the term values, then any gridded tables, packed);
-    table: the term table; work: scratch, at least work_size(prm, table) long."""
+    table: the term table, code and coded its compiled sums (aircraft.ModelArrays); work:
+    scratch, at least work_size(prm, table) long."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H = x[6], x[7], x[8], x[11]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
@@ -172,7 +178,7 @@ def evaluate(x, u, w, prm, table, xdot, out, work):
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     n_tab = table_count(prm, P_TERMS + table.shape[0])
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab, work
+        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab, work, code, coded
     )
 
     # Forces [N] and moments [N m], body axes.
@@ -242,31 +248,32 @@ def write_outputs(out, V, m, cbar, angles, rates, rates_and_engine, C, aerodynam
 
 
 @managed_kernel
-def derivatives_one(x, u, w, prm, table):
-    """State derivative (12,) of one state."""
+def derivatives_one(x, u, w, prm, table, code, coded):
+    """State derivative (12,) of one state (the model: the fields of ModelArrays)."""
     xdot = np.empty(12)
-    evaluate(x, u, w, prm, table, xdot, np.empty(0), np.empty(work_size(prm, table)))
+    evaluate(x, u, w, prm, table, code, coded, xdot, np.empty(0),
+             np.empty(work_size(prm, table)))  # fmt: skip
     return xdot
 
 
 @managed_kernel
-def derivatives_many(X, U, W, prm, table):
+def derivatives_many(X, U, W, prm, table, code, coded):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     no_outputs, work = np.empty(0), np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], no_outputs, work)
+        evaluate(X[i], U[i], W[i], prm, table, code, coded, Xdot[i], no_outputs, work)
     return Xdot
 
 
 @managed_kernel
-def outputs_many(X, U, W, prm, table):
+def outputs_many(X, U, W, prm, table, code, coded):
     """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     Y = np.empty((n, N_OUTPUTS))
     work = np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, Xdot[i], Y[i], work)
+        evaluate(X[i], U[i], W[i], prm, table, code, coded, Xdot[i], Y[i], work)
     return Xdot, Y

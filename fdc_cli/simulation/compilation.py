@@ -62,6 +62,9 @@ def prepare(run: PreparedRun, adaptive: bool = False, every_loop: bool = False) 
     it took."""
     if not JIT_ENABLED:
         return 0.0
+    started = time.perf_counter()
+    _compile_generated(run)
+    generated = time.perf_counter() - started
     if adaptive:
         member = run.member_arrays(0)
         calls = [(pointwise.derivative_one, (0.0, run.state[0], run.config, run.model, member,
@@ -70,7 +73,24 @@ def prepare(run: PreparedRun, adaptive: bool = False, every_loop: bool = False) 
         loops = (True, False) if every_loop else (None,)
         calls = [(kernel.start_members, run.start_arguments())]
         calls += [integrators.chunk_call(run, run.steps_done, serial) for serial in loops]
-    return compile_calls(calls, kind_of(run))
+    return generated + compile_calls(calls, kind_of(run))
+
+
+def _compile_generated(run: PreparedRun) -> None:
+    """The aircraft's term model and the control blocks as code of their own (the loop calls
+    them through pointers: model/term_code.py, control/generated.py); a new term table or
+    block diagram compiles in about a second, announced."""
+    from ..model.term_code import with_compiled_terms
+
+    def announce(what: str) -> Callable[[], None]:
+        return lambda: notify(f"compiling {what} (first use, about 2 s)") if notify else None
+
+    at = run.aircraft.term_values_at
+    run.model = with_compiled_terms(run.model, at, announce("the aircraft's term model"))
+    if run.control is not None:
+        from ..control.generated import with_compiled_blocks
+
+        run.control = with_compiled_blocks(run.control, announce("the control blocks"))
 
 
 def compile_calls(calls: Sequence[tuple[object, tuple]], kind: str) -> float:

@@ -1,0 +1,403 @@
+"""A continuous controller as code of its own, compiled once per block diagram.
+
+The block interpreter (block_kernels.block_outputs, block_derivatives) reads at every
+evaluation what each block is and where its inputs are, and dispatches on its kind: about
+25 ns per block, as much as the aircraft model for a ten-block controller. This module
+writes the same arithmetic out as straight-line Python for one controller structure (its
+block rows and wires: what feeds what, in which order; the kinds of its reference pieces;
+the outputs' sources) and compiles it as two C-callable functions the loop calls through a
+pointer (their addresses: kernels.control_early, control_late):
+
+    early(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset)
+        the aircraft signals the controller reads (states, wind) onto the bus, the
+        references at t (their initial values and pieces, as pilot_inputs computes them),
+        the blocks computed before the aircraft model (ydot is y there: unused)
+    late(...)  (the same arguments)
+        the inputs and derivatives read, the blocks after the model, then the derivatives
+        of the block states into ydot
+
+p is the member's parameter vector, disc its discrete states, refs and pieces its
+references' initial values and piece rows (rt, rv: their tables), so gains, filters, tables
+and reference amplitudes still come from the arrays: one compiled function serves every
+member of an ensemble and every value a campaign gives them. The loop itself is compiled
+once for all controllers. Each function does what
+the interpreter does, operation for operation, so the results are the same to the bit
+(tests/control/test_generated.py); only the bus places nothing reads are no longer filled.
+The source is kept in the kernel cache, named by its digest (model/_jit.generated_module):
+a block diagram compiles once, in about a second.
+
+stack_controls leaves the controller to the interpreter; `with_compiled_blocks` compiles
+it (simulation/compilation.prepare does, before a run). Discrete controllers, and ensembles
+whose members differ in structure, keep the interpreter (ControlArrays.compiled = 0); so
+does fdc with FDC_DISABLE_JIT.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import cache
+
+import numpy as np
+
+from ..model import _jit
+from ..simulation.pilot_inputs.encoding import (
+    COL_AMPLITUDE,
+    COL_CHANNEL,
+    COL_DURATION,
+    COL_START,
+    COL_TYPE,
+    N_COLUMNS,
+)
+from ..simulation.pilot_inputs.kernel import (
+    BLOCK,
+    CHIRP,
+    CHIRP_F0,
+    CHIRP_F1,
+    CHIRP_LOGARITHMIC,
+    DOUBLET,
+    RAMP,
+    RATE,
+    RATE_LIMITED_STEP,
+    S3211,
+    SINE,
+    SINE_FREQUENCY,
+    SINE_PHASE,
+    SINE_SWEEP,
+    STEP,
+    SWEEP_F_MAX,
+    SWEEP_F_MIN,
+    SWEEP_FADE_IN,
+    SWEEP_FADE_OUT,
+    TABLE,
+    TABLE_HOLD,
+    TABLE_LENGTH,
+    TABLE_OFFSET,
+)  # fmt: skip
+from .layout import (
+    A_BUS,
+    B_DISC,
+    B_KIND,
+    B_N_STATES,
+    B_N_WIRES,
+    B_OUT,
+    B_PARAM,
+    B_PHASE,
+    B_STATE,
+    B_WIRE,
+    DEAD_ZONE,
+    FUNCTION,
+    GAIN,
+    INTEGRATOR,
+    LINEAR,
+    LOOKUP,
+    NOISE,
+    PID,
+    POLYNOMIAL,
+    PRODUCT,
+    QUANTIZER,
+    RATE_LIMIT,
+    SAMPLE_HOLD,
+    SATURATION,
+    SCHEDULE,
+    SUM,
+    SWITCH,
+    W_BUS,
+    W_FACTOR,
+)  # fmt: skip
+from .signals import BUS_DERIVATIVES, BUS_INPUTS, BUS_REFERENCES, BUS_STATES, BUS_WIND
+
+N_AIRCRAFT = 12  # the aircraft's states (and derivatives) on the bus
+
+#: the kinds written out (the others, discrete only, keep the interpreter)
+HANDLED = (GAIN, SUM, PRODUCT, INTEGRATOR, PID, LINEAR, SATURATION, RATE_LIMIT, DEAD_ZONE,
+           SWITCH, LOOKUP, SCHEDULE, SAMPLE_HOLD, QUANTIZER, NOISE, POLYNOMIAL,
+           FUNCTION)  # fmt: skip
+
+_HEADER = '''"""The compiled blocks of one controller structure, written by
+fdc_cli/control/generated.py (its digest names the file). Do not edit."""
+
+import math
+
+from numba import carray
+
+from fdc_cli.control.block_kernels import (
+    _polynomial, clip, condition_holds, pid_integral_rate, pid_unlimited, table_value, unary,
+)
+from fdc_cli.control.generated import SIGNATURE
+from fdc_cli.model._jit import compiled_function
+from fdc_cli.simulation.pilot_inputs.kernel import (
+    _chirp_phase, _sweep_taper, _table_lookup, sweep_phase,
+)
+
+'''
+
+
+def signature():
+    """The functions' numba signature: (bus, params, y, ydot, disc, w, u, references,
+    pieces, table times, table values) pointers, t, offset."""
+    from numba.core import types
+
+    pointer = types.CPointer(types.float64)
+    return types.void(*[pointer] * 11, types.float64, types.int64)
+
+
+SIGNATURE = signature() if _jit.JIT_ENABLED else None
+
+
+def _none(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset):  # (interpreted)
+    return
+
+
+@cache
+def nothing() -> int:
+    """The address of a compiled function that does nothing (a controller the interpreter
+    evaluates; as term_code.nothing)."""
+    return _jit.compiled_function(SIGNATURE)(_none).address
+
+
+def with_compiled_blocks(control, announce: Callable[[], None] | None = None):
+    """`control` (kernels.ControlArrays) with its blocks compiled (`compiled` 1), or as it is
+    when the interpreter evaluates them; `announce` is called before a block diagram is
+    compiled for the first time here (about a second; then cached)."""
+    if not _jit.JIT_ENABLED or control.period > 0.0 or control.compiled:
+        return control
+    source = module_source(control)
+    if source is None:
+        return control
+    if announce is not None and not _jit.generated_before(source):
+        announce()
+    module = _jit.generated_module(source)
+    early, late = module.early.address, module.late.address
+    return control._replace(compiled=1, early_blocks=early, late_blocks=late)
+
+
+def module_source(control) -> str | None:
+    """The generated module of the stacked controllers (kernels.ControlArrays), or None:
+    members that differ in structure (block rows, wires, the outputs' sources, the kinds and
+    channels of the reference pieces, the sizes of the linear blocks)."""
+    blocks, wires, params = control.blocks, control.wires, control.params
+    kinds = control.ref_pieces[:, :, [COL_TYPE, COL_CHANNEL]]
+    sources = control.actuators[:, :, A_BUS]
+    if blocks.shape[0] == 0 or not all(np.all(a == a[0]) for a in (blocks, wires, kinds, sources)):
+        return None
+    rows, wire_rows = blocks[0], wires[0]
+    if any(int(row[B_KIND]) not in HANDLED for row in rows):
+        return None
+    shapes = {}
+    for b, row in enumerate(rows):
+        if int(row[B_KIND]) == LINEAR:
+            p0 = int(row[B_PARAM])
+            n, m = params[:, p0], params[:, p0 + 1]
+            if not (np.all(n == n[0]) and np.all(m == m[0])):
+                return None
+            shapes[b] = (int(n[0]), int(m[0]))
+    read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in sources[0]}
+    writer = _Writer(rows, wire_rows, shapes, params.shape[1])
+    phases = rows[:, B_PHASE]
+    early = _copies(read, BUS_STATES, N_AIRCRAFT, "y") + _copies(read, BUS_WIND, 6, "w")
+    early += _references(control.ref_init.shape[1], kinds[0], control.ref_time.shape[0])
+    early += writer.statements(list(np.flatnonzero(phases == 0.0)), False)
+    late = _copies(read, BUS_INPUTS, 6, "u") + _copies(read, BUS_DERIVATIVES, N_AIRCRAFT, "ydot")
+    late += writer.statements(list(np.flatnonzero(phases == 1.0)), True)
+    return (
+        _HEADER
+        + _function("early", early, params.shape[1])
+        + "\n\n"
+        + _function("late", late, params.shape[1])
+    )
+
+
+def _function(name: str, body: list[str], n_params: int) -> str:
+    head = [
+        "@compiled_function(SIGNATURE)",
+        f"def {name}(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset):",
+    ]
+    if any("P, 0," in line for line in body):  # a table, a polynomial: the parameters' array
+        head.append(f"    P = carray(p, (1, {n_params}))")
+    return "\n".join(head + ["    " + line for line in body] + ["    return", ""])
+
+
+def _copies(read: set[int], first: int, n: int, vector: str) -> list[str]:
+    """The bus places of an aircraft signal group that something reads, from its vector."""
+    return [f"bus[{first + j}] = {vector}[{j}]" for j in range(n) if first + j in read]
+
+
+def _references(n: int, kinds: np.ndarray, n_table: int) -> list[str]:
+    """The references at t: their initial values plus their pieces (pilot_inputs)."""
+    lines = [f"bus[{BUS_REFERENCES + j}] = refs[{j}]" for j in range(n)]
+    if n_table and any(int(kind) == TABLE for kind, _ in kinds):
+        lines += [f"RT = carray(rt, ({n_table},))", f"RV = carray(rv, ({n_table},))"]
+    for k, (kind, channel) in enumerate(kinds):
+        lines += [f"# reference piece {k}", *_piece(int(kind), k * N_COLUMNS)]
+        lines.append(f"bus[{BUS_REFERENCES + int(channel)}] += v")
+    return lines
+
+
+def _piece(kind: int, row: int) -> list[str]:
+    """The value v of a pilot-input piece at t, as pilot_inputs.kernel.piece_value gives it."""
+
+    def col(c):
+        return f"pieces[{row + c}]"
+
+    lines = [f"tau = t - {col(COL_START)}", f"A = {col(COL_AMPLITUDE)}", f"d = {col(COL_DURATION)}"]
+    if kind == TABLE:
+        return [
+            *lines,
+            f"v = A * _table_lookup(tau, int({col(TABLE_OFFSET)}), "
+            f"int({col(TABLE_LENGTH)}), {col(TABLE_HOLD)} != 0.0, RT, RV)",
+        ]
+    value = {
+        STEP: "A",
+        BLOCK: "A if tau < d else 0.0",
+        DOUBLET: "A if tau < d else (-A if tau < 2.0 * d else 0.0)",
+        S3211: "A if tau < 3.0 * d else (-A if tau < 5.0 * d else (A if tau < 6.0 * d else "
+        "(-A if tau < 7.0 * d else 0.0)))",
+        RAMP: "A if tau >= d else A * tau / d",
+        SINE: f"0.0 if tau >= d else A * math.sin(2.0 * math.pi * {col(SINE_FREQUENCY)} * tau "
+        f"+ {col(SINE_PHASE)})",
+        CHIRP: f"0.0 if tau >= d else A * math.sin(_chirp_phase(tau, d, {col(CHIRP_F0)}, "
+        f"{col(CHIRP_F1)}, {col(CHIRP_LOGARITHMIC)}))",
+        RATE_LIMITED_STEP: f"A if {col(RATE)} * tau >= abs(A) else math.copysign({col(RATE)} "
+        "* tau, A)",
+        SINE_SWEEP: f"0.0 if tau >= d else A * _sweep_taper(tau, d, {col(SWEEP_FADE_IN)}, "
+        f"{col(SWEEP_FADE_OUT)}) * math.sin(sweep_phase(tau, d, {col(SWEEP_F_MIN)}, "
+        f"{col(SWEEP_F_MAX)}))",
+    }.get(kind, "0.0")
+    return [*lines, f"v = 0.0 if tau < 0.0 else ({value})"]
+
+
+class _Writer:
+    """Writes the blocks of one structure as Python statements, as block_kernels computes
+    them (continuous controller: no sample period)."""
+
+    def __init__(self, rows, wires, shapes, n_params):
+        self.rows, self.wires, self.shapes, self.n_params = rows, wires, shapes, n_params
+
+    def statements(self, outputs: list[int], derivatives: bool) -> list[str]:
+        """The outputs of these blocks, then (derivatives) the block states' derivatives."""
+        body: list[str] = []
+        for b in outputs:
+            body += self._output(b)
+        if derivatives:
+            for b in range(len(self.rows)):
+                if self.rows[b, B_N_STATES] != 0.0:
+                    body += self._derivative(b)
+        return body
+
+    # --- what a block reads -----------------------------------------------------------------
+
+    def _wire(self, w: int) -> str:
+        return f"({float(self.wires[w, W_FACTOR])!r} * bus[{int(self.wires[w, W_BUS])}])"
+
+    def _input(self, b: int, k: int = 0) -> str:
+        return self._wire(int(self.rows[b, B_WIRE]) + k)
+
+    def _where(self, b: int):
+        row = self.rows[b]
+        return int(row[B_KIND]), int(row[B_PARAM]), int(row[B_DISC]), int(row[B_N_WIRES])
+
+    def _state(self, b: int, j: int = 0, vector: str = "y") -> str:
+        return f"{vector}[offset + {int(self.rows[b, B_STATE]) + j}]"
+
+    # --- outputs (block_kernels.block_outputs) -------------------------------------------------
+
+    def _output(self, b: int) -> list[str]:
+        kind, p0, d0, n_wires = self._where(b)
+        u = self._input(b) if n_wires > 0 else "0.0"
+        lines = [f"# block {b}", f"u = {u}", f"a = p[{p0}]", f"a1 = p[{p0 + 1}]"]
+        x = self._state(b)
+        if kind == GAIN:
+            lines.append("v = a * u")
+        elif kind == SATURATION:
+            lines.append("v = clip(u, a, a1)")
+        elif kind == DEAD_ZONE:
+            lines.append("v = u - a if u > a else (u + a if u < -a else 0.0)")
+        elif kind == QUANTIZER:
+            lines.append("v = a * math.floor(u / a + 0.5)")
+        elif kind == FUNCTION:
+            lines.append("v = unary(int(a), u)")
+        elif kind in (SUM, PRODUCT):
+            lines.append("v = a" if kind == SUM else "v = 1.0")
+            operator = "+" if kind == SUM else "*"
+            lines += [f"v = v {operator} {self._input(b, k)}" for k in range(n_wires)]
+        elif kind == INTEGRATOR:
+            lines.append(f"v = clip({x}, a1, p[{p0 + 2}])")
+        elif kind == PID:
+            lines += [
+                f"tau = p[{p0 + 3}]",
+                f"filtered = {self._state(b, 1)} if tau > 0.0 else 0.0",
+                f"v = clip(pid_unlimited(a, p[{p0 + 2}], tau, u, {x}, filtered), p[{p0 + 4}], "
+                f"p[{p0 + 5}])",
+            ]
+        elif kind == LINEAR and self.shapes[b] == (1, 1):
+            lines.append(f"v = p[{p0 + 4}] * {x} + p[{p0 + 5}] * u")
+        elif kind == LINEAR:
+            n, m = self.shapes[b]
+            C = p0 + 2 + n * n + n * m
+            D = C + n
+            lines.append("v = 0.0")
+            lines += [f"v += p[{C + j}] * {self._state(b, j)}" for j in range(n)]
+            lines += [f"v += p[{D + k}] * {self._input(b, k)}" for k in range(m)]
+        elif kind == RATE_LIMIT:  # continuous: the state
+            lines.append(f"v = {x}")
+        elif kind == SAMPLE_HOLD:  # continuous: the value held at the last sample
+            lines.append(f"v = disc[{d0}]")
+        elif kind == SWITCH:
+            lines += [
+                f"latched = p[{p0 + 2}] > 0.5 and disc[{d0}] > 0.5",
+                "on = condition_holds(a, a1, u) or latched",
+                f"v = {self._input(b, 1)} if on else {self._input(b, 2)}",
+            ]
+        elif kind == LOOKUP:
+            second = self._input(b, 1) if n_wires > 1 else "0.0"
+            lines += [f"second = {second}", f"v = table_value(P, 0, {p0}, u, second)"]
+        elif kind == SCHEDULE:
+            second = self._input(b, 2) if n_wires > 2 else "0.0"
+            lines += [
+                f"second = {second}",
+                f"v = u * table_value(P, 0, {p0}, {self._input(b, 1)}, second)",
+            ]
+        elif kind == NOISE:
+            lines.append(f"v = u + a * disc[{d0}]")
+        elif kind == POLYNOMIAL:
+            lines.append(f"v = _polynomial(P, 0, {p0}, u)")
+        lines.append(f"bus[{int(self.rows[b, B_OUT])}] = v")
+        return lines
+
+    # --- derivatives (block_kernels.block_derivatives) -----------------------------------------
+
+    def _derivative(self, b: int) -> list[str]:
+        kind, p0, _, n_wires = self._where(b)
+        u = self._input(b) if n_wires > 0 else "0.0"
+        lines = [f"# block {b}: derivatives", f"u = {u}", f"x = {self._state(b)}", f"a = p[{p0}]"]
+        xdot = self._state(b, 0, "ydot")
+        if kind == INTEGRATOR:
+            lines += [
+                "v = a * u",
+                f"high = p[{p0 + 2}]",
+                f"low = p[{p0 + 1}]",
+                f"{xdot} = 0.0 if (x >= high and v > 0.0) or (x <= low and v < 0.0) else v",
+            ]
+        elif kind == PID:
+            rate = ", ".join(f"p[{p0 + k}]" for k in range(6))
+            lines += [
+                f"tau = p[{p0 + 3}]",
+                f"filtered = {self._state(b, 1)} if tau > 0.0 else 0.0",
+                f"{xdot} = pid_integral_rate({rate}, int(p[{p0 + 6}]), p[{p0 + 7}], u, x, "
+                "filtered)",
+                "if tau > 0.0:",
+                f"    {self._state(b, 1, 'ydot')} = (u - filtered) / tau",
+            ]
+        elif kind == LINEAR and self.shapes[b] == (1, 1):
+            lines.append(f"{xdot} = p[{p0 + 2}] * x + p[{p0 + 3}] * u")
+        elif kind == LINEAR:
+            n, m = self.shapes[b]
+            A, B = p0 + 2, p0 + 2 + n * n
+            for r in range(n):
+                lines.append("v = 0.0")
+                lines += [f"v += p[{A + r * n + j}] * {self._state(b, j)}" for j in range(n)]
+                lines += [f"v += p[{B + r * m + k}] * {self._input(b, k)}" for k in range(m)]
+                lines.append(f"{self._state(b, r, 'ydot')} = v")
+        elif kind == RATE_LIMIT:
+            lines.append(f"{xdot} = clip((u - x) / p[{p0 + 1}], -a, a)")
+        return lines

@@ -6,11 +6,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..model._jit import JIT_ENABLED
 from ..navigation.layout import N_PARAMS
 from ..navigation.signals import stack_navaids
 from .encode import EncodedControl
-from .generated import nothing
 from .kernels import PAD, ControlArrays
 from .layout import B_DISC, B_KIND, B_N_STATES, B_PHASE, BLOCK_ROW, D_HELD, D_NEXT_SAMPLE, KINDS
 
@@ -43,7 +41,6 @@ def stack_controls(
         nav_dt, nav_count = np.zeros((n, 0)), np.zeros((n, 0), dtype=np.int64)
     member_blocks, wires, params = stacked("blocks"), stacked("wires"), stacked("params")
     params = np.concatenate([params, np.zeros((n, PAD))], axis=1)
-    interpreted = nothing() if JIT_ENABLED else 0  # (generated.with_compiled_blocks)
     return ControlArrays(
         blocks=member_blocks,
         wires=wires,
@@ -68,9 +65,6 @@ def stack_controls(
         n_late=int(np.sum(blocks[:, B_PHASE] == 1.0)) if continuous else 0,
         n_filters=int(np.sum(blocks[:, B_N_STATES] > 0.0)),
         sampled=int(any(KINDS[int(k)] in SAMPLED for k in blocks[:, B_KIND])),
-        compiled=0,
-        early_blocks=interpreted,
-        late_blocks=interpreted,
     )
 
 

@@ -28,14 +28,13 @@ a block diagram compiles once, in about a second.
 
 stack_controls leaves the controller to the interpreter; `with_compiled_blocks` compiles
 it (simulation/compilation.prepare does, before a run). Discrete controllers, and ensembles
-whose members differ in structure, keep the interpreter (ControlArrays.compiled = 0); so
+whose members differ in structure, keep the interpreter (their addresses 0); so
 does fdc with FDC_DISABLE_JIT.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import cache
 
 import numpy as np
 
@@ -104,9 +103,7 @@ from .layout import (
     W_BUS,
     W_FACTOR,
 )  # fmt: skip
-from .signals import BUS_DERIVATIVES, BUS_INPUTS, BUS_REFERENCES, BUS_STATES, BUS_WIND
-
-N_AIRCRAFT = 12  # the aircraft's states (and derivatives) on the bus
+from .signals import BUS_REFERENCES, FIXED
 
 #: the kinds written out (the others, discrete only, keep the interpreter)
 HANDLED = (GAIN, SUM, PRODUCT, INTEGRATOR, PID, LINEAR, SATURATION, RATE_LIMIT, DEAD_ZONE,
@@ -144,19 +141,8 @@ def signature():
 SIGNATURE = signature() if _jit.JIT_ENABLED else None
 
 
-def _none(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset):  # (interpreted)
-    return
-
-
-@cache
-def nothing() -> int:
-    """The address of a compiled function that does nothing (a controller the interpreter
-    evaluates; as term_code.nothing)."""
-    return _jit.compiled_function(SIGNATURE)(_none).address
-
-
 def with_compiled_blocks(control, announce: Callable[[], None] | None = None):
-    """`control` (kernels.ControlArrays) with its blocks compiled (`compiled` 1), or as it is
+    """`control` (kernels.ControlArrays) with its blocks compiled (their addresses), or as it is
     when the interpreter evaluates them; `announce` is called before a block diagram is
     compiled for the first time here (about a second; then cached)."""
     if not _jit.JIT_ENABLED or control.period > 0.0 or control.compiled:
@@ -168,7 +154,7 @@ def with_compiled_blocks(control, announce: Callable[[], None] | None = None):
         announce()
     module = _jit.generated_module(source)
     early, late = module.early.address, module.late.address
-    return control._replace(compiled=1, early_blocks=early, late_blocks=late)
+    return control._replace(early_blocks=early, late_blocks=late)
 
 
 def module_source(control) -> str | None:
@@ -194,10 +180,10 @@ def module_source(control) -> str | None:
     read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in sources[0]}
     writer = _Writer(rows, wire_rows, shapes, params.shape[1])
     phases = rows[:, B_PHASE]
-    early = _copies(read, BUS_STATES, N_AIRCRAFT, "y") + _copies(read, BUS_WIND, 6, "w")
+    early = _copies(read, "states", "y") + _copies(read, "wind", "w")
     early += _references(control.ref_init.shape[1], kinds[0], control.ref_time.shape[0])
     early += writer.statements(list(np.flatnonzero(phases == 0.0)), False)
-    late = _copies(read, BUS_INPUTS, 6, "u") + _copies(read, BUS_DERIVATIVES, N_AIRCRAFT, "ydot")
+    late = _copies(read, "inputs", "u") + _copies(read, "derivatives", "ydot")
     late += writer.statements(list(np.flatnonzero(phases == 1.0)), True)
     return (
         _HEADER
@@ -217,9 +203,12 @@ def _function(name: str, body: list[str], n_params: int) -> str:
     return "\n".join(head + ["    " + line for line in body] + ["    return", ""])
 
 
-def _copies(read: set[int], first: int, n: int, vector: str) -> list[str]:
-    """The bus places of an aircraft signal group that something reads, from its vector."""
-    return [f"bus[{first + j}] = {vector}[{j}]" for j in range(n) if first + j in read]
+def _copies(read: set[int], group: str, vector: str) -> list[str]:
+    """The bus places of an aircraft signal group (signals.FIXED) that something reads, from
+    its vector."""
+    places = FIXED[group]
+    first = places.offset
+    return [f"bus[{k}] = {vector}[{k - first}]" for k in range(first, places.stop) if k in read]
 
 
 def _references(n: int, kinds: np.ndarray, n_table: int) -> list[str]:

@@ -114,9 +114,13 @@ class ControlArrays(NamedTuple):
     n_late: int  # blocks computed after it (continuous)
     n_filters: int  # blocks with continuous states
     sampled: int  # 1: some block samples at step boundaries (sample-hold, noise, latch)
-    compiled: int  # 1: the blocks run as code of their own (generated.py), 0: interpreted
-    early_blocks: int  # the addresses of the compiled functions of the blocks before and
-    late_blocks: int  # after the aircraft model (generated.py; interpreted: do nothing)
+    early_blocks: int = 0  # the addresses of the compiled functions of the blocks before
+    late_blocks: int = 0  # and after the aircraft model (generated.py); 0: interpreted
+
+    @property
+    def compiled(self) -> int:
+        """1 when the controller runs as code of its own (generated.py), 0: interpreted."""
+        return int(self.early_blocks != 0)
 
 
 @kernel
@@ -173,14 +177,14 @@ def control_early(t, y, w, offset, c, i, bus, u):
     engine = offset + c.n_states  # an engine's own states follow the control laws'
     for j in range(N_ENGINE_STATES):
         bus[BUS_ENGINE_STATES + j] = y[engine + j] if engine + j < y.shape[0] else np.nan
-    if c.compiled == 0:  # (compiled: the signals read are copied by the compiled blocks)
+    if c.early_blocks == 0:  # (compiled: the compiled code copies the signals it reads)
         for j in range(12):
             bus[BUS_STATES + j] = y[j]
         for j in range(6):
             bus[BUS_WIND + j] = w[j]
     if c.nav_prm.shape[1] > 0:
         _navigation(t, y, c, i, bus)
-    if c.compiled != 0:  # the references and the blocks (generated.py)
+    if c.early_blocks != 0:  # the references and the blocks (generated.py)
         yp = address(y)  # (no derivatives: y stands for ydot)
         call_block_code(c.early_blocks, address(bus), address(c.params[i]), yp, yp,
                         address(c.disc[i]), address(w), address(u), address(c.ref_init[i]),
@@ -210,7 +214,7 @@ def control_early(t, y, w, offset, c, i, bus, u):
 @inline_kernel
 def control_late(y, ydot, out, offset, c, i, bus, u):
     """After the aircraft model (module docstring); out: the model outputs, or empty."""
-    if c.compiled == 0:  # (compiled: the signals read are copied by the compiled blocks)
+    if c.early_blocks == 0:  # (compiled: the compiled code copies the signals it reads)
         for j in range(6):
             bus[BUS_INPUTS + j] = u[j]
         for j in range(12):
@@ -220,7 +224,7 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
         bus[BUS_ENGINE_DERIVATIVES + j] = ydot[engine + j] if engine + j < y.shape[0] else np.nan
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
-    if c.compiled != 0:
+    if c.early_blocks != 0:
         call_block_code(c.late_blocks, address(bus), address(c.params[i]), address(y),
                         address(ydot), address(c.disc[i]), address(y), address(u),
                         address(c.ref_init[i]), address(c.ref_pieces[i]), address(c.ref_time),

@@ -12,7 +12,6 @@ from typing import NamedTuple
 import numpy as np
 
 from . import equations_of_motion as eom
-from . import term_code
 from . import thrust_equations as jet
 from .aerodynamics import encode_terms
 from .atmosphere import atmosphere as fdc_atmosphere
@@ -43,8 +42,13 @@ class ModelArrays(NamedTuple):
 
     parameters: np.ndarray  # geometry, mass, inertia, engine, term values, packed tables
     terms: np.ndarray  # the term table of the coefficients (aerodynamics.encode_terms)
-    code: int  # the address of the term table's compiled sums (term_code.py), coded 1
-    coded: int  # 0: the kernels sum the term table
+    code: int = 0  # the address of the term table's compiled sums (term_code.py); 0: none,
+    # the kernels sum the term table
+
+    @property
+    def coded(self) -> int:
+        """1 when the term table's sums are compiled code (term_code.py)."""
+        return int(self.code != 0)
 
 
 @dataclass(frozen=True)
@@ -179,7 +183,7 @@ class Aircraft:
         self.tables = tuple(tables)
         parameters = np.concatenate([head, engine_vector, values, pack_tables(tables)])
         #: what the compiled kernels evaluate (simulation, trim, linearisation)
-        self.arrays = ModelArrays(parameters, table, term_code.nothing(), 0)
+        self.arrays = ModelArrays(parameters, table)
         #: where the term values start in the parameters
         self.term_values_at = eom.P_TERMS if self.propulsion.type == "piston-dpt" else jet.P_TERMS
 

@@ -106,11 +106,11 @@ def work_size(prm, table):
 
 @inline_kernel
 def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, terms, n_tab,
-                      work, code, coded):  # fmt: skip
+                      work, code):  # fmt: skip
     """The coefficients C of the term model and CY_betadot; C is a view of `work` (at least
     work_size long). prm: the parameters, with the term values from values_at, then the
     tables (the first n_tab of them are the terms'); terms: the term table; code: the
-    address of its compiled sums when coded is 1 (term_code.py), else the table is summed."""
+    address of its compiled sums (term_code.py), or 0: the table is summed."""
     tables_at = values_at + terms.shape[0]
     split = TABLE_SLOTS + n_tab
     variables, C = work[:split], work[split : split + N_COEFFICIENTS + 1]
@@ -119,7 +119,7 @@ def term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, values_at, ter
     variables[5], variables[6], variables[7], variables[8] = u[0], u[1], u[2], u[3]
     variables[9], variables[10], variables[ONE] = dpt, 0.0, 1.0
     table_values(variables, TABLE_SLOTS, prm, tables_at, n_tab)
-    if coded != 0:
+    if code != 0:
         CYbetadot = call_term_code(code, address_at(work, 0), address_at(prm, 0),
                                    address_at(work, split))  # fmt: skip
     else:
@@ -159,12 +159,12 @@ def rigid_body(prm, V, alpha, beta, p, q, r, psi, theta, phi, w, m, g, rho, b, S
 
 
 @kernel
-def evaluate(x, u, w, prm, table, code, coded, xdot, out, work):
+def evaluate(x, u, w, prm, table, code, xdot, out, work):
     """Fill xdot (12,) with the state derivative; fill out (N_OUTPUTS,) unless it is empty.
 
     prm: the parameters (P_*: then the term values, then any gridded tables, packed);
-    table: the term table, code and coded its compiled sums (aircraft.ModelArrays); work:
-    scratch, at least work_size(prm, table) long."""
+    table: the term table, code the address of its compiled sums or 0 (aircraft.ModelArrays);
+    work: scratch, at least work_size(prm, table) long."""
     V, alpha, beta, p, q, r = x[0], x[1], x[2], x[3], x[4], x[5]
     psi, theta, phi, H = x[6], x[7], x[8], x[11]
     cbar, b, S, m = prm[P_CBAR], prm[P_SPAN], prm[P_AREA], prm[P_MASS]
@@ -178,7 +178,7 @@ def evaluate(x, u, w, prm, table, code, coded, xdot, out, work):
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
     n_tab = table_count(prm, P_TERMS + table.shape[0])
     C, CYbetadot = term_coefficients(
-        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab, work, code, coded
+        alpha, beta, pb2V, qc_V, rb2V, u, dpt, prm, P_TERMS, table, n_tab, work, code
     )
 
     # Forces [N] and moments [N m], body axes.
@@ -248,32 +248,31 @@ def write_outputs(out, V, m, cbar, angles, rates, rates_and_engine, C, aerodynam
 
 
 @managed_kernel
-def derivatives_one(x, u, w, prm, table, code, coded):
+def derivatives_one(x, u, w, prm, table, code):
     """State derivative (12,) of one state (the model: the fields of ModelArrays)."""
     xdot = np.empty(12)
-    evaluate(x, u, w, prm, table, code, coded, xdot, np.empty(0),
-             np.empty(work_size(prm, table)))  # fmt: skip
+    evaluate(x, u, w, prm, table, code, xdot, np.empty(0), np.empty(work_size(prm, table)))
     return xdot
 
 
 @managed_kernel
-def derivatives_many(X, U, W, prm, table, code, coded):
+def derivatives_many(X, U, W, prm, table, code):
     """State derivatives (N, 12) of an ensemble; X (N, 12), U (N, 6), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     no_outputs, work = np.empty(0), np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, code, coded, Xdot[i], no_outputs, work)
+        evaluate(X[i], U[i], W[i], prm, table, code, Xdot[i], no_outputs, work)
     return Xdot
 
 
 @managed_kernel
-def outputs_many(X, U, W, prm, table, code, coded):
+def outputs_many(X, U, W, prm, table, code):
     """State derivatives (N, 12) and additional outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]
     Xdot = np.empty((n, 12))
     Y = np.empty((n, N_OUTPUTS))
     work = np.empty(work_size(prm, table))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, table, code, coded, Xdot[i], Y[i], work)
+        evaluate(X[i], U[i], W[i], prm, table, code, Xdot[i], Y[i], work)
     return Xdot, Y

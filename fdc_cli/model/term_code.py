@@ -17,15 +17,15 @@ only the factors 1.0 that pad short terms (exact), so the coefficients are the s
 bit (tests/model/test_term_code.py). The source is kept in the kernel cache, named by its
 digest (model/_jit.generated_module).
 
-Aircraft build their ModelArrays with a function that does nothing (`coded` 0: the loop
-sums the table); `with_compiled_terms` gives the compiled one (compilation.prepare does,
-before a run).
+Aircraft build their ModelArrays without code (`code` 0: the kernels sum the table);
+`with_compiled_terms` gives the compiled one (compilation.prepare does, before a run). An
+address, not the function object: numba types an integer argument fast, and a function
+object slowly at every call from Python.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from functools import cache
 
 import numpy as np
 
@@ -50,18 +50,6 @@ def signature():
 
 
 SIGNATURE = signature() if _jit.JIT_ENABLED else None
-
-
-def _none(variables, parameters, C):  # the function of arrays whose table is summed
-    return 0.0
-
-
-@cache
-def nothing() -> int:
-    """The address of a compiled function that does nothing (ModelArrays whose terms the
-    loop sums; 0 without compiled code). Addresses, not function objects: numba types an
-    integer argument fast, and a function object slowly at every call from Python."""
-    return _jit.compiled_function(SIGNATURE)(_none).address if _jit.JIT_ENABLED else 0
 
 
 def module_source(table: np.ndarray, values_at: int) -> str:
@@ -89,12 +77,12 @@ def module_source(table: np.ndarray, values_at: int) -> str:
 
 
 def with_compiled_terms(model, values_at: int, announce: Callable[[], None] | None = None):
-    """`model` (aircraft.ModelArrays) with its term model compiled (`coded` 1); the term
+    """`model` (aircraft.ModelArrays) with its term model compiled (`code` set); the term
     values are read from the parameters at `values_at`. `announce` is called before a term
     table is compiled for the first time here (about a second; then cached)."""
-    if not _jit.JIT_ENABLED or model.coded:
+    if not _jit.JIT_ENABLED or model.code:
         return model
     source = module_source(model.terms, values_at)
     if announce is not None and not _jit.generated_before(source):
         announce()
-    return model._replace(code=_jit.generated_module(source).code.address, coded=1)
+    return model._replace(code=_jit.generated_module(source).code.address)

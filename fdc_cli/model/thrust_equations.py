@@ -52,7 +52,7 @@ JET_OUTPUT_NAMES = tuple(n for n in OUTPUT_NAMES if n not in ("dpt", "P"))
 
 
 @kernel
-def evaluate(x, u, w, prm, terms, code, coded, xdot, engine_at, out, work):
+def evaluate(x, u, w, prm, terms, code, xdot, engine_at, out, work):
     """Fill xdot with the state derivative: the rigid body's twelve, then the power level's
     at index engine_at (x[engine_at] is `pow`: 12 in the aircraft's own state vector, after
     the loop's other states in the simulation); fill out (N_OUTPUTS, signals.OUTPUTS) unless
@@ -74,22 +74,8 @@ def evaluate(x, u, w, prm, terms, code, coded, xdot, engine_at, out, work):
     xdot[engine_at] = power_rate(power, commanded_power(u[4], e))
 
     pb2V, qc_V, rb2V = p * b / (2.0 * V), q * cbar / V, r * b / (2.0 * V)
-    C, CYbetadot = term_coefficients(
-        alpha,
-        beta,
-        pb2V,
-        qc_V,
-        rb2V,
-        u,
-        0.0,
-        prm,
-        P_TERMS,
-        terms,
-        first_thrust,
-        work,
-        code,
-        coded,
-    )
+    C, CYbetadot = term_coefficients(alpha, beta, pb2V, qc_V, rb2V, u, 0.0, prm, P_TERMS, terms,
+                                     first_thrust, work, code)  # fmt: skip
     qS = qdyn * S
     Xa, Ya, Za = qS * C[0], qS * C[1], qS * C[2]
     arm = (prm[P_XCG_REF] - prm[P_XCG]) * cbar  # [m]
@@ -121,33 +107,32 @@ def evaluate(x, u, w, prm, terms, code, coded, xdot, engine_at, out, work):
 
 
 @managed_kernel
-def derivatives_one(x, u, w, prm, terms, code, coded):
+def derivatives_one(x, u, w, prm, terms, code):
     """State derivative (13,) of one state (the model: the fields of ModelArrays)."""
     xdot = np.empty(N_STATES)
-    evaluate(x, u, w, prm, terms, code, coded, xdot, N_STATES - 1, np.empty(0),
+    evaluate(x, u, w, prm, terms, code, xdot, N_STATES - 1, np.empty(0),
              np.empty(work_size(prm, terms)))  # fmt: skip
     return xdot
 
 
 @managed_kernel
-def derivatives_many(X, U, W, prm, terms, code, coded):
+def derivatives_many(X, U, W, prm, terms, code):
     """State derivatives (N, 13) of an ensemble; X (N, 13), U (N, 5), W (N, 6)."""
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
     no_outputs, work = np.empty(0), np.empty(work_size(prm, terms))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, code, coded, Xdot[i], N_STATES - 1, no_outputs,
-                 work)  # fmt: skip
+        evaluate(X[i], U[i], W[i], prm, terms, code, Xdot[i], N_STATES - 1, no_outputs, work)
     return Xdot
 
 
 @managed_kernel
-def outputs_many(X, U, W, prm, terms, code, coded):
+def outputs_many(X, U, W, prm, terms, code):
     """State derivatives (N, 13) and the outputs (N, N_OUTPUTS) of an ensemble."""
     n = X.shape[0]
     Xdot = np.empty((n, N_STATES))
     Y = np.empty((n, N_OUTPUTS))
     work = np.empty(work_size(prm, terms))
     for i in range(n):
-        evaluate(X[i], U[i], W[i], prm, terms, code, coded, Xdot[i], N_STATES - 1, Y[i], work)
+        evaluate(X[i], U[i], W[i], prm, terms, code, Xdot[i], N_STATES - 1, Y[i], work)
     return Xdot, Y

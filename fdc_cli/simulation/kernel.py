@@ -245,11 +245,10 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
         if control.late != 0 and out.shape[0] == 0:
             model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
-        evaluate(y, u, w, model.parameters, model.terms, model.code, model.coded, ydot, model_out,
-                 work.model)  # fmt: skip
+        evaluate(y, u, w, model.parameters, model.terms, model.code, ydot, model_out, work.model)
     elif config.model == MODEL_JET:
-        evaluate_jet(y, u, w, model.parameters, model.terms, model.code, model.coded, ydot,
-                     config.engine_offset, model_out, work.model)  # fmt: skip
+        evaluate_jet(y, u, w, model.parameters, model.terms, model.code, ydot, config.engine_offset,
+                     model_out, work.model)  # fmt: skip
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])

@@ -196,6 +196,7 @@ if JIT_ENABLED:
         return numba.njit(**_OPTIONS, inline="always", _nrt=True)(function)
 
     prange = numba.prange
+    carray = numba.carray  # an array view of a pointer, in compiled code
 
     from numba.core import types as _types
     from numba.core.errors import TypingError as _TypingError
@@ -251,6 +252,15 @@ if JIT_ENABLED:
         arguments = (bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset)
         return _types.void(_types.intp, *arguments), _call_address
 
+    @_intrinsic
+    def call_equations_code(typingctx, function, x, n_x, u, n_u, w, prm, n_prm, terms, n_terms,
+                            columns, code, xdot, engine_at, out, n_out, work, n_work):  # fmt: skip
+        """Call the state equations at address `function` (thrust_equations.compiled_equations:
+        a compiled_function's `.address`, an integer) with pointers and sizes."""
+        arguments = (x, n_x, u, n_u, w, prm, n_prm, terms, n_terms, columns, code, xdot,
+                     engine_at, out, n_out, work, n_work)  # fmt: skip
+        return _types.void(_types.intp, *arguments), _call_address
+
     def compiled_function(signature):
         """Compile a function to a C-callable one of `signature` (numba's cfunc, cached on
         disk as the kernels are), which compiled code calls through a pointer without being
@@ -269,7 +279,7 @@ else:
     def address(array, index=0):  # pragma: no cover - only compiled code takes addresses
         raise RuntimeError("address() is for compiled code only")
 
-    address_at = call_term_code = call_block_code = address
+    address_at = call_term_code = call_block_code = call_equations_code = address
 
     compiled_function = None
     CACHE_DIRECTORY = None

@@ -17,9 +17,12 @@ tables.
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
-from ._jit import kernel, managed_kernel
+from . import _jit
+from ._jit import inline_kernel, kernel, managed_kernel
 from .atmosphere import atmosphere, stevens_lewis_atmosphere
 from .constants import AIRDATA_GAMMA_R
 from .equations_of_motion import (
@@ -104,6 +107,57 @@ def evaluate(x, u, w, prm, terms, code, xdot, engine_at, out, work):
         (thrust_force, 0.0, 0.0, 0.0, Mp, Np), (Xgr, Ygr, Zgr, Xw, Yw, Zw, Fx, Fy, Fz),
         (rho, ps, T, mu, g),
     )  # fmt: skip
+
+
+# --- the equations as a function of their own, called at its address ------------------------
+
+
+def _equations_signature():
+    """(x, n_x, u, n_u, w, prm, n_prm, terms, n_terms, columns, code, xdot, engine_at, out,
+    n_out, work, n_work): pointers to the first elements of evaluate's arrays, their sizes."""
+    from numba.core import types
+
+    f8, i8 = types.CPointer(types.float64), types.int64
+    return types.void(f8, i8, f8, i8, f8, f8, i8, types.CPointer(types.int64), i8, i8, i8, f8, i8,
+                      f8, i8, f8, i8)  # fmt: skip
+
+
+def _equations_code(x, n_x, u, n_u, w, prm, n_prm, terms, n_terms, columns, code, xdot,
+                    engine_at, out, n_out, work, n_work):  # fmt: skip
+    """evaluate on the arrays at these addresses (compiled_equations)."""
+    carray = _jit.carray
+    evaluate(carray(x, n_x), carray(u, n_u), carray(w, 6), carray(prm, n_prm),
+             carray(terms, (n_terms, columns)), code, carray(xdot, n_x), engine_at,
+             carray(out, n_out), carray(work, n_work))  # fmt: skip
+
+
+@cache
+def compiled_equations() -> int:
+    """The address of `evaluate` compiled as a C-callable function of its own (numba's
+    cfunc, cached on disk; 0 without compiled code). The simulation loop calls it there
+    (evaluate_at) and so leaves these equations out of its own compile, about 15 s for
+    every kind of run, Beaver runs included; the call costs a few nanoseconds."""
+    if not _jit.JIT_ENABLED:
+        return 0
+    return _jit.compiled_function(_equations_signature())(_equations_code).address
+
+
+if _jit.JIT_ENABLED:
+
+    @inline_kernel
+    def evaluate_at(address, x, u, w, prm, terms, code, xdot, engine_at, out, work):
+        """evaluate, through the compiled function at `address` (compiled_equations)."""
+        at = _jit.address
+        _jit.call_equations_code(address, at(x), x.shape[0], at(u), u.shape[0], at(w), at(prm),
+                                 prm.shape[0], at(terms), terms.shape[0], terms.shape[1], code,
+                                 at(xdot), engine_at, at(out), out.shape[0], at(work),
+                                 work.shape[0])  # fmt: skip
+
+else:
+
+    def evaluate_at(address, x, u, w, prm, terms, code, xdot, engine_at, out, work):
+        """evaluate (interpreted: there is no compiled function)."""
+        evaluate(x, u, w, prm, terms, code, xdot, engine_at, out, work)
 
 
 @managed_kernel

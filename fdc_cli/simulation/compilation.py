@@ -3,8 +3,8 @@
 numba compiles a kernel the first time it is called with new argument types and keeps the
 machine code in its cache (fdc_cli.model._jit: one cache per version of the sources). The
 first run of a kind (plain, with the autopilot, with control blocks, with turbulence, an
-ensemble) after an install or an edit of the kernel sources therefore compiles for a minute
-or more, where a cached run loads its kernels in a fraction of a second. `prepare(run)`
+ensemble) after an install or an edit of the kernel sources therefore compiles for half a
+minute or more, where a cached run loads its kernels in a fraction of a second. `prepare(run)`
 compiles (or loads) the kernels of a run before its integration starts, so that the
 integration time is the integration's own; when it takes longer than NOTICE_AFTER seconds,
 `notify` is told once, with an estimate from the last compile of the same kind.
@@ -19,15 +19,16 @@ import time
 from collections.abc import Callable, Sequence
 
 from ..model._jit import JIT_ENABLED, cache_base
-from . import integrators, kernel, pointwise
+from . import integrators, pointwise
 from .run import PreparedRun
+from .start_kernel import start_members
 
 #: seconds of loading after which a compile is announced (loading a cached kernel is faster)
 NOTICE_AFTER = 1.5
 #: the estimates for a kind of run never compiled on this machine [s], by the parts of its
 #: kind (the longest part's): measured on a 2-core machine of 2026
-FIRST_ESTIMATES = {"plain": 100.0, "linear model": 100.0, "autopilot": 120.0,
-                   "control laws": 210.0, "turbulence": 120.0, "stepped": 10.0}  # fmt: skip
+FIRST_ESTIMATES = {"plain": 40.0, "linear model": 40.0, "autopilot": 60.0,
+                   "control laws": 90.0, "turbulence": 40.0, "stepped": 10.0}  # fmt: skip
 TIMES_FILE = "compile-times.json"
 
 
@@ -71,7 +72,7 @@ def prepare(run: PreparedRun, adaptive: bool = False, every_loop: bool = False) 
                                           None, None, 0, run.noise_at(0, 0.0)))]  # fmt: skip
     else:
         loops = (True, False) if every_loop else (None,)
-        calls = [(kernel.start_members, run.start_arguments())]
+        calls = [(start_members, run.start_arguments())]
         calls += [integrators.chunk_call(run, run.steps_done, serial) for serial in loops]
     return generated + compile_calls(calls, kind_of(run))
 

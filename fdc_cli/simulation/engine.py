@@ -143,13 +143,13 @@ def preload_kernels(aircraft) -> None:
     """
     import numba
 
-    from . import kernel
+    from .start_kernel import start_members
 
     scenario = Scenario.model_validate(
         {"initial": {"state": {}}, "time": {"duration": 0.01, "step": 0.01}}
     )
     run = PreparedRun(scenario, Resources(aircraft))
-    kernel.start_members.compile(tuple(numba.typeof(a) for a in run.start_arguments()))
+    start_members.compile(tuple(numba.typeof(a) for a in run.start_arguments()))
 
 
 def record_navigation(results, members: list[Member], scenario: Scenario) -> None:

@@ -17,6 +17,7 @@ import numpy as np
 from . import kernel, pointwise, step_kernel
 from .recording import RecordSink
 from .run import PreparedRun
+from .start_kernel import start_members
 from .stops import FIRST_CODE
 
 #: member-steps per compiled call: progress and Ctrl-C are honoured between chunks
@@ -25,7 +26,7 @@ CHUNK_MEMBER_STEPS = 200_000
 
 def start(run: PreparedRun) -> None:
     """Run the discrete logic at t = 0 and record sample 0 of every member."""
-    kernel.start_members(*run.start_arguments())
+    start_members(*run.start_arguments())
 
 
 def advance(run: PreparedRun, k_end: int) -> None:
@@ -107,9 +108,8 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         member = run.member_arrays(i)
 
         def rhs(t, y, i=i, member=member):
-            return pointwise.derivative_one(
-                t, y, run.config, run.model, member, None, None, 0, run.noise_at(i, t)
-            )
+            return pointwise.derivative_one(t, pointwise.state_vector(y), run.config, run.model,
+                                            member, None, None, 0, run.noise_at(i, t))  # fmt: skip
 
         solution = solve_ivp(
             rhs,
@@ -126,7 +126,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         for row, t in enumerate(solution.t):
             sig = pointwise.signals_one(
                 t,
-                solution.y[:, row],
+                pointwise.state_vector(solution.y[:, row]),
                 run.config,
                 run.model,
                 member,

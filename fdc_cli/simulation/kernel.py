@@ -4,7 +4,7 @@ The state vector of a member is laid out by simulation/layout.py (aircraft state
 distance, gust distances, turbulence filters, autopilot states). For each member the loop
 integrates steps k0..k1 with the chosen method, checks the stop conditions after every step,
 runs the autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in
-start_members) and then records the signal vector (layout.SIGNALS) every `record_every`
+start_kernel.start_members) and then records the signal vector (layout.SIGNALS) every `record_every`
 steps. integrators.py calls it in chunks (progress and Ctrl-C between them).
 
 Arguments are named tuples (attribute access compiles to plain loads; see model/_jit.py):
@@ -40,14 +40,13 @@ from ..control.kernels import (
     control_early,
     control_late,
     control_signals,
-    control_start,
     control_update,
 )
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, managed_kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate, work_size
 from ..model.signals import INPUT_NAMES, WIND_NAMES
-from ..model.thrust_equations import evaluate as evaluate_jet
+from ..model.thrust_equations import evaluate_at as evaluate_jet_at
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import all_navaid_signals
 from .layout import (
@@ -109,6 +108,7 @@ class LoopConfig(NamedTuple):
     control_signals: int = 0  # recorded control signals, after the SIGNALS vector
     engine_offset: int = 0  # state index of the first of an engine's own states
     engine_states: int = 0  # the number of those (MODEL_JET: the power level)
+    equations: int = 0  # MODEL_JET: the address of its equations (compiled_equations)
 
 
 class EnsembleArrays(NamedTuple):
@@ -247,8 +247,8 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
     if config.model == MODEL_NONLINEAR:
         evaluate(y, u, w, model.parameters, model.terms, model.code, ydot, model_out, work.model)
     elif config.model == MODEL_JET:
-        evaluate_jet(y, u, w, model.parameters, model.terms, model.code, ydot, config.engine_offset,
-                     model_out, work.model)  # fmt: skip
+        evaluate_jet_at(config.equations, y, u, w, model.parameters, model.terms, model.code,
+                        ydot, config.engine_offset, model_out, work.model)  # fmt: skip
     else:
         _linear_derivative(y, u, w, member, ydot)
     ydot[GROUND] = math.hypot(ydot[9], ydot[10])
@@ -268,11 +268,11 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
 
 
 @inline_kernel
-def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out):
-    """The discrete logic at the step boundary t (the autopilot's events, captures and
-    samples; the control laws' samples), then f1 = the derivative at (t, y) for the step
-    that starts there. Returns the autopilot's CHANGED_* bits (0 without an autopilot)."""
-    derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)
+def discrete_logic(t, y, config, autopilot, control, i, work):
+    """The discrete logic at the step boundary t, after the derivative at (t, y) filled
+    `work`: the autopilot's events, captures and samples, the control laws' samples.
+    Returns (the autopilot's CHANGED_* bits, 0 without an autopilot; whether they changed
+    the derivative, which is then to be evaluated again)."""
     changed = 0
     again = False
     if autopilot is not None:
@@ -282,9 +282,33 @@ def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise,
         again = (changed & CHANGED_DERIVATIVE) != 0
     if control is not None and (control.period > 0.0 or control.sampled != 0):
         again = control_update(t, y, config.control_offset, control, i, work.bus) != 0 or again
-    if again:
+    return changed, again
+
+
+@inline_kernel
+def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out,
+                  logic):  # fmt: skip
+    """f1 = the derivative at (t, y) for the step that starts at the step boundary t, after
+    the discrete logic there when `logic` (discrete_logic). Returns the autopilot's
+    CHANGED_* bits (0 without an autopilot or the logic). One call of the inlined
+    `derivative`: each call compiles it once more (seconds)."""
+    changed = 0
+    for evaluation in range(2):
         derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)
+        if evaluation == 1 or not logic:
+            break
+        changed, again = discrete_logic(t, y, config, autopilot, control, i, work)
+        if not again:
+            break
     return changed
+
+
+@kernel
+def derivative_call(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out):
+    """`derivative` compiled once as a function of its own, for the callers off the
+    integration's path (the start, the recorded signals, the pointwise kernels): each
+    inlined call compiles it once more (seconds), and a call costs a little more."""
+    derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out)
 
 
 @managed_kernel
@@ -293,7 +317,7 @@ def signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig
     ydot = np.empty(y.shape[0])
     out = np.full(N_OUTPUTS, np.nan)  # the linear model leaves the outputs undefined
     work = new_work(config, model)
-    derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out)
+    derivative_call(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out)
     for j in range(N_AIRCRAFT):
         sig[SIG_STATES + j] = y[j]
         sig[SIG_DERIVATIVES + j] = ydot[j]
@@ -371,7 +395,8 @@ def run_chunk(k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, 
     Y (N, ny) states, updated in place; noise (N, n_samples, 3); history (N, 3, ny)
     derivative history of the Adams-Bashforth methods; records (N, n_records, len(rec_cols)).
     """
-    for i in prange(Y.shape[0]):
+    for member in prange(Y.shape[0]):
+        i = np.int64(member)  # (prange's index is unsigned: the serial loop's kernels take int64)
         if status[i, ST_REASON] == 0:
             advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise,
                            stops, status, history, rec_cols, records)  # fmt: skip
@@ -394,7 +419,10 @@ def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control,
 @kernel
 def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
              status, history, rec_cols, records, sig, no_out, work, stages):  # fmt: skip
-    """advance_member's loop, with its scratch (no reference counting: model/_jit.py)."""
+    """advance_member's loop, with its scratch (no reference counting: model/_jit.py). Each
+    boundary t_k: the stop conditions, the discrete logic and f1 (step_boundary), the sample;
+    then the step from t_k. The derivative is inlined at two calls only (step_boundary's,
+    the RK4 stages' loop): each inlined call compiles all of it once more, seconds a call."""
     ny = Y.shape[1]
     method, every, noise_every = config.method, config.record_every, config.noise_every
     member = member_arrays(ensemble, i)
@@ -404,25 +432,39 @@ def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise
     states_only = True  # only aircraft states recorded: copied from y
     for c in range(rec_cols.shape[0]):
         states_only &= SIG_STATES <= rec_cols[c] < SIG_STATES + N_AIRCRAFT
-    # the discrete logic at t_k0 ran already (start_members, or the end of step k0 - 1)
-    derivative(k0 * h, y, f1, config, model, member, autopilot, control, i,
-               noise_row(noise, i, k0, noise_every), work, no_out)  # fmt: skip
-    for k in range(k0, k1):
+    for k in range(k0, k1 + 1):
         t = k * h
-        n_k = noise_row(noise, i, k, noise_every)
+        n_k = noise_row(noise, i, k, noise_every)  # the noise sample of the step from t_k
+        after_step = k > k0  # (the discrete logic at t_k0 ran already: start_members, or
+        reason = stop_reason(y, stops) if after_step else 0  # the end of the last chunk)
+        if reason == 0:
+            # the discrete logic at t_k before the sample is recorded, so that a sample shows
+            # the modes in force from that instant on; f1 of the step from t_k
+            changed = step_boundary(t, y, f1, config, model, member, autopilot, control, i,
+                                    n_k, work, no_out, after_step)  # fmt: skip
+            if changed & CHANGED_MODE and method >= AB2:
+                status[i, ST_HISTORY] = 0  # states were reset: restart the history
+        if after_step and reason != NOT_FINITE and k % every == 0:
+            # also the sample where a stop condition was met
+            if not states_only:  # (else signal_vector would evaluate every signal)
+                signal_vector(t, y, config, model, member, autopilot, control, i, n_k, sig)
+            for c in range(rec_cols.shape[0]):
+                col = rec_cols[c]
+                records[i, k // every, c] = y[col - SIG_STATES] if states_only else sig[col]
+        if reason != 0:
+            status[i, ST_REASON] = reason
+            status[i, ST_STEP] = k
+            return
+        if k == k1:
+            return
         if _starting(method, status[i, ST_HISTORY]):
-            for j in range(ny):
-                tmp[j] = y[j] + 0.5 * h * f1[j]
-            derivative(t + 0.5 * h, tmp, f2, config, model, member, autopilot, control, i,
-                       n_k, work, no_out)  # fmt: skip
-            for j in range(ny):
-                tmp[j] = y[j] + 0.5 * h * f2[j]
-            derivative(t + 0.5 * h, tmp, f3, config, model, member, autopilot, control, i,
-                       n_k, work, no_out)  # fmt: skip
-            for j in range(ny):
-                tmp[j] = y[j] + h * f3[j]
-            derivative(t + h, tmp, f4, config, model, member, autopilot, control, i, n_k,
-                       work, no_out)  # fmt: skip
+            for s in range(1, 4):  # f2, f3, f4 (one call of the inlined derivative)
+                c = h if s == 3 else 0.5 * h
+                previous = stages[s - 1]
+                for j in range(ny):
+                    tmp[j] = y[j] + c * previous[j]
+                derivative(t + c, tmp, stages[s], config, model, member, autopilot, control, i,
+                           n_k, work, no_out)  # fmt: skip
             if method != RK4:  # keep f(t_k) for the multistep methods
                 _push(hist, f1)
                 status[i, ST_HISTORY] += 1
@@ -440,49 +482,3 @@ def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise
             else:
                 for j in range(ny):
                     y[j] += h * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j]) / 12.0
-        reason = stop_reason(y, stops)
-        # with the noise sample of the step that starts here
-        n_next = noise_row(noise, i, k + 1, noise_every)
-        if reason == 0:
-            # the discrete logic at t_k+1 before the sample is recorded, so that a sample
-            # shows the modes in force from that instant on; f1 of the next step
-            changed = step_boundary((k + 1) * h, y, f1, config, model, member, autopilot,
-                                    control, i, n_next, work, no_out)  # fmt: skip
-            if changed & CHANGED_MODE and method >= AB2:
-                status[i, ST_HISTORY] = 0  # states were reset: restart the history
-        if reason != NOT_FINITE and (k + 1) % every == 0:
-            # also the sample where a stop condition was met
-            row = (k + 1) // every
-            if not states_only:  # (else signal_vector would evaluate every signal)
-                signal_vector((k + 1) * h, y, config, model, member, autopilot, control, i,
-                              n_next, sig)  # fmt: skip
-            for c in range(rec_cols.shape[0]):
-                col = rec_cols[c]
-                records[i, row, c] = y[col - SIG_STATES] if states_only else sig[col]
-        if reason != 0:
-            status[i, ST_REASON] = reason
-            status[i, ST_STEP] = k + 1
-            return
-
-
-@managed_kernel
-def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_cols, records):
-    """Start the control laws' filters in equilibrium (when asked), run the discrete logic
-    at t = 0 (modes engaged at the start, events at t = 0) and record sample 0 of every
-    member."""
-    sig = np.empty(N_SIGNALS + config.control_signals)
-    f = np.empty(Y.shape[1])
-    work = new_work(config, model)
-    no_out = np.empty(0)
-    for i in range(Y.shape[0]):
-        member = member_arrays(ensemble, i)
-        if control is not None and control.steady != 0:
-            for _ in range(control.blocks.shape[1] + 2):  # through chains of blocks
-                derivative(0.0, Y[i], f, config, model, member, autopilot, control, i,
-                           noise[i, 0], work, no_out)  # fmt: skip
-                control_start(Y[i], config.control_offset, control, i, work.bus)
-        step_boundary(0.0, Y[i], f, config, model, member, autopilot, control, i, noise[i, 0],
-                      work, no_out)  # fmt: skip
-        signal_vector(0.0, Y[i], config, model, member, autopilot, control, i, noise[i, 0], sig)
-        for c in range(rec_cols.shape[0]):
-            records[i, 0, c] = sig[rec_cols[c]]

@@ -111,8 +111,9 @@ class _Point:
 
     def signals(self, y: np.ndarray) -> np.ndarray:
         run = self.run
-        return pointwise.signals_one(self.t, y, run.config, run.model, run.member_arrays(0),
-                                  run.autopilot, run.control, 0, self.noise)  # fmt: skip
+        return pointwise.signals_one(self.t, pointwise.state_vector(y), run.config, run.model,
+                                     run.member_arrays(0), run.autopilot, run.control, 0,
+                                     self.noise)  # fmt: skip
 
     def column(self, name: str) -> int:
         return next(c.index for c in self.run.columns if c.group == "control" and

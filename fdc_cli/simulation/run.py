@@ -20,6 +20,7 @@ import numpy as np
 from ..errors import UsageError
 from ..layout import Layout
 from ..model.signals import Signal
+from ..model.thrust_equations import compiled_equations
 from . import kernel, pointwise
 from .layout import N_SIGNALS, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
@@ -151,6 +152,7 @@ class PreparedRun:
             control_signals=len(self._control_signals()) if self.has_control else 0,
             engine_offset=self.layout.offset("engine"),
             engine_states=self._engine_states,
+            equations=compiled_equations() if model == kernel.MODEL_JET else 0,
         )
 
     # --- arrays ------------------------------------------------------------------------------
@@ -286,7 +288,7 @@ class PreparedRun:
         return self.config, self.model, self.ensemble, self.autopilot, self.control, self.noise
 
     def start_arguments(self) -> tuple:
-        """The arguments of kernel.start_members."""
+        """The arguments of start_kernel.start_members."""
         return (self.state, *self.loop_arrays, self.rec_cols, self.records)
 
     def member_arrays(self, i: int) -> kernel.MemberArrays:
@@ -307,7 +309,7 @@ class PreparedRun:
         noise = self.noise_at(i, t) if noise is None else noise
         return pointwise.derivative_one(
             t,
-            np.asarray(y, dtype=float),
+            pointwise.state_vector(y),
             self.config,
             self.model,
             self.member_arrays(i),

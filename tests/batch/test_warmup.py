@@ -49,7 +49,9 @@ def test_the_longest_compile_goes_first(monkeypatch):
     from fdc_cli.batch import warmup
     from fdc_cli.simulation import compilation
 
-    monkeypatch.setattr(compilation, "compile_times", lambda: {"plain": 70.0})
+    guesses = compilation.FIRST_ESTIMATES  # of the kinds never compiled here: less than
+    known = min(guesses["autopilot"], guesses["control laws"]) - 1.0  # plain's known time
+    monkeypatch.setattr(compilation, "compile_times", lambda: {"plain": known})
     plain = warmup.Kind("plain", "", PLAIN)
     control = warmup.Kind("control laws", "", PLAIN)
     autopilot = warmup.Kind("autopilot", "", PLAIN)

@@ -40,7 +40,8 @@ def test_a_long_compile_is_announced_once_and_remembered(notes, tmp_path):
     assert seconds >= 0.3
     assert len(notes) == 1
     assert "compiling the simulation kernels for this kind of run (autopilot)" in notes[0]
-    assert f"about 2 min; cached in {tmp_path}" in notes[0]  # never compiled here: 120 s
+    never = compilation._duration(compilation.FIRST_ESTIMATES["autopilot"])  # never compiled here
+    assert f"about {never}; cached in {tmp_path}" in notes[0]
     assert [str(t) for t in slow.signatures[0]] == ["float64", "array(float64, 1d, C)"]
     remembered = json.loads((tmp_path / compilation.TIMES_FILE).read_text())
     assert remembered["autopilot"] == pytest.approx(seconds, abs=0.1)
@@ -58,7 +59,8 @@ def test_a_cached_kernel_loads_silently(notes, tmp_path):
 def test_a_damaged_times_file_gives_the_default_estimate(notes, tmp_path):
     (tmp_path / compilation.TIMES_FILE).write_text("{not json")
     compilation.compile_calls([(SlowDispatcher(0.2), (1.0,))], "plain")
-    assert "about 2 min" in notes[0]  # plain's default, 100 s
+    plain = compilation._duration(compilation.FIRST_ESTIMATES["plain"])
+    assert f"about {plain};" in notes[0]  # plain's default
 
 
 class SlowLoad(SlowDispatcher):
@@ -85,6 +87,9 @@ def test_a_load_that_only_took_long_leaves_the_estimate(notes, tmp_path):
 
 
 def test_a_kind_never_compiled_is_estimated_by_its_longest_part():
-    assert compilation.first_estimate("plain") == 100.0
-    assert compilation.first_estimate("autopilot, turbulence") == 120.0
-    assert compilation.first_estimate("control laws, stepped") == 210.0
+    estimates = compilation.FIRST_ESTIMATES
+    assert compilation.first_estimate("plain") == estimates["plain"]
+    both = max(estimates["autopilot"], estimates["turbulence"])
+    assert compilation.first_estimate("autopilot, turbulence") == both
+    assert compilation.first_estimate("control laws, stepped") == estimates["control laws"]
+    assert compilation.first_estimate("a part not listed") == estimates["plain"]

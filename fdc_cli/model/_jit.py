@@ -38,6 +38,8 @@ import time
 from functools import cache
 from pathlib import Path
 
+import numpy as np
+
 JIT_ENABLED = os.environ.get("FDC_DISABLE_JIT", "0").lower() in ("", "0", "false", "no")
 KEEP_CACHES = 3  # compiled-kernel caches of other source versions kept on disk
 USED = "last-used"  # stamp file touched whenever a cache directory is used
@@ -283,6 +285,15 @@ else:
 
     compiled_function = None
     CACHE_DIRECTORY = None
+
+
+def kernel_array(a) -> np.ndarray:
+    """`a` as the kernels take an array from Python: writable, C-contiguous float64, copied
+    only when it is not one. numba compiles a kernel once more for any other array type
+    (read-only, as np.broadcast_to makes; strided, as a column of scipy's solution), and the
+    functions called at an address take C-contiguous arrays only."""
+    a = np.asarray(a, dtype=np.float64)
+    return a if a.flags.writeable and a.flags.c_contiguous else np.array(a, order="C")
 
 
 # --- generated code (control/generated.py, model/term_code.py) ------------------------------

@@ -13,6 +13,7 @@ import numpy as np
 
 from . import equations_of_motion as eom
 from . import thrust_equations as jet
+from ._jit import kernel_array
 from .aerodynamics import encode_terms
 from .atmosphere import atmosphere as fdc_atmosphere
 from .atmosphere import stevens_lewis_atmosphere
@@ -232,8 +233,8 @@ class Aircraft:
         inputs (`inputs`); wind: None, (6,) or (N, 6) body-axis wind [uw, vw, ww, uwdot, vwdot,
         wwdot]. Returns (n_x,) or (N, n_x).
         """
-        x, u = _float_array(x), _float_array(u)
-        w = _ZERO_WIND if wind is None else _float_array(wind)
+        x, u = kernel_array(x), kernel_array(u)
+        w = _ZERO_WIND if wind is None else kernel_array(wind)
         sizes = len(self.states), len(self.inputs)
         if self.propulsion.type != "piston-dpt":
             if x.shape == (jet.N_STATES,) and u.shape == (jet.N_INPUTS,) and w.shape == (6,):
@@ -334,13 +335,4 @@ def _ensemble(x, u, w, sizes):
     except ValueError:
         _shape_error(x, u, w, sizes)
     n = n[0] if n else 1
-    return tuple(np.require(np.broadcast_to(a, (n, a.shape[-1])), requirements="CW")
-                 for a in (x, u, w))  # fmt: skip
-
-
-def _float_array(a) -> np.ndarray:
-    """`a` as a writable C-contiguous float64 array (copied only when it is not one): the
-    kernels are compiled for writable arrays, and a read-only one would compile them again
-    for its type (seconds)."""
-    a = np.asarray(a, dtype=np.float64)
-    return a if a.flags.writeable and a.flags.c_contiguous else np.array(a)
+    return tuple(kernel_array(np.broadcast_to(a, (n, a.shape[-1]))) for a in (x, u, w))

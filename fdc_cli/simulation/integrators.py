@@ -14,6 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from ..model._jit import kernel_array
 from . import kernel, pointwise, step_kernel
 from .recording import RecordSink
 from .run import PreparedRun
@@ -108,7 +109,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         member = run.member_arrays(i)
 
         def rhs(t, y, i=i, member=member):
-            return pointwise.derivative_one(t, pointwise.state_vector(y), run.config, run.model,
+            return pointwise.derivative_one(t, kernel_array(y), run.config, run.model,
                                             member, None, None, 0, run.noise_at(i, t))  # fmt: skip
 
         solution = solve_ivp(
@@ -126,7 +127,7 @@ def integrate_adaptive(run: PreparedRun, progress: Callable[[float], None] | Non
         for row, t in enumerate(solution.t):
             sig = pointwise.signals_one(
                 t,
-                pointwise.state_vector(solution.y[:, row]),
+                kernel_array(solution.y[:, row]),
                 run.config,
                 run.model,
                 member,

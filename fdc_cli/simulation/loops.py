@@ -38,6 +38,7 @@ from ..analysis.margins import LoopMargins, loop_margins
 from ..control.graph import wired
 from ..control.signals import AIRCRAFT_SIGNALS, split_sign
 from ..errors import UsageError
+from ..model._jit import kernel_array
 from . import integrators, kernel, pointwise
 from .closed_loop import _PASSIVE
 from .resources import Resources
@@ -111,7 +112,7 @@ class _Point:
 
     def signals(self, y: np.ndarray) -> np.ndarray:
         run = self.run
-        return pointwise.signals_one(self.t, pointwise.state_vector(y), run.config, run.model,
+        return pointwise.signals_one(self.t, kernel_array(y), run.config, run.model,
                                      run.member_arrays(0), run.autopilot, run.control, 0,
                                      self.noise)  # fmt: skip
 

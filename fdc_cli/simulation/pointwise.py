@@ -11,14 +11,6 @@ from .kernel import derivative_call, new_work, signal_vector
 from .layout import N_SIGNALS
 
 
-def state_vector(y) -> np.ndarray:
-    """`y` as these kernels take a state: a writable C-contiguous float64 vector, copied only
-    when it is not one (a column of scipy's solution is strided). The jet aircraft's
-    equations take C-contiguous arrays only, and any other array type would compile the
-    kernels once more."""
-    return np.require(y, dtype=np.float64, requirements="CW")
-
-
 @managed_kernel
 def derivative_one(t, y, config, model, member, autopilot, control, i, noise):
     """State derivative of member i (scipy's adaptive integrators, linearisation)."""

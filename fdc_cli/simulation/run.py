@@ -19,6 +19,7 @@ import numpy as np
 
 from ..errors import UsageError
 from ..layout import Layout
+from ..model._jit import kernel_array
 from ..model.signals import Signal
 from ..model.thrust_equations import compiled_equations
 from . import kernel, pointwise
@@ -309,7 +310,7 @@ class PreparedRun:
         noise = self.noise_at(i, t) if noise is None else noise
         return pointwise.derivative_one(
             t,
-            pointwise.state_vector(y),
+            kernel_array(y),
             self.config,
             self.model,
             self.member_arrays(i),

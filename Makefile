@@ -17,10 +17,12 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test]"
 	@touch $(STAMP)
 
-# the checked scenarios of scenarios/ci (JUnit report in results/ci), then the test suite
+# the checked scenarios of scenarios/ci (JUnit report in results/ci), then the test suite on
+# TEST_JOBS processes (pytest-xdist; auto: one per core, 0: all in this one)
+TEST_JOBS ?= auto
 test: install
 	$(BIN)/fdc batch scenarios/ci -o results/ci --junit results/ci/junit.xml --summary results/ci/summary.csv
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n $(TEST_JOBS)
 
 # the long fuzz: FUZZ_COUNT mutated input and results files (the test suite runs a short one)
 FUZZ_COUNT ?= 2000

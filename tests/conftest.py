@@ -35,6 +35,20 @@ def trim_point(model_x_u_name: str = "test.lin"):
     return trim.x.copy(), trim.u.copy()
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _own_server_folder(tmp_path_factory):
+    """The commands the tests run reach only the servers the tests start, never a server of
+    the user's: each test process (each pytest-xdist worker) has a socket folder of its own,
+    so a server started by one test (docs/getting-started.md's `fdc server start`) does not
+    serve the commands of tests running beside it. Tests of the server set their own."""
+    folder = tmp_path_factory.mktemp("servers")
+    folder.chmod(0o700)  # the client uses only a private folder
+    patch = pytest.MonkeyPatch()
+    patch.setenv("FDC_SERVER_DIR", str(folder))
+    yield
+    patch.undo()
+
+
 @pytest.fixture(autouse=True)
 def _no_user_config(monkeypatch):
     """The tests see fdc's own defaults, not the configuration file of whoever runs them."""

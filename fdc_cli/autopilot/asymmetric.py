@@ -31,6 +31,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..model._jit import kernel
 from ..units import DEG
 from .layout import (
@@ -114,8 +116,8 @@ def asymmetric_law(t, prm, disc, z, g, f, fdot, w):
 
     u_hh = 0.0
     if f_hh != 0.0:
-        u_hh = Kpsi * wrap(reference(t, prm, disc, R_PSI) - psi0 - dpsi)
-    course = reference(t, prm, disc, R_COURSE)
+        u_hh = Kpsi * wrap(reference(t, prm, disc, np.int64(R_PSI)) - psi0 - dpsi)
+    course = reference(t, prm, disc, np.int64(R_COURSE))
     gamma_vor = vor_deviation(course, z[Z_QDR], prm[P_VOR_SCALE], prm[P_VOR_CDI], prm[P_VOR_MODE])
     fdot[F_NAV_LAG] = NAV_LAG_POLE * (gamma_vor - f[F_NAV_LAG])
     e_psi = wrap(course - psi0 - dpsi)
@@ -136,7 +138,7 @@ def asymmetric_law(t, prm, disc, z, g, f, fdot, w):
     elif disc[D_WINGS_LEVEL] != 0.0:
         dphi_r = -prm[P_Z0 + M_PHI]
     else:
-        dphi_r = reference(t, prm, disc, R_PHI) - prm[P_Z0 + M_PHI]
+        dphi_r = reference(t, prm, disc, np.int64(R_PHI)) - prm[P_Z0 + M_PHI]
     dphi_r = saturate(dphi_r, PHI_R_LIMIT)
     u1 = saturate(g[G_KPHI] * (dphi_r - z[Z_DPHI]), U1_LIMIT)
     integral = f[F_I_PHI]

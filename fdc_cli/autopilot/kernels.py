@@ -248,7 +248,7 @@ def autopilot_derivative(t, y, offset, prm, disc, meas, nav, u_command, ydot, wo
         measured_deviations(y, offset, prm, disc, meas, nav, z, scratch)
         k = offset + int(prm[S_OFF_FILT])
         _laws(t, prm, disc, z, g, y[k : k + N_FILTERS], ydot[k : k + N_FILTERS], w, cmd)
-    _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, True)
+    _actuator_inputs(y, offset, prm, disc, cmd, lim, ydot, np.bool_(True))
     V0 = prm[P_Z0 + M_V]
     V = meas[M_V]
     rates = (
@@ -298,7 +298,7 @@ def autopilot_signals(t, y, offset, prm, disc, meas, nav, work, sig):
     else:
         f = disc[D_FILT : D_FILT + N_FILTERS]
     _laws(t, prm, disc, z, g, f, fdot, w, cmd)
-    _actuator_inputs(y, offset, prm, disc, cmd, lim, fdot, False)
+    _actuator_inputs(y, offset, prm, disc, cmd, lim, fdot, np.bool_(False))
     sig[SIG_SYM_MODE] = disc[D_SYM]
     sig[SIG_SYM_PHASE] = disc[D_SYM_PHASE]
     sig[SIG_ASYM_MODE] = disc[D_ASYM]

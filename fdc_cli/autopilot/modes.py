@@ -270,14 +270,19 @@ def engage_symmetric(t, y, offset, prm, disc, mode, meas, z):
     disc[D_SYM_PHASE] = 0.0
     disc[D_T_SYM] = t
     if mode == PAH:
-        sync_base(disc, R_THETA, meas[M_THETA], prm[P_REF_FIXED + R_THETA] != 0.0)
+        sync_base(disc, np.int64(R_THETA), meas[M_THETA], prm[P_REF_FIXED + R_THETA] != 0.0)
     elif mode == ALH or mode == GS:  # noqa: SIM109 (compiled code)
-        sync_base(disc, R_H, z[Z_H], prm[P_REF_FIXED + R_H] != 0.0)
+        sync_base(disc, np.int64(R_H), z[Z_H], prm[P_REF_FIXED + R_H] != 0.0)
     elif mode == ALS:
-        sync_base(disc, R_HDOT, prm[P_Z0 + M_HDOT] + z[Z_DHDOT], prm[P_REF_FIXED + R_HDOT] != 0.0)
+        sync_base(
+            disc,
+            np.int64(R_HDOT),
+            prm[P_Z0 + M_HDOT] + z[Z_DHDOT],
+            prm[P_REF_FIXED + R_HDOT] != 0.0,
+        )
         if prm[P_ALS_TARGET] == 0.0:
-            sync_base(disc, R_H, z[Z_H], prm[P_REF_FIXED + R_H] != 0.0)
-        _set_filter(y, offset, prm, disc, F_ALS, 0.0)
+            sync_base(disc, np.int64(R_H), z[Z_H], prm[P_REF_FIXED + R_H] != 0.0)
+        _set_filter(y, offset, prm, disc, np.int64(F_ALS), 0.0)
     if mode == GS:
         disc[D_GS_CAPT] = 0.0
         disc[D_T_GS] = math.nan
@@ -286,7 +291,7 @@ def engage_symmetric(t, y, offset, prm, disc, mode, meas, z):
         disc[D_ALT_CAPT] = 0.0
         disc[D_T_ALT] = math.nan
     if was_off and mode != SYM_OFF:
-        _set_filter(y, offset, prm, disc, F_I_THETA, 0.0)
+        _set_filter(y, offset, prm, disc, np.int64(F_I_THETA), 0.0)
 
 
 @kernel
@@ -298,9 +303,9 @@ def engage_asymmetric(t, y, offset, prm, disc, mode, meas, z, wings_level):
     disc[D_T_ASYM] = t
     disc[D_WINGS_LEVEL] = 1.0 if wings_level else 0.0
     if mode == RAH:
-        sync_base(disc, R_PHI, meas[M_PHI], prm[P_REF_FIXED + R_PHI] != 0.0)
+        sync_base(disc, np.int64(R_PHI), meas[M_PHI], prm[P_REF_FIXED + R_PHI] != 0.0)
     elif mode == HH or mode == NAV or mode == LOC:  # noqa: SIM109 (compiled code)
-        sync_base(disc, R_PSI, meas[M_PSI], prm[P_REF_FIXED + R_PSI] != 0.0)
+        sync_base(disc, np.int64(R_PSI), meas[M_PSI], prm[P_REF_FIXED + R_PSI] != 0.0)
     if mode == LOC:
         disc[D_LOC_CAPT] = 0.0
         disc[D_T_LOC] = math.nan
@@ -309,7 +314,7 @@ def engage_asymmetric(t, y, offset, prm, disc, mode, meas, z, wings_level):
         disc[D_T_NAV] = math.nan
         disc[D_PREV_GVOR] = math.nan
     if was_off and mode != ASYM_OFF:
-        _set_filter(y, offset, prm, disc, F_I_PHI, 0.0)
+        _set_filter(y, offset, prm, disc, np.int64(F_I_PHI), 0.0)
 
 
 @kernel
@@ -319,12 +324,12 @@ def engage(t, y, offset, prm, disc, sym, asym, meas, z):
         engage_symmetric(t, y, offset, prm, disc, int(sym), meas, z)
         if int(sym) == GA and asym == UNCHANGED:
             if prm[P_GA_LATERAL] == 0.0:
-                engage_asymmetric(t, y, offset, prm, disc, RAH, meas, z, True)
+                engage_asymmetric(t, y, offset, prm, disc, np.int64(RAH), meas, z, np.bool_(True))
             else:
-                engage_asymmetric(t, y, offset, prm, disc, HH, meas, z, False)
+                engage_asymmetric(t, y, offset, prm, disc, np.int64(HH), meas, z, np.bool_(False))
                 disc[D_BASE + R_PSI] = meas[M_PSI]  # the heading at engagement, even if fixed
     if asym != UNCHANGED:
-        engage_asymmetric(t, y, offset, prm, disc, int(asym), meas, z, False)
+        engage_asymmetric(t, y, offset, prm, disc, int(asym), meas, z, np.bool_(False))
     set_mode_vectors(disc)
     log_change(t, disc)
 
@@ -404,7 +409,7 @@ def captures(t, y, offset, prm, disc, z):
         s == ALS
         and disc[D_SYM_PHASE] == 0.0
         and prm[P_ALS_TARGET] != 0.0
-        and als_capture(reference(t, prm, disc, R_H) - z[Z_H], prm[P_ALS_BAND])
+        and als_capture(reference(t, prm, disc, np.int64(R_H)) - z[Z_H], prm[P_ALS_BAND])
     ):
         disc[D_SYM_PHASE] = 1.0
         disc[D_ALT_CAPT] = 1.0
@@ -421,7 +426,7 @@ def captures(t, y, offset, prm, disc, z):
             changed += 1
     elif a == NAV and disc[D_ASYM_PHASE] == 0.0 and z[Z_VOR_OK] != 0.0:
         gamma = vor_deviation(
-            reference(t, prm, disc, R_COURSE), z[Z_QDR], prm[P_VOR_SCALE], prm[P_VOR_CDI],
+            reference(t, prm, disc, np.int64(R_COURSE)), z[Z_QDR], prm[P_VOR_SCALE], prm[P_VOR_CDI],
             prm[P_VOR_MODE],
         )  # fmt: skip
         if nav_switch(gamma, disc[D_PREV_GVOR], prm[P_NAV_THRESHOLD]):

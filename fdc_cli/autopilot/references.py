@@ -14,6 +14,8 @@ are included). The bases live in the discrete state (disc[D_BASE + channel]).
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..model._jit import kernel
 from .layout import (
     B_PIECES,
@@ -55,7 +57,7 @@ def piece_sum(t, prm, channel):
 @kernel
 def reference(t, prm, disc, channel):
     """The reference r(t) of a channel (absolute)."""
-    return disc[D_BASE + channel] + piece_sum(t, prm, channel)
+    return disc[D_BASE + channel] + piece_sum(t, prm, np.int64(channel))
 
 
 @kernel

@@ -36,6 +36,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..model._jit import kernel
 from ..units import DEG
 from .layout import (
@@ -117,9 +119,9 @@ def climb_rate_reference(t, prm, disc, z):
     """ΔḢ_ref of ALS: toward the altitude reference at |Ḣ_ref|, tapering to (H_sel − H)/τ
     within |Ḣ_ref|·τ of it (an exponential approach, τ = als_capture_time); or Ḣ_ref, FDC's
     rate hold, without an altitude reference."""
-    rate = reference(t, prm, disc, R_HDOT)
+    rate = reference(t, prm, disc, np.int64(R_HDOT))
     if prm[P_ALS_TARGET] != 0.0:
-        to_go = reference(t, prm, disc, R_H) - z[Z_H]
+        to_go = reference(t, prm, disc, np.int64(R_H)) - z[Z_H]
         rate = math.copysign(min(abs(rate), abs(to_go) / prm[P_ALS_TAU]), to_go)
     return rate - prm[P_Z0 + M_HDOT]
 
@@ -137,7 +139,7 @@ def symmetric_law(t, prm, disc, z, g, f, fdot, w):
     # outer loops
     u_alh = 0.0
     if f_alh != 0.0:
-        u_alh = g[G_KH] * (reference(t, prm, disc, R_H) - prm[P_Z0 + M_H] - z[Z_DH])
+        u_alh = g[G_KH] * (reference(t, prm, disc, np.int64(R_H)) - prm[P_Z0 + M_H] - z[Z_DH])
     if f_als != 0.0 and mode == ALS and disc[D_SYM_PHASE] == 0.0:
         fdot[F_ALS] = -ALS_POLE * f[F_ALS] + (climb_rate_reference(t, prm, disc, z) - z[Z_DHDOT])
     else:
@@ -162,7 +164,7 @@ def symmetric_law(t, prm, disc, z, g, f, fdot, w):
         if mode == GA:
             dtheta_r = prm[P_GA_THETA]
         else:
-            dtheta_r = reference(t, prm, disc, R_THETA) - prm[P_Z0 + M_THETA]
+            dtheta_r = reference(t, prm, disc, np.int64(R_THETA)) - prm[P_Z0 + M_THETA]
         theta_fb = dtheta
         q_tc = turn_compensation(z[Z_R], z[Z_PHI], g[G_KT_PAH], 0.0)
     dtheta_r = saturate2(dtheta_r, THETA_R_LOW, THETA_R_HIGH)

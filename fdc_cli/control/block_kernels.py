@@ -382,7 +382,7 @@ def discrete_updates(blocks, params, wires, i, bus, xs, period):
             xs[xo] += period * rate
         elif kind == LINEAR:
             x = xs[xo : xo + int(a)].copy()
-            _linear_state_update(blocks, params, wires, i, b, bus, x, 0, xs, xo)
+            _linear_state_update(blocks, params, wires, i, b, bus, x, np.int64(0), xs, xo)
         elif kind == RATE_LIMIT:
             xs[xo] = bus[int(blocks[i, b, B_OUT])]
         elif kind == DELAY_SAMPLES:

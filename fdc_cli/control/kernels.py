@@ -200,8 +200,8 @@ def control_early(t, y, w, offset, c, i, bus, u):
         if c.ref_pieces.shape[1] > 0:
             _reference_pieces(t, c.ref_pieces, c.ref_time, c.ref_value, i, bus, n)
         if c.n_early > 0:
-            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, False, 0,
-                          c.blocks.shape[1], 0, t, 0.0)  # fmt: skip
+            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, np.bool_(False),
+                          np.int64(0), c.blocks.shape[1], np.int64(0), t, 0.0)  # fmt: skip
     for a in range(c.actuators.shape[1]):
         k = int(c.actuators[i, a, A_INPUT])
         if int(c.actuators[i, a, A_TYPE]) == DIRECT:
@@ -232,8 +232,8 @@ def control_late(y, ydot, out, offset, c, i, bus, u):
     elif c.period == 0.0:
         t = bus[BUS_T]
         if c.n_late > 0:
-            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, False, 0,
-                          c.blocks.shape[1], 1, t, 0.0)  # fmt: skip
+            block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, np.bool_(False),
+                          np.int64(0), c.blocks.shape[1], np.int64(1), t, 0.0)  # fmt: skip
         if c.n_filters > 0:
             block_derivatives(c.blocks, c.params, c.wires, i, bus, y, offset, ydot)
     for a in range(c.actuators.shape[1]):
@@ -276,8 +276,8 @@ def control_update(t, y, offset, c, i, bus):
             _boundary_samples(c.blocks, c.params, c.wires, c.disc, i, b, bus, t)
     _references(t, c, i, bus)
     xs = c.disc[i]
-    block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, xs, 0, True, 0, n_blocks, -1,
-                  t, c.period)  # fmt: skip
+    block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, xs, np.int64(0), np.bool_(True),
+                  np.int64(0), n_blocks, np.int64(-1), t, c.period)  # fmt: skip
     for b in range(n_blocks):
         if int(c.blocks[i, b, B_KIND]) != NOISE:
             _boundary_samples(c.blocks, c.params, c.wires, c.disc, i, b, bus, t)
@@ -311,7 +311,7 @@ def control_start(y, offset, c, i, bus):
         elif kind == SAMPLE_HOLD:
             c.disc[i, int(c.blocks[i, b, B_DISC])] = u
         block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, xs, offset, discrete, b,
-                      b + 1, -1, bus[BUS_T], 0.0)  # fmt: skip
+                      b + 1, np.int64(-1), bus[BUS_T], 0.0)  # fmt: skip
     if discrete:
         for j in range(c.held):
             c.disc[i, D_HELD + j] = bus[BUS_REFERENCES + j]

@@ -23,6 +23,11 @@ evaluation of the derivative. So the kernels are compiled in two kinds:
 numba passes an option it is not given from caller to callee, so each decorator states its
 kind. Without the counting, a plain 600 s run integrates 1.4 times as fast, and the fixed cost
 of a controller (its bus, references and block loop) fell from 0.8 to 0.2 of a plain run.
+
+Constant arguments. numba types a constant handed from one kernel to another (0, True, a
+layout index such as R_H) as its literal value, and compiles the callee once for every value
+it is given: `block_outputs` was compiled four times, seconds each. Such calls hand
+`np.int64(...)` or `np.bool_(...)` instead, a typed value, and the callee compiles once.
 """
 
 from __future__ import annotations

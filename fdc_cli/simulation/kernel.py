@@ -3,7 +3,7 @@
 The state vector of a member is laid out by simulation/layout.py (aircraft states, ground
 distance, gust distances, turbulence filters, autopilot states). For each member the loop
 integrates steps k0..k1 with the chosen method, checks the stop conditions after every step,
-runs the autopilot's discrete logic at every step boundary (step_boundary; at t = 0 in
+runs the autopilot's discrete logic at every step boundary (discrete_logic; at t = 0 in
 start_kernel.start_members) and then records the signal vector (layout.SIGNALS) every `record_every`
 steps. integrators.py calls it in chunks (progress and Ctrl-C between them).
 
@@ -49,6 +49,7 @@ from ..model.signals import INPUT_NAMES, WIND_NAMES
 from ..model.thrust_equations import evaluate_at as evaluate_jet_at
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import all_navaid_signals
+from .fixed_step import AB2, rk4_step, take_step
 from .layout import (
     FIRST_GUST,
     GROUND,
@@ -70,8 +71,6 @@ from .pilot_inputs import pilot_inputs
 from .turbulence import turbulence
 from .wind import E_WIND, EARTH_SIZE, body_wind, earth_wind, gust_rates
 
-EULER, RK4, AB2, AB3 = range(4)
-METHODS = {"euler": EULER, "rk4": RK4, "ab2": AB2, "ab3": AB3}
 #: the aircraft model: the Beaver's equations (piston engine), the linear model about the
 #: trim, the thrust equations of a jet engine with its own states (thrust_equations.py)
 MODEL_NONLINEAR, MODEL_LINEAR, MODEL_JET = 0, 1, 2
@@ -285,24 +284,6 @@ def discrete_logic(t, y, config, autopilot, control, i, work):
     return changed, again
 
 
-@inline_kernel
-def step_boundary(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out,
-                  logic):  # fmt: skip
-    """f1 = the derivative at (t, y) for the step that starts at the step boundary t, after
-    the discrete logic there when `logic` (discrete_logic). Returns the autopilot's
-    CHANGED_* bits (0 without an autopilot or the logic). One call of the inlined
-    `derivative`: each call compiles it once more (seconds)."""
-    changed = 0
-    for evaluation in range(2):
-        derivative(t, y, f1, config, model, member, autopilot, control, i, noise, work, no_out)
-        if evaluation == 1 or not logic:
-            break
-        changed, again = discrete_logic(t, y, config, autopilot, control, i, work)
-        if not again:
-            break
-    return changed
-
-
 @kernel
 def derivative_call(t, y, ydot, config, model, member, autopilot, control, i, noise, work, out):
     """`derivative` compiled once as a function of its own, for the callers off the
@@ -371,22 +352,6 @@ def noise_row(noise, i, k, every):
     return noise[i, k // every]
 
 
-@inline_kernel
-def _push(hist, f):
-    """Shift the Adams-Bashforth history and store the newest derivative."""
-    for j in range(f.shape[0]):
-        hist[2, j] = hist[1, j]
-        hist[1, j] = hist[0, j]
-        hist[0, j] = f[j]
-
-
-@inline_kernel
-def _starting(method, history):
-    """Whether the step is an RK4 step: RK4 itself, or the start of an Adams-Bashforth method
-    that has fewer derivatives in its history than it needs (AB2: 1, AB3: 2)."""
-    return method == RK4 or (method == AB2 and history < 1) or (method == AB3 and history < 2)
-
-
 @parallel_kernel
 def run_chunk(k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops, status,
               history, rec_cols, records):  # fmt: skip
@@ -416,18 +381,31 @@ def advance_member(i, k0, k1, h, Y, config, model, ensemble, autopilot, control,
              stages)  # fmt: skip
 
 
+@inline_kernel
+def _record(t, y, config, model, member, autopilot, control, i, noise, sig, rec_cols, records,
+            row, states_only):  # fmt: skip
+    """Record the sample `row` of member i at t: the columns rec_cols of the signal vector
+    (copied from y when they are aircraft states only, else from signal_vector)."""
+    if not states_only:
+        signal_vector(t, y, config, model, member, autopilot, control, i, noise, sig)
+    for c in range(rec_cols.shape[0]):
+        col = rec_cols[c]
+        records[i, row, c] = y[col - SIG_STATES] if states_only else sig[col]
+
+
 @kernel
 def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise, stops,
              status, history, rec_cols, records, sig, no_out, work, stages):  # fmt: skip
     """advance_member's loop, with its scratch (no reference counting: model/_jit.py). Each
-    boundary t_k: the stop conditions, the discrete logic and f1 (step_boundary), the sample;
-    then the step from t_k. The derivative is inlined at two calls only (step_boundary's,
-    the RK4 stages' loop): each inlined call compiles all of it once more, seconds a call."""
+    boundary t_k: the stop conditions, f1 and the discrete logic (discrete_logic), the
+    sample; then the step from t_k. Every evaluation of the step goes through one call of
+    the inlined derivative: each inlined call compiles all of it once more (seconds a call;
+    a loop with two such calls compiled 1.5 times as long)."""
     ny = Y.shape[1]
     method, every, noise_every = config.method, config.record_every, config.noise_every
     member = member_arrays(ensemble, i)
     y = Y[i]
-    f1, f2, f3, f4, tmp = stages[0], stages[1], stages[2], stages[3], stages[4]
+    tmp = stages[4]
     hist = history[i]
     states_only = True  # only aircraft states recorded: copied from y
     for c in range(rec_cols.shape[0]):
@@ -437,48 +415,45 @@ def _advance(i, k0, k1, h, Y, config, model, ensemble, autopilot, control, noise
         n_k = noise_row(noise, i, k, noise_every)  # the noise sample of the step from t_k
         after_step = k > k0  # (the discrete logic at t_k0 ran already: start_members, or
         reason = stop_reason(y, stops) if after_step else 0  # the end of the last chunk)
-        if reason == 0:
-            # the discrete logic at t_k before the sample is recorded, so that a sample shows
-            # the modes in force from that instant on; f1 of the step from t_k
-            changed = step_boundary(t, y, f1, config, model, member, autopilot, control, i,
-                                    n_k, work, no_out, after_step)  # fmt: skip
-            if changed & CHANGED_MODE and method >= AB2:
-                status[i, ST_HISTORY] = 0  # states were reset: restart the history
-        if after_step and reason != NOT_FINITE and k % every == 0:
-            # also the sample where a stop condition was met
-            if not states_only:  # (else signal_vector would evaluate every signal)
-                signal_vector(t, y, config, model, member, autopilot, control, i, n_k, sig)
-            for c in range(rec_cols.shape[0]):
-                col = rec_cols[c]
-                records[i, k // every, c] = y[col - SIG_STATES] if states_only else sig[col]
         if reason != 0:
+            if reason != NOT_FINITE and k % every == 0:  # the sample where it was met
+                _record(t, y, config, model, member, autopilot, control, i, n_k, sig,
+                        rec_cols, records, k // every, states_only)  # fmt: skip
             status[i, ST_REASON] = reason
             status[i, ST_STEP] = k
             return
-        if k == k1:
-            return
-        if _starting(method, status[i, ST_HISTORY]):
-            for s in range(1, 4):  # f2, f3, f4 (one call of the inlined derivative)
-                c = h if s == 3 else 0.5 * h
-                previous = stages[s - 1]
+        # The evaluations from t_k, at one call of the inlined derivative: f1, again if the
+        # discrete logic at t_k changed it (run before the sample is recorded, so that a
+        # sample shows the modes in force from that instant on), then an RK4 step's f2..f4.
+        logic = after_step
+        rk = False
+        stage = 0
+        while True:
+            if stage == 0:
+                t_s, y_s = t, y
+            else:
+                c = h if stage == 3 else 0.5 * h
+                previous = stages[stage - 1]
                 for j in range(ny):
                     tmp[j] = y[j] + c * previous[j]
-                derivative(t + c, tmp, stages[s], config, model, member, autopilot, control, i,
-                           n_k, work, no_out)  # fmt: skip
-            if method != RK4:  # keep f(t_k) for the multistep methods
-                _push(hist, f1)
-                status[i, ST_HISTORY] += 1
-            for j in range(ny):
-                y[j] += h / 6.0 * (f1[j] + 2.0 * f2[j] + 2.0 * f3[j] + f4[j])
-        elif method == EULER:
-            for j in range(ny):
-                y[j] += h * f1[j]
-        else:
-            _push(hist, f1)
-            status[i, ST_HISTORY] += 1
-            if method == AB2:
-                for j in range(ny):
-                    y[j] += h * (1.5 * hist[0, j] - 0.5 * hist[1, j])
-            else:
-                for j in range(ny):
-                    y[j] += h * (23.0 * hist[0, j] - 16.0 * hist[1, j] + 5.0 * hist[2, j]) / 12.0
+                t_s, y_s = t + c, tmp
+            derivative(t_s, y_s, stages[stage], config, model, member, autopilot, control, i,
+                       n_k, work, no_out)  # fmt: skip
+            if stage == 0:
+                if logic:
+                    logic = False
+                    changed, again = discrete_logic(t, y, config, autopilot, control, i, work)
+                    if changed & CHANGED_MODE and method >= AB2:
+                        status[i, ST_HISTORY] = 0  # states were reset: restart the history
+                    if again:
+                        continue  # f1 once more, after the logic
+                if after_step and k % every == 0:
+                    _record(t, y, config, model, member, autopilot, control, i, n_k, sig,
+                            rec_cols, records, k // every, states_only)  # fmt: skip
+                if k == k1:
+                    return
+                rk = rk4_step(method, status[i, ST_HISTORY])
+            if not rk or stage == 3:
+                break
+            stage += 1
+        status[i, ST_HISTORY] += take_step(y, stages, hist, method, h, rk)

@@ -23,6 +23,7 @@ from ..model._jit import kernel_array
 from ..model.signals import Signal
 from ..model.thrust_equations import compiled_equations
 from . import kernel, pointwise
+from .fixed_step import EULER, METHODS
 from .layout import N_SIGNALS, check_aircraft, group_columns, state_layout, state_names
 from .preparation import Member, prepare_members
 from .recording import recorded_groups
@@ -139,7 +140,7 @@ class PreparedRun:
         model = kernel.MODEL_JET if self.jet else kernel.MODEL_NONLINEAR
         return kernel.LoopConfig(
             model=kernel.MODEL_LINEAR if self.linear else model,
-            method=kernel.EULER if method in ADAPTIVE else kernel.METHODS[method],
+            method=EULER if method in ADAPTIVE else METHODS[method],
             record_every=self.every,
             wind=int(self.ensemble.wind.size > 0),
             gusts=self.layout["gusts"].size,

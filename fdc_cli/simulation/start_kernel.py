@@ -39,7 +39,7 @@ def start_members(Y, config, model, ensemble, autopilot, control, noise, rec_col
                 derivative_call(0.0, Y[i], f, config, model, member, autopilot, control, i,
                                 noise[i, 0], work, no_out)  # fmt: skip
                 control_start(Y[i], config.control_offset, control, i, work.bus)
-        # the discrete logic at t = 0, as step_boundary runs it
+        # the discrete logic at t = 0, as the loop runs it at every boundary
         derivative_call(0.0, Y[i], f, config, model, member, autopilot, control, i,
                         noise[i, 0], work, no_out)  # fmt: skip
         if discrete_logic(0.0, Y[i], config, autopilot, control, i, work)[1]:

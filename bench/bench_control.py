@@ -13,13 +13,31 @@ from bench_sim import fdc_run, met, ratio_text
 SCENARIO = Path(__file__).resolve().parent / "ten-block-controller.yaml"
 
 
+def interleaved_best(overrides: list[list[str]], repeat: int) -> list[float]:
+    """Best integration time of the scenario under each set of overrides, run in turn
+    `repeat` times: a machine that slows for a while slows both sides of the comparison
+    alike (two blocks of runs, one after the other, gave shares from 4 % to 48 %)."""
+    from fdc_cli.formats.scenario_file import read_scenario
+    from fdc_cli.simulation.engine import simulate
+
+    loaded = [read_scenario(SCENARIO, o) for o in overrides]
+    for run in loaded:
+        simulate(run.scenario, run.resources)  # load the compiled kernels
+    best = [float("inf")] * len(loaded)
+    for _ in range(repeat):
+        for j, run in enumerate(loaded):
+            seconds = simulate(run.scenario, run.resources).metadata["integration_time"]
+            best[j] = min(best[j], seconds)
+    return best
+
+
 def main() -> None:
-    plain, _, _, _ = fdc_run(["control=null"], repeat=5, scenario=SCENARIO)
-    controlled, _, _, _ = fdc_run([], repeat=5, scenario=SCENARIO)
+    plain, controlled = interleaved_best([["control=null"], []], repeat=11)
     added = 100 * (controlled / plain - 1)
     print(
         f"control: a ten-block controller adds {added:.0f} % to a 600 s run's integration "
-        f"time ({plain:.3f} s -> {controlled:.3f} s; target ≤ 30 %: {met(added <= 30)})"
+        f"time ({plain:.3f} s -> {controlled:.3f} s, best of 11 interleaved; "
+        f"target ≤ 30 %: {met(added <= 30)})"
     )
     members = 1000
     overrides = ["time.duration=60", f"ensemble.members={members}", "record=[states]"]

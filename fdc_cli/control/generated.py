@@ -118,7 +118,7 @@ import math
 from numba import carray
 
 from fdc_cli.control.block_kernels import (
-    _polynomial, clip, condition_holds, pid_integral_rate, pid_unlimited, table_value, unary,
+    _interval, _polynomial, clip, condition_holds, pid_integral_rate, pid_unlimited, unary,
 )
 from fdc_cli.control.generated import SIGNATURE
 from fdc_cli.model._jit import compiled_function
@@ -171,12 +171,13 @@ def module_source(control) -> str | None:
         return None
     shapes = {}
     for b, row in enumerate(rows):
-        if int(row[B_KIND]) == LINEAR:
-            p0 = int(row[B_PARAM])
-            n, m = params[:, p0], params[:, p0 + 1]
-            if not (np.all(n == n[0]) and np.all(m == m[0])):
+        kind, p0 = int(row[B_KIND]), int(row[B_PARAM])
+        sizes = {LINEAR: 2, LOOKUP: 3, SCHEDULE: 3}.get(kind, 0)  # (n, m); (dims, n1, n2)
+        if sizes:
+            shape = params[:, p0 : p0 + sizes]
+            if not np.all(shape == shape[0]):
                 return None
-            shapes[b] = (int(n[0]), int(m[0]))
+            shapes[b] = tuple(int(s) for s in shape[0])
     read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in sources[0]}
     writer = _Writer(rows, wire_rows, shapes, params.shape[1])
     phases = rows[:, B_PHASE]
@@ -253,6 +254,26 @@ def _piece(kind: int, row: int) -> list[str]:
         f"{col(SWEEP_F_MAX)}))",
     }.get(kind, "0.0")
     return [*lines, f"v = 0.0 if tau < 0.0 else ({value})"]
+
+
+#: the most breakpoints searched by comparisons written out (more: block_kernels' bisection)
+SCAN_LIMIT = 12
+
+
+def _interval(index: str, fraction: str, start: int, n: int, x: str) -> list[str]:
+    """The interval (index, fraction) of x among the n breakpoints p[start], … (strictly
+    increasing), as block_kernels._interval finds it: x clamped to the ends, the last
+    breakpoint at or below it (not the last one)."""
+    lines = [f"x = clip({x}, p[{start}], p[{start + n - 1}])"]
+    if n > SCAN_LIMIT:
+        return [*lines, f"{index}, {fraction} = _interval(P, 0, {start}, {n}, x)"]
+    lines.append(f"{index} = 0")
+    lines += [f"{index} = {k} if p[{start + k}] <= x else {index}" for k in range(1, n - 1)]
+    return [
+        *lines,
+        f"x0 = p[{start} + {index}]",
+        f"{fraction} = (x - x0) / (p[{start + 1} + {index}] - x0)",
+    ]
 
 
 class _Writer:
@@ -339,19 +360,39 @@ class _Writer:
             ]
         elif kind == LOOKUP:
             second = self._input(b, 1) if n_wires > 1 else "0.0"
-            lines += [f"second = {second}", f"v = table_value(P, 0, {p0}, u, second)"]
+            lines += self._table(b, "u", second)
         elif kind == SCHEDULE:
             second = self._input(b, 2) if n_wires > 2 else "0.0"
-            lines += [
-                f"second = {second}",
-                f"v = u * table_value(P, 0, {p0}, {self._input(b, 1)}, second)",
-            ]
+            lines += [f"x1 = {self._input(b, 1)}", *self._table(b, "x1", second), "v = u * v"]
         elif kind == NOISE:
             lines.append(f"v = u + a * disc[{d0}]")
         elif kind == POLYNOMIAL:
             lines.append(f"v = _polynomial(P, 0, {p0}, u)")
         lines.append(f"bus[{int(self.rows[b, B_OUT])}] = v")
         return lines
+
+    def _table(self, b: int, first: str, second: str) -> list[str]:
+        """v: the value of block b's table at (first, second), as block_kernels.table_value
+        computes it, with the table's size written in (a 1-D table: the 2-D formula with one
+        column, n2 = 1)."""
+        p0 = int(self.rows[b, B_PARAM])
+        dims, n1, n2 = self.shapes[b]
+        n2 = n2 if dims == 2 else 1
+        lines = [*_interval("j", "f", p0 + 3, n1, first)]
+        if dims == 2:
+            lines += _interval("k", "g", p0 + 3 + n1, n2, second)
+        else:
+            lines += ["k = 0", "g = 0.0"]
+        values = p0 + 3 + n1 + (dims - 1) * n2
+        right = min(1, n2 - 1)
+        return [
+            *lines,
+            f"lo = {values} + j * {n2} + k",
+            f"hi = {values} + (j + 1) * {n2} + k",
+            f"a = p[lo] + g * (p[lo + {right}] - p[lo])",
+            f"b = p[hi] + g * (p[hi + {right}] - p[hi])",
+            "v = a + f * (b - a)",
+        ]
 
     # --- derivatives (block_kernels.block_derivatives) -----------------------------------------
 

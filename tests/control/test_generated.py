@@ -6,6 +6,7 @@ ensemble whose members' parameters differ. And the cases the interpreter keeps."
 from __future__ import annotations
 
 import copy
+import math
 
 import numpy as np
 import pytest
@@ -28,6 +29,10 @@ EVERY_KIND = copy.deepcopy(CONTINUOUS)
 EVERY_KIND["blocks"].update({
     "noisy": {"type": "noise", "input": "wave", "standard_deviation": 0.3, "sample_time": 0.05},
     "poly": {"type": "polynomial", "input": "slow", "coefficients": [0.5, -1.0, 0.25, 0.1]},
+    # more breakpoints than generated.SCAN_LIMIT: the bisection's call
+    "look_long": {"type": "lookup", "inputs": ["slow"],
+                  "breakpoints": [[-1.0 + 0.125 * k for k in range(17)]],
+                  "values": [math.sin(k) for k in range(17)]},
     **{f"f_{name}": {"type": "function", "input": "slow", "function": name}
        for name in ("sin", "atan", "tanh", "exp", "sqrt", "abs", "sign", "square", "reciprocal",
                     "log", "asin")},
@@ -93,7 +98,11 @@ def assert_same_bits(a, b):
 
 
 def test_every_block_kind_computes_what_the_interpreter_computes(monkeypatch):
-    assert prepared(EVERY_KIND).control.compiled == 1
+    control = prepared(EVERY_KIND).control
+    assert control.compiled == 1
+    source = module_source(control)
+    assert "j = 1 if p[" in source  # the short tables' search written out,
+    assert "_interval(P, 0," in source  # the long one's bisection called
     data = scenario(EVERY_KIND, duration=3.0, record=["states", "inputs", "control"])
     compiled = simulate(data)
     assert np.ptp(compiled["theta"]) > 1e-3  # the loop closes: the aircraft moves

@@ -5,23 +5,28 @@ evaluation what each block is and where its inputs are, and dispatches on its ki
 25 ns per block, as much as the aircraft model for a ten-block controller. This module
 writes the same arithmetic out as straight-line Python for one controller structure (its
 block rows and wires: what feeds what, in which order; the kinds of its reference pieces;
-the outputs' sources) and compiles it as two C-callable functions the loop calls through a
-pointer (their addresses: kernels.control_early, control_late):
+the outputs and their actuators) and compiles it as two C-callable functions the loop calls
+through a pointer (their addresses: kernels.control_early, control_late):
 
-    early(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset)
-        the aircraft signals the controller reads (states, wind) onto the bus, the
-        references at t (their initial values and pieces, as pilot_inputs computes them),
-        the blocks computed before the aircraft model (ydot is y there: unused)
-    late(...)  (the same arguments)
-        the inputs and derivatives read, the blocks after the model, then the derivatives
-        of the block states into ydot
+    early(frame, y, ydot, inputs, t)
+        the aircraft signals the controller reads (states, engine state, wind) onto the
+        bus, the references at t (their initial values and pieces, as pilot_inputs
+        computes them), the blocks computed before the aircraft model, and the outputs
+        (directly, or the actuator positions) added to the aircraft's inputs (ydot is y:
+        unused)
+    late(frame, y, ydot, inputs, t)
+        the inputs, derivatives and outputs read, the blocks after the model, then the
+        derivatives of the block and actuator states into ydot
 
-p is the member's parameter vector, disc its discrete states, refs and pieces its
-references' initial values and piece rows (rt, rv: their tables), so gains, filters, tables
-and reference amplitudes still come from the arrays: one compiled function serves every
-member of an ensemble and every value a campaign gives them. The loop itself is compiled
-once for all controllers. Each function does what
-the interpreter does, operation for operation, so the results are the same to the bit
+`frame` (layout.FRAME, filled by kernels.control_early) holds the addresses of the member's
+arrays: the bus, its parameter vector p, its discrete states, its references' initial
+values and piece rows (and their tables), its actuators' rows, and aux (the wind, early; the
+aircraft model's outputs, late); and the controller's first state. So gains, filters,
+tables, actuator constants and reference amplitudes still come from the arrays: one compiled
+function serves every member of an ensemble and every value a campaign gives them. The
+frame keeps every argument in a register: no argument is passed on the stack. The loop
+itself is compiled once for all controllers. Each function does what the interpreter does,
+operation for operation, so the results are the same to the bit
 (tests/control/test_generated.py); only the bus places nothing reads are no longer filled.
 The source is kept in the kernel cache, named by its digest (model/_jit.generated_module):
 a block diagram compiles once, in about a second.
@@ -39,41 +44,20 @@ from collections.abc import Callable
 import numpy as np
 
 from ..model import _jit
-from ..simulation.pilot_inputs.encoding import (
-    COL_AMPLITUDE,
-    COL_CHANNEL,
-    COL_DURATION,
-    COL_START,
-    COL_TYPE,
-    N_COLUMNS,
-)
-from ..simulation.pilot_inputs.kernel import (
-    BLOCK,
-    CHIRP,
-    CHIRP_F0,
-    CHIRP_F1,
-    CHIRP_LOGARITHMIC,
-    DOUBLET,
-    RAMP,
-    RATE,
-    RATE_LIMITED_STEP,
-    S3211,
-    SINE,
-    SINE_FREQUENCY,
-    SINE_PHASE,
-    SINE_SWEEP,
-    STEP,
-    SWEEP_F_MAX,
-    SWEEP_F_MIN,
-    SWEEP_FADE_IN,
-    SWEEP_FADE_OUT,
-    TABLE,
-    TABLE_HOLD,
-    TABLE_LENGTH,
-    TABLE_OFFSET,
-)  # fmt: skip
+from ..simulation.pilot_inputs.encoding import COL_CHANNEL, COL_TYPE
 from .layout import (
     A_BUS,
+    A_FACTOR,
+    A_HIGH,
+    A_INPUT,
+    A_LOW,
+    A_OMEGA,
+    A_RATE,
+    A_STATE,
+    A_TAU,
+    A_TYPE,
+    A_ZETA,
+    ACTUATOR,
     B_DISC,
     B_KIND,
     B_N_STATES,
@@ -84,6 +68,17 @@ from .layout import (
     B_STATE,
     B_WIRE,
     DEAD_ZONE,
+    DIRECT,
+    F_ACTUATORS,
+    F_AUX,
+    F_BUS,
+    F_DISC,
+    F_OFFSET,
+    F_PARAMS,
+    F_PIECES,
+    F_REFS,
+    F_TABLE_TIME,
+    F_TABLE_VALUE,
     FUNCTION,
     GAIN,
     INTEGRATOR,
@@ -98,12 +93,14 @@ from .layout import (
     SAMPLE_HOLD,
     SATURATION,
     SCHEDULE,
+    SECOND_ORDER,
     SUM,
     SWITCH,
     W_BUS,
     W_FACTOR,
 )  # fmt: skip
-from .signals import BUS_REFERENCES, FIXED
+from .reference_code import reference_lines
+from .signals import FIXED
 
 #: the kinds written out (the others, discrete only, keep the interpreter)
 HANDLED = (GAIN, SUM, PRODUCT, INTEGRATOR, PID, LINEAR, SATURATION, RATE_LIMIT, DEAD_ZONE,
@@ -121,7 +118,7 @@ from fdc_cli.control.block_kernels import (
     _interval, _polynomial, clip, condition_holds, pid_integral_rate, pid_unlimited, unary,
 )
 from fdc_cli.control.generated import SIGNATURE
-from fdc_cli.model._jit import compiled_function
+from fdc_cli.model._jit import compiled_function, frame_pointer
 from fdc_cli.simulation.pilot_inputs.kernel import (
     _chirp_phase, _sweep_taper, _table_lookup, sweep_phase,
 )
@@ -130,12 +127,12 @@ from fdc_cli.simulation.pilot_inputs.kernel import (
 
 
 def signature():
-    """The functions' numba signature: (bus, params, y, ydot, disc, w, u, references,
-    pieces, table times, table values) pointers, t, offset."""
+    """The functions' numba signature: the frame (an int64 pointer), the y, ydot and u
+    pointers, t."""
     from numba.core import types
 
     pointer = types.CPointer(types.float64)
-    return types.void(*[pointer] * 11, types.float64, types.int64)
+    return types.void(types.CPointer(types.int64), pointer, pointer, pointer, types.float64)
 
 
 SIGNATURE = signature() if _jit.JIT_ENABLED else None
@@ -159,12 +156,13 @@ def with_compiled_blocks(control, announce: Callable[[], None] | None = None):
 
 def module_source(control) -> str | None:
     """The generated module of the stacked controllers (kernels.ControlArrays), or None:
-    members that differ in structure (block rows, wires, the outputs' sources, the kinds and
-    channels of the reference pieces, the sizes of the linear blocks)."""
+    members that differ in structure (block rows, wires, the outputs' sources, signs, inputs
+    and actuator types, the kinds and channels of the reference pieces, the sizes of the
+    linear blocks and tables)."""
     blocks, wires, params = control.blocks, control.wires, control.params
     kinds = control.ref_pieces[:, :, [COL_TYPE, COL_CHANNEL]]
-    sources = control.actuators[:, :, A_BUS]
-    if blocks.shape[0] == 0 or not all(np.all(a == a[0]) for a in (blocks, wires, kinds, sources)):
+    outputs = control.actuators[:, :, [A_INPUT, A_BUS, A_FACTOR, A_TYPE, A_STATE]]
+    if blocks.shape[0] == 0 or not all(np.all(a == a[0]) for a in (blocks, wires, kinds, outputs)):
         return None
     rows, wire_rows = blocks[0], wires[0]
     if any(int(row[B_KIND]) not in HANDLED for row in rows):
@@ -178,14 +176,20 @@ def module_source(control) -> str | None:
             if not np.all(shape == shape[0]):
                 return None
             shapes[b] = tuple(int(s) for s in shape[0])
-    read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in sources[0]}
+    read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in outputs[0, :, 1]}
     writer = _Writer(rows, wire_rows, shapes, params.shape[1])
     phases = rows[:, B_PHASE]
-    early = _copies(read, "states", "y") + _copies(read, "wind", "w")
-    early += _references(control.ref_init.shape[1], kinds[0], control.ref_time.shape[0])
+    engine = f"offset + {control.n_states} + "  # an engine's states follow the controller's
+    early = _copies(read, "states", "y") + _copies(read, "engine_states", "y", engine)
+    early += _copies(read, "wind", "aux")
+    early += reference_lines(control.ref_init.shape[1], kinds[0], control.ref_time.shape[0])
     early += writer.statements(list(np.flatnonzero(phases == 0.0)), False)
-    late = _copies(read, "inputs", "u") + _copies(read, "derivatives", "ydot")
+    early += _applied_outputs(outputs[0])
+    late = _copies(read, "inputs", "inputs") + _copies(read, "derivatives", "ydot")
+    late += _copies(read, "engine_derivatives", "ydot", engine)
+    late += _copies(read, "outputs", "aux")
     late += writer.statements(list(np.flatnonzero(phases == 1.0)), True)
+    late += _actuator_rates(outputs[0])
     return (
         _HEADER
         + _function("early", early, params.shape[1])
@@ -194,66 +198,76 @@ def module_source(control) -> str | None:
     )
 
 
+#: the names the functions give the frame's entries (the loads of unused ones compile away)
+_FRAME_NAMES = {"bus": F_BUS, "p": F_PARAMS, "disc": F_DISC, "refs": F_REFS,
+                "pieces": F_PIECES, "rt": F_TABLE_TIME, "rv": F_TABLE_VALUE,
+                "act": F_ACTUATORS, "aux": F_AUX}  # fmt: skip
+
+
 def _function(name: str, body: list[str], n_params: int) -> str:
     head = [
         "@compiled_function(SIGNATURE)",
-        f"def {name}(bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset):",
+        f"def {name}(frame, y, ydot, inputs, t):",
+        *(f"    {array} = frame_pointer(frame, {k})" for array, k in _FRAME_NAMES.items()),
+        f"    offset = frame[{F_OFFSET}]",
     ]
     if any("P, 0," in line for line in body):  # a table, a polynomial: the parameters' array
         head.append(f"    P = carray(p, (1, {n_params}))")
     return "\n".join(head + ["    " + line for line in body] + ["    return", ""])
 
 
-def _copies(read: set[int], group: str, vector: str) -> list[str]:
+def _copies(read: set[int], group: str, vector: str, start: str = "") -> list[str]:
     """The bus places of an aircraft signal group (signals.FIXED) that something reads, from
-    its vector."""
+    its vector (from index `start` on)."""
     places = FIXED[group]
     first = places.offset
-    return [f"bus[{k}] = {vector}[{k - first}]" for k in range(first, places.stop) if k in read]
+    return [f"bus[{k}] = {vector}[{start}{k - first}]"
+            for k in range(first, places.stop) if k in read]  # fmt: skip
 
 
-def _references(n: int, kinds: np.ndarray, n_table: int) -> list[str]:
-    """The references at t: their initial values plus their pieces (pilot_inputs)."""
-    lines = [f"bus[{BUS_REFERENCES + j}] = refs[{j}]" for j in range(n)]
-    if n_table and any(int(kind) == TABLE for kind, _ in kinds):
-        lines += [f"RT = carray(rt, ({n_table},))", f"RV = carray(rv, ({n_table},))"]
-    for k, (kind, channel) in enumerate(kinds):
-        lines += [f"# reference piece {k}", *_piece(int(kind), k * N_COLUMNS)]
-        lines.append(f"bus[{BUS_REFERENCES + int(channel)}] += v")
+def _applied_outputs(outputs: np.ndarray) -> list[str]:
+    """The outputs added to the aircraft's inputs, as kernels.control_early adds them: a bus value
+    directly, or an actuator's position within its limits. outputs: rows (input, bus,
+    factor, type, state) of the ACTUATOR columns."""
+    lines = []
+    for a, (k, source, factor, kind, state) in enumerate(outputs):
+        row = a * ACTUATOR.size
+        if int(kind) == DIRECT:
+            lines.append(f"inputs[{int(k)}] += {float(factor)!r} * bus[{int(source)}]")
+        else:
+            lines.append(f"inputs[{int(k)}] += clip(y[offset + {int(state)}], act[{row + A_LOW}], "
+                         f"act[{row + A_HIGH}])")  # fmt: skip
     return lines
 
 
-def _piece(kind: int, row: int) -> list[str]:
-    """The value v of a pilot-input piece at t, as pilot_inputs.kernel.piece_value gives it."""
-
-    def col(c):
-        return f"pieces[{row + c}]"
-
-    lines = [f"tau = t - {col(COL_START)}", f"A = {col(COL_AMPLITUDE)}", f"d = {col(COL_DURATION)}"]
-    if kind == TABLE:
-        return [
-            *lines,
-            f"v = A * _table_lookup(tau, int({col(TABLE_OFFSET)}), "
-            f"int({col(TABLE_LENGTH)}), {col(TABLE_HOLD)} != 0.0, RT, RV)",
+def _actuator_rates(outputs: np.ndarray) -> list[str]:
+    """The derivatives of the actuators' states, as kernels._actuator_rates computes them."""
+    lines = []
+    for a, (_, source, factor, kind, state) in enumerate(outputs):
+        if int(kind) == DIRECT:
+            continue
+        row = a * ACTUATOR.size
+        lines += [
+            f"# actuator {a}: rates",
+            f"k = offset + {int(state)}",
+            f"command = {float(factor)!r} * bus[{int(source)}]",
+            f"x, rate = y[k], act[{row + A_RATE}]",
         ]
-    value = {
-        STEP: "A",
-        BLOCK: "A if tau < d else 0.0",
-        DOUBLET: "A if tau < d else (-A if tau < 2.0 * d else 0.0)",
-        S3211: "A if tau < 3.0 * d else (-A if tau < 5.0 * d else (A if tau < 6.0 * d else "
-        "(-A if tau < 7.0 * d else 0.0)))",
-        RAMP: "A if tau >= d else A * tau / d",
-        SINE: f"0.0 if tau >= d else A * math.sin(2.0 * math.pi * {col(SINE_FREQUENCY)} * tau "
-        f"+ {col(SINE_PHASE)})",
-        CHIRP: f"0.0 if tau >= d else A * math.sin(_chirp_phase(tau, d, {col(CHIRP_F0)}, "
-        f"{col(CHIRP_F1)}, {col(CHIRP_LOGARITHMIC)}))",
-        RATE_LIMITED_STEP: f"A if {col(RATE)} * tau >= abs(A) else math.copysign({col(RATE)} "
-        "* tau, A)",
-        SINE_SWEEP: f"0.0 if tau >= d else A * _sweep_taper(tau, d, {col(SWEEP_FADE_IN)}, "
-        f"{col(SWEEP_FADE_OUT)}) * math.sin(sweep_phase(tau, d, {col(SWEEP_F_MIN)}, "
-        f"{col(SWEEP_F_MAX)}))",
-    }.get(kind, "0.0")
-    return [*lines, f"v = 0.0 if tau < 0.0 else ({value})"]
+        if int(kind) == SECOND_ORDER:
+            lines += [
+                "v = y[k + 1]",
+                f"omega = act[{row + A_OMEGA}]",
+                "xdot = clip(v, -rate, rate)",
+                f"ydot[k + 1] = omega * omega * (command - x) - 2.0 * act[{row + A_ZETA}] * omega "
+                "* v",
+            ]
+        else:
+            lines.append(f"xdot = clip((command - x) / act[{row + A_TAU}], -rate, rate)")
+        lines += [
+            f"high, low = act[{row + A_HIGH}], act[{row + A_LOW}]",
+            "ydot[k] = 0.0 if (x >= high and xdot > 0.0) or (x <= low and xdot < 0.0) else xdot",
+        ]
+    return lines
 
 
 #: the most breakpoints searched by comparisons written out (more: block_kernels' bisection)

@@ -27,7 +27,14 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..model._jit import address, call_block_code, inline_kernel, kernel, managed_kernel
+from ..model._jit import (
+    address,
+    address_number,
+    call_block_code,
+    inline_kernel,
+    kernel,
+    managed_kernel,
+)
 from ..navigation.layout import N_OUT as N_NAV_OUT
 from ..navigation.signals import navaid_signals
 from ..simulation.pilot_inputs.kernel import pilot_inputs
@@ -61,6 +68,16 @@ from .layout import (
     D_NEXT_SAMPLE,
     DELAY_SAMPLES,
     DIRECT,
+    F_ACTUATORS,
+    F_AUX,
+    F_BUS,
+    F_DISC,
+    F_OFFSET,
+    F_PARAMS,
+    F_PIECES,
+    F_REFS,
+    F_TABLE_TIME,
+    F_TABLE_VALUE,
     LINEAR,
     NOISE,
     PID,
@@ -171,26 +188,25 @@ def _navigation(t, y, c, i, bus):
 
 
 @inline_kernel
-def control_early(t, y, w, offset, c, i, bus, u):
-    """Before the aircraft model (module docstring)."""
+def control_early(t, y, w, offset, c, i, bus, frame, u):
+    """Before the aircraft model (module docstring); frame: the compiled blocks' call frame
+    (layout.FRAME), filled here for this evaluation."""
     bus[BUS_T] = t
+    if c.nav_prm.shape[1] > 0:
+        _navigation(t, y, c, i, bus)
+    if c.early_blocks != 0:  # the compiled blocks (generated.py) do the rest
+        _fill_frame(frame, w, offset, c, i, bus)
+        yp = address(y)  # (no derivatives yet: y stands for ydot)
+        call_block_code(c.early_blocks, address(frame), yp, yp, address(u), t)
+        return
     engine = offset + c.n_states  # an engine's own states follow the control laws'
     for j in range(N_ENGINE_STATES):
         bus[BUS_ENGINE_STATES + j] = y[engine + j] if engine + j < y.shape[0] else np.nan
-    if c.early_blocks == 0:  # (compiled: the compiled code copies the signals it reads)
-        for j in range(12):
-            bus[BUS_STATES + j] = y[j]
-        for j in range(6):
-            bus[BUS_WIND + j] = w[j]
-    if c.nav_prm.shape[1] > 0:
-        _navigation(t, y, c, i, bus)
-    if c.early_blocks != 0:  # the references and the blocks (generated.py)
-        yp = address(y)  # (no derivatives: y stands for ydot)
-        call_block_code(c.early_blocks, address(bus), address(c.params[i]), yp, yp,
-                        address(c.disc[i]), address(w), address(u), address(c.ref_init[i]),
-                        address(c.ref_pieces[i]), address(c.ref_time), address(c.ref_value), t,
-                        offset)  # fmt: skip
-    elif c.period > 0.0:  # the values held since the last sample
+    for j in range(12):
+        bus[BUS_STATES + j] = y[j]
+    for j in range(6):
+        bus[BUS_WIND + j] = w[j]
+    if c.period > 0.0:  # the values held since the last sample
         for j in range(c.held):
             bus[BUS_REFERENCES + j] = c.disc[i, D_HELD + j]
     else:  # (calls only when there is something to do: each costs reference counts)
@@ -212,24 +228,39 @@ def control_early(t, y, w, offset, c, i, bus, u):
 
 
 @inline_kernel
-def control_late(y, ydot, out, offset, c, i, bus, u):
-    """After the aircraft model (module docstring); out: the model outputs, or empty."""
-    if c.early_blocks == 0:  # (compiled: the compiled code copies the signals it reads)
-        for j in range(6):
-            bus[BUS_INPUTS + j] = u[j]
-        for j in range(12):
-            bus[BUS_DERIVATIVES + j] = ydot[j]
+def _fill_frame(frame, w, offset, c, i, bus):
+    """The call frame of member i's compiled blocks (layout.FRAME), the wind as aux."""
+    frame[F_BUS] = address_number(bus)
+    frame[F_PARAMS] = address_number(c.params[i])
+    frame[F_DISC] = address_number(c.disc[i])
+    frame[F_REFS] = address_number(c.ref_init[i])
+    frame[F_PIECES] = address_number(c.ref_pieces[i])
+    frame[F_TABLE_TIME] = address_number(c.ref_time)
+    frame[F_TABLE_VALUE] = address_number(c.ref_value)
+    frame[F_ACTUATORS] = address_number(c.actuators[i])
+    frame[F_AUX] = address_number(w)
+    frame[F_OFFSET] = offset
+
+
+@inline_kernel
+def control_late(y, ydot, out, offset, c, i, bus, frame, u):
+    """After the aircraft model (module docstring); out: the model outputs, or empty;
+    frame: as control_early of this evaluation filled it."""
+    if c.early_blocks != 0:  # the compiled blocks (generated.py)
+        frame[F_AUX] = address_number(out)  # (read only when a block reads an output)
+        call_block_code(c.late_blocks, address(frame), address(y), address(ydot), address(u),
+                        bus[BUS_T])  # fmt: skip
+        return
+    for j in range(6):
+        bus[BUS_INPUTS + j] = u[j]
+    for j in range(12):
+        bus[BUS_DERIVATIVES + j] = ydot[j]
     engine = offset + c.n_states
     for j in range(N_ENGINE_STATES):
         bus[BUS_ENGINE_DERIVATIVES + j] = ydot[engine + j] if engine + j < y.shape[0] else np.nan
     for j in range(out.shape[0]):
         bus[BUS_OUTPUTS + j] = out[j]
-    if c.early_blocks != 0:
-        call_block_code(c.late_blocks, address(bus), address(c.params[i]), address(y),
-                        address(ydot), address(c.disc[i]), address(y), address(u),
-                        address(c.ref_init[i]), address(c.ref_pieces[i]), address(c.ref_time),
-                        address(c.ref_value), bus[BUS_T], offset)  # fmt: skip
-    elif c.period == 0.0:
+    if c.period == 0.0:
         t = bus[BUS_T]
         if c.n_late > 0:
             block_outputs(c.blocks, c.params, c.wires, c.disc, i, bus, y, offset, np.bool_(False),

@@ -64,6 +64,14 @@ DIRECT, FIRST_ORDER, SECOND_ORDER = 0, 1, 2
 ACTUATOR_TYPES = {"first_order": FIRST_ORDER, "second_order": SECOND_ORDER}
 ACTUATOR_STATES = {DIRECT: (), FIRST_ORDER: ("position",), SECOND_ORDER: ("position", "rate")}
 
+#: the call frame of a controller's compiled blocks (generated.py), filled by kernels.py: the
+#: addresses of the member's arrays they read (aux: the body-axis wind before the aircraft
+#: model, its outputs after it) and the index of the controller's first state
+FRAME = Layout("bus", "params", "disc", "refs", "pieces", "table_time", "table_value",
+               "actuators", "aux", "offset")  # fmt: skip
+(F_BUS, F_PARAMS, F_DISC, F_REFS, F_PIECES, F_TABLE_TIME, F_TABLE_VALUE, F_ACTUATORS, F_AUX,
+ F_OFFSET) = FRAME.offsets()  # fmt: skip
+
 #: the head of the discrete-state vector; the held references and outputs follow
 DISC_HEAD = Layout("next_sample")
 D_NEXT_SAMPLE = DISC_HEAD.offset("next_sample")

@@ -252,12 +252,33 @@ if JIT_ENABLED:
         return _types.float64(_types.intp, variables, parameters, C), _call_address
 
     @_intrinsic
-    def call_block_code(typingctx, function, bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv,
-                        t, offset):  # fmt: skip
+    def address_number(typingctx, array):
+        """The address of a C-contiguous array's first element, as an integer (an entry of
+        a call frame: frame_pointer reads it back)."""
+
+        def codegen(context, builder, signature, args):
+            data = context.make_array(signature.args[0])(context, builder, args[0]).data
+            return builder.ptrtoint(data, context.get_value_type(_types.intp))
+
+        _pointer_type(array)  # (refuses other arrays)
+        return _types.intp(array), codegen
+
+    @_intrinsic
+    def frame_pointer(typingctx, frame, k):
+        """Entry k of a call frame (an int64 pointer: addresses from address_number) as a
+        float64 pointer."""
+
+        def codegen(context, builder, signature, args):
+            number = builder.load(builder.gep(args[0], [args[1]]))
+            return builder.inttoptr(number, context.get_value_type(signature.return_type))
+
+        return _types.CPointer(_types.float64)(frame, _types.intp), codegen
+
+    @_intrinsic
+    def call_block_code(typingctx, function, frame, y, ydot, u, t):
         """Call the block code at address `function` (control/generated.py: a
-        compiled_function's `.address`, an integer)."""
-        arguments = (bus, p, y, ydot, disc, w, u, refs, pieces, rt, rv, t, offset)
-        return _types.void(_types.intp, *arguments), _call_address
+        compiled_function's `.address`, an integer) with its call frame and vectors."""
+        return _types.void(_types.intp, frame, y, ydot, u, t), _call_address
 
     @_intrinsic
     def call_equations_code(typingctx, function, x, n_x, u, n_u, w, prm, n_prm, terms, n_terms,
@@ -286,7 +307,8 @@ else:
     def address(array, index=0):  # pragma: no cover - only compiled code takes addresses
         raise RuntimeError("address() is for compiled code only")
 
-    address_at = call_term_code = call_block_code = call_equations_code = address
+    address_at = address_number = frame_pointer = address
+    call_term_code = call_block_code = call_equations_code = address
 
     compiled_function = None
     CACHE_DIRECTORY = None

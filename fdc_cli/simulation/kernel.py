@@ -42,6 +42,7 @@ from ..control.kernels import (
     control_signals,
     control_update,
 )
+from ..control.layout import FRAME
 from ..layout import Layout
 from ..model._jit import inline_kernel, kernel, managed_kernel, parallel_kernel, prange
 from ..model.equations_of_motion import N_OUTPUTS, evaluate, work_size
@@ -138,6 +139,9 @@ class MemberArrays(NamedTuple):
     command: np.ndarray
 
 
+N_FRAME = FRAME.size
+
+
 class Work(NamedTuple):
     """Scratch arrays of `derivative`, which also return what it computed on the way."""
 
@@ -151,6 +155,7 @@ class Work(NamedTuple):
     nav: np.ndarray  # navigation signals (n_aids, N_NAV_OUT)
     autopilot: np.ndarray  # the autopilot's own scratch
     bus: np.ndarray  # the controller's signal bus (control/signals.py)
+    frame: np.ndarray  # the call frame of its compiled blocks (control/layout.FRAME), int64
     model_out: np.ndarray  # the model outputs a controller reads (N_OUTPUTS)
     model: np.ndarray  # the aircraft model's scratch (equations_of_motion.work_size)
 
@@ -187,6 +192,7 @@ def new_work(config, model):
         np.zeros((config.navaids, N_NAV_OUT)),
         new_autopilot_work(),
         np.zeros(config.control_bus),
+        np.zeros(N_FRAME, np.int64),
         np.zeros(N_OUTPUTS),
         np.empty(work_size(model.parameters, model.terms)),
     )
@@ -240,7 +246,7 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
             w[j] += work.gust[j]
     model_out = out
     if control is not None:  # the control laws add to the inputs
-        control_early(t, y, w, config.control_offset, control, i, work.bus, u)
+        control_early(t, y, w, config.control_offset, control, i, work.bus, work.frame, u)
         if control.late != 0 and out.shape[0] == 0:
             model_out = work.model_out
     if config.model == MODEL_NONLINEAR:
@@ -263,7 +269,8 @@ def derivative(t, y, ydot, config, model, member, autopilot, control, i, noise, 
         autopilot_derivative(t, y, offset, ap.prm[i], ap.disc[i], work.meas, work.nav,
                              work.deflections, ydot, work.autopilot)  # fmt: skip
     if control is not None:
-        control_late(y, ydot, model_out, config.control_offset, control, i, work.bus, u)
+        control_late(y, ydot, model_out, config.control_offset, control, i, work.bus,
+                     work.frame, u)  # fmt: skip
 
 
 @inline_kernel

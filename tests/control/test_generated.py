@@ -70,9 +70,15 @@ EVERY_KIND["references"]["theta_ref"] = {
     "initial": "trim theta",
     "pieces": [{"type": "step", "start": 0.5, "amplitude_deg": 2}],
 }
-EVERY_KIND["outputs"] = {"deltae": "elevator"}
-EVERY_KIND["actuators"] = {"deltae": {"type": "first_order", "time_constant": 0.05,
-                                      "rate_limit_deg_s": 30}}  # fmt: skip
+EVERY_KIND["blocks"]["rudder_wave"] = {"type": "gain", "input": "wave", "gain": 0.02}
+EVERY_KIND["blocks"]["aileron_wave"] = {"type": "gain", "input": "slow", "gain": 0.01}
+# each kind of output: through a first- and a second-order actuator, direct and negated
+EVERY_KIND["outputs"] = {"deltae": "elevator", "deltar": "rudder_wave", "deltaa": "-aileron_wave"}
+EVERY_KIND["actuators"] = {
+    "deltae": {"type": "first_order", "time_constant": 0.05, "rate_limit_deg_s": 30},
+    "deltar": {"type": "second_order", "natural_frequency_hz": 3.0, "damping": 0.5,
+               "rate_limit_deg_s": 20, "limits_deg": [-1.0, 0.5]},
+}  # fmt: skip
 
 
 def prepared(control: dict) -> PreparedRun:

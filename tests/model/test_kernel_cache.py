@@ -110,12 +110,15 @@ def _compiles(text: str) -> bool:
     """The module compiles kernels: it imports one of _jit's decorators (not merely its
     settings, as simulation/compilation.py and the warm-up do)."""
     decorators = "inline_kernel|kernel|managed_kernel|parallel_kernel"
-    return bool(re.search(rf"_jit import [^\n]*\b({decorators})\b", text))
+    names = r"(\([^)]*|[^\n(]*)"  # a parenthesised list, or the rest of the line
+    return bool(re.search(rf"_jit import {names}\b({decorators})\b", text))
 
 
 def test_a_module_compiles_when_it_imports_a_decorator():
     assert _compiles("from ..model._jit import inline_kernel, kernel\n")
+    assert _compiles("from ..model._jit import (\n    address,\n    kernel,\n)\n")
     assert not _compiles("from ..model._jit import JIT_ENABLED, cache_base\n")
+    assert not _compiles("from ..model._jit import (\n    JIT_ENABLED,\n)\nkernel = 1\n")
 
 
 def test_the_cache_key_covers_everything_compiled_code_imports():

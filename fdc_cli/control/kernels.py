@@ -1,10 +1,10 @@
 """The compiled evaluation of a controller inside the simulation loop.
 
-    control_early(t, y, w, offset, c, i, bus, u)
+    control_early(t, y, w, offset, c, i, bus, frame, u)
         before the aircraft model: the bus's time, states and wind, the references and the
         blocks that need no model output (continuous), the held values (discrete); adds the
         control outputs (directly, or the actuator positions) to the inputs u.
-    control_late(y, ydot, out, offset, c, i, bus, u)
+    control_late(y, ydot, out, offset, c, i, bus, frame, u)
         after it: the bus's inputs, derivatives and outputs, the remaining blocks, and the
         derivatives of the block and actuator states into ydot.
     control_update(t, y, offset, c, i, bus) -> changed
@@ -18,7 +18,9 @@
 `c` is a ControlArrays (member i: c.blocks[i], ...; indexed in place, no views of a member),
 `bus` the signal bus. Rows and columns: layout.py. With navigation signals read,
 control_early puts them on the bus first. control_early and control_late are inlined into
-the derivative, and the blocks' kernels are passed the few arrays they read.
+the derivative, and the blocks' kernels are passed the few arrays they read. For a controller
+compiled as code of its own (generated.py), that code does both phases but the navigation
+signals; control_early fills its call frame `frame` (layout.FRAME).
 """
 
 from __future__ import annotations

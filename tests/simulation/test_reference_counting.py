@@ -70,18 +70,33 @@ def _kernel_dispatchers():
                 yield name, value
 
 
+def _load_cached_overloads(dispatcher) -> None:
+    """Load every overload of `dispatcher` that numba's cache holds for this machine. A
+    kernel compiled into its caller is cached under its own dispatcher, but loading the
+    caller from the cache does not load it: without this, a process whose kernels all come
+    from the cache would see only those it calls from Python."""
+    cache_file = getattr(getattr(dispatcher, "_cache", None), "_cache_file", None)
+    if cache_file is None:
+        return
+    magic = dispatcher.targetctx.codegen().magic_tuple()
+    for signature, machine, *_ in cache_file._load_index():
+        if machine == magic and signature not in dispatcher.overloads:
+            dispatcher.compile(signature)  # (a load: the entry is this source's, this machine's)
+
+
 def test_no_uncounted_kernel_returns_an_array():
     _run_each_kind()
     checked, wrong = 0, []
     for module, dispatcher in _kernel_dispatchers():
         if dispatcher.targetoptions.get("_nrt", True):
             continue
+        _load_cached_overloads(dispatcher)
         for result in dispatcher.overloads.values():
             checked += 1
             if _holds_an_array(result.signature.return_type):
                 wrong.append(f"{module}.{dispatcher.py_func.__name__} -> "
                              f"{result.signature.return_type}")  # fmt: skip
-    assert checked > 50  # the runs compiled (or loaded) the uncounted kernels
+    assert checked > 50  # the runs compiled (or loaded) the uncounted kernels and callees
     assert not wrong, "uncounted kernels returning arrays (make them managed or inline):\n" + (
         "\n".join(wrong)
     )

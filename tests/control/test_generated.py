@@ -157,3 +157,26 @@ def test_a_discrete_controller_keeps_the_interpreter():
                "blocks": {"k": {"type": "gain", "input": "q", "gain": 2.0}},
                "outputs": {"deltae": "k"}}  # fmt: skip
     assert prepared(control).control.compiled == 0
+
+
+def test_an_engine_state_and_rate_are_read_as_the_interpreter_reads_them(monkeypatch):
+    # the F-16's engine power level follows the controller's states in y, its rate the
+    # derivatives: the compiled code indexes both from the controller's first state
+    control = {
+        "references": {"throttle_step": {"pieces": [{"type": "step", "start": 0.2,
+                                                     "amplitude": 0.1}]}},
+        "blocks": {"pow_read": {"type": "gain", "input": "pow", "gain": 1.0},
+                   "powdot_read": {"type": "gain", "input": "powdot", "gain": 1.0},
+                   "lag": {"type": "first_order", "input": "powdot_read", "time_constant": 0.1},
+                   "throttle_cmd": {"type": "gain", "input": "throttle_step", "gain": 1.0}},
+        "outputs": {"throttle": "throttle_cmd"},
+    }  # fmt: skip
+    data = {"aircraft": "f16", "initial": {"trim": {"speed": 153.0, "altitude": 1524}},
+            "time": {"duration": 2.0, "step": 0.01, "output_interval": 0.01},
+            "record": ["states", "control"], "control": control}  # fmt: skip
+    compiled = simulate(data)
+    assert np.ptp(compiled["pow"]) > 1.0  # the throttle step moves the engine
+    assert compiled["pow_read"].tobytes() == compiled["pow"].tobytes()
+    assert np.ptp(compiled["powdot_read"]) > 1.0
+    interpreted(monkeypatch)
+    assert_same_bits(compiled, simulate(data))

@@ -69,16 +69,7 @@ from .layout import (
     B_WIRE,
     DEAD_ZONE,
     DIRECT,
-    F_ACTUATORS,
-    F_AUX,
-    F_BUS,
-    F_DISC,
-    F_OFFSET,
-    F_PARAMS,
-    F_PIECES,
-    F_REFS,
-    F_TABLE_TIME,
-    F_TABLE_VALUE,
+    FRAME,
     FUNCTION,
     GAIN,
     INTEGRATOR,
@@ -176,7 +167,7 @@ def module_source(control) -> str | None:
             if not np.all(shape == shape[0]):
                 return None
             shapes[b] = tuple(int(s) for s in shape[0])
-    read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in outputs[0, :, 1]}
+    read = {int(k) for k in wire_rows[:, W_BUS]} | {int(k) for k in control.actuators[0, :, A_BUS]}
     writer = _Writer(rows, wire_rows, shapes, params.shape[1])
     phases = rows[:, B_PHASE]
     engine = f"offset + {control.n_states} + "  # an engine's states follow the controller's
@@ -198,18 +189,22 @@ def module_source(control) -> str | None:
     )
 
 
-#: the names the functions give the frame's entries (the loads of unused ones compile away)
-_FRAME_NAMES = {"bus": F_BUS, "p": F_PARAMS, "disc": F_DISC, "refs": F_REFS,
-                "pieces": F_PIECES, "rt": F_TABLE_TIME, "rv": F_TABLE_VALUE,
-                "act": F_ACTUATORS, "aux": F_AUX}  # fmt: skip
+#: the names the functions give the frame's array entries (layout.FRAME; the loads of unused
+#: ones compile away)
+_FRAME_NAMES = {"bus": "bus", "p": "params", "disc": "disc", "refs": "refs",
+                "pieces": "pieces", "rt": "table_time", "rv": "table_value",
+                "act": "actuators", "aux": "aux"}  # fmt: skip
 
 
 def _function(name: str, body: list[str], n_params: int) -> str:
     head = [
         "@compiled_function(SIGNATURE)",
         f"def {name}(frame, y, ydot, inputs, t):",
-        *(f"    {array} = frame_pointer(frame, {k})" for array, k in _FRAME_NAMES.items()),
-        f"    offset = frame[{F_OFFSET}]",
+        *(
+            f"    {variable} = frame_pointer(frame, {FRAME.offset(entry)})"
+            for variable, entry in _FRAME_NAMES.items()
+        ),
+        f"    offset = frame[{FRAME.offset('offset')}]",
     ]
     if any("P, 0," in line for line in body):  # a table, a polynomial: the parameters' array
         head.append(f"    P = carray(p, (1, {n_params}))")
@@ -226,8 +221,8 @@ def _copies(read: set[int], group: str, vector: str, start: str = "") -> list[st
 
 
 def _applied_outputs(outputs: np.ndarray) -> list[str]:
-    """The outputs added to the aircraft's inputs, as kernels.control_early adds them: a bus value
-    directly, or an actuator's position within its limits. outputs: rows (input, bus,
+    """The outputs added to the aircraft's inputs, as kernels.control_early adds them: a bus
+    value directly, or an actuator's position within its limits. outputs: rows (input, bus,
     factor, type, state) of the ACTUATOR columns."""
     lines = []
     for a, (k, source, factor, kind, state) in enumerate(outputs):
